@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.18)
+project(formation_sim VERSION 0.1.0 LANGUAGES C CXX)
+
+option(FORMATION_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FORMATION_WERROR "Treat compiler warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+
+# Version string with the git commit when built from a checkout (SPEC section 7).
+set(FORMATION_GIT_COMMIT "")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE FORMATION_GIT_COMMIT
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+
+# Common warning flags for every target of ours.
+add_library(formation_warnings INTERFACE)
+target_compile_options(formation_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(FORMATION_WERROR)
+  target_compile_options(formation_warnings INTERFACE -Werror)
+endif()
+
+# Layering (lower never includes higher): model < reference < qp < mpc < sim < io < apps.
+add_subdirectory(src/model)
+add_subdirectory(src/reference)
+add_subdirectory(src/qp)
+add_subdirectory(src/mpc)
+add_subdirectory(src/sim)
+add_subdirectory(src/io)
+add_subdirectory(apps/formation-sim)
+
+if(FORMATION_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,54 @@
+// formation-sim: batch simulator of leader-follower UAV formation flight under MPC.
+// Usage: see SPEC section 6, or `formation-sim --help`.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "run_command.hpp"
+#include "version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"formation-sim: leader-follower UAV formation flight under SMPC and MMPC"};
+  app.set_version_flag("--version", formation::version_string());
+  app.require_subcommand(1);
+
+  formation::RunOptions run;
+  std::string controllers;
+  CLI::App* run_cmd = app.add_subcommand("run", "fly a scenario's closed loops, write HDF5");
+  run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")->required();
+  run_cmd->add_option("-o,--output", run.output_path, "result file (default results/<name>.h5)");
+  run_cmd->add_option("--controllers", controllers, "comma-separated subset, e.g. smpc,mmpc");
+  run_cmd->add_option("--set", run.overrides, "KEY=VALUE override (dotted key, YAML value)")
+      ->take_all();
+  run_cmd->add_option("--summary-csv", run.summary_csv_path, "append one row per controller");
+  run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
+
+  std::string check_path;
+  std::vector<std::string> check_overrides;
+  CLI::App* check_cmd = app.add_subcommand("check", "validate; print the resolved scenario");
+  check_cmd->add_option("scenario", check_path, "scenario YAML file")->required();
+  check_cmd->add_option("--set", check_overrides, "KEY=VALUE override")->take_all();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+
+  if (*run_cmd) {
+    std::string item;
+    for (char c : controllers + ",") {
+      if (c == ',') {
+        if (!item.empty()) run.controllers.push_back(item);
+        item.clear();
+      } else {
+        item += c;
+      }
+    }
+    return formation::run_command(run);
+  }
+  return formation::check_command(check_path, check_overrides);
+}

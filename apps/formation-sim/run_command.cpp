@@ -1,0 +1,135 @@
+#include "run_command.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <utility>
+
+#include "io/result_file.hpp"
+#include "io/scenario_loader.hpp"
+#include "io/summary_csv.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/metrics.hpp"
+#include "sim/result_export.hpp"
+#include "summary_table.hpp"
+#include "version.hpp"
+
+namespace formation {
+namespace {
+
+/// "--controllers smpc,mmpc" entries, validated against the known names.
+std::vector<std::string> validated_controllers(const std::vector<std::string>& requested) {
+  std::vector<std::string> names;
+  for (const std::string& name : requested) {
+    const auto& known = known_controller_names();
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError("--controllers: expected one of " + list + ", found '" + name + "'");
+    }
+    if (std::find(names.begin(), names.end(), name) != names.end()) {
+      throw InputError("--controllers: expected each controller once, found '" + name + "' twice");
+    }
+    names.push_back(name);
+  }
+  return names;
+}
+
+std::pair<std::string, std::string> split_override(const std::string& text) {
+  const auto eq = text.find('=');
+  return {text.substr(0, eq), eq == std::string::npos ? "" : text.substr(eq + 1)};
+}
+
+LoadedScenario load_checked(const std::string& path, const std::vector<std::string>& overrides,
+                            const std::vector<std::string>& controllers) {
+  LoadedScenario loaded = load_scenario(path, overrides);
+  if (!controllers.empty()) {
+    loaded.scenario.controllers = validated_controllers(controllers);
+    loaded.resolved_yaml = to_yaml(loaded.scenario);
+  }
+  if (auto problem = strict_convexity_problem(loaded.scenario)) {
+    throw InputError(path + ": " + *problem);
+  }
+  return loaded;
+}
+
+}  // namespace
+
+int check_command(const std::string& scenario_path, const std::vector<std::string>& overrides) {
+  try {
+    const LoadedScenario loaded = load_checked(scenario_path, overrides, {});
+    std::cout << loaded.resolved_yaml;
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "formation-sim: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int run_command(const RunOptions& options) {
+  LoadedScenario loaded;
+  try {
+    loaded = load_checked(options.scenario_path, options.overrides, options.controllers);
+  } catch (const InputError& e) {
+    std::cerr << "formation-sim: " << e.what() << "\n";
+    return 2;
+  }
+  const Scenario& scenario = loaded.scenario;
+
+  std::string output = options.output_path;
+  try {
+    if (output.empty()) {
+      std::filesystem::create_directories("results");
+      output = "results/" + scenario.name + ".h5";
+    }
+    check_output_writable(output);  // fail before a long simulation, not after
+  } catch (const std::exception& e) {
+    std::cerr << "formation-sim: " << e.what() << "\n";
+    return 3;
+  }
+
+  std::vector<ControllerResult> results;
+  bool all_completed = true;
+  for (const std::string& name : scenario.controllers) {
+    const ControllerKind kind = *controller_kind_from_name(name);
+    const ClosedLoopRun run = run_closed_loop(scenario, kind);
+    results.push_back(to_controller_result(scenario, run, compute_metrics(scenario, run)));
+    if (!run.completed) {
+      all_completed = false;
+      std::cerr << "formation-sim: controller " << name << " stopped early: " << run.status_text
+                << "\n";
+    }
+  }
+
+  RunMetadata metadata;
+  metadata.scenario_name = scenario.name;
+  metadata.scenario_yaml = loaded.scenario_yaml;
+  metadata.resolved_yaml = loaded.resolved_yaml;
+  metadata.version = version_string();
+  metadata.dependencies = dependency_versions();
+  metadata.created_utc = utc_now_iso8601();
+  metadata.seed = scenario.seed;
+  metadata.dt_s = scenario.dt_s;
+  try {
+    write_result_file(output, metadata, results);
+    if (!options.summary_csv_path.empty()) {
+      std::vector<std::pair<std::string, std::string>> sets;
+      for (const std::string& o : options.overrides) sets.push_back(split_override(o));
+      append_summary_csv(options.summary_csv_path, scenario.name, sets, results);
+    }
+  } catch (const InputError& e) {
+    std::cerr << "formation-sim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "formation-sim: " << e.what() << "\n";
+    return 3;
+  }
+
+  if (!options.quiet) {
+    print_summary_table(std::cout, scenario, results);
+    std::cout << "results: " << output << "\n";
+  }
+  return all_completed ? 0 : 3;
+}
+
+}  // namespace formation

@@ -1,0 +1,23 @@
+#pragma once
+// The `run` and `check` subcommands. Each returns the process exit code (SPEC section 6):
+// 0 success, 2 usage or input error, 3 runtime or I/O error (including a controller that
+// stopped early: its results are still written).
+
+#include <string>
+#include <vector>
+
+namespace formation {
+
+struct RunOptions {
+  std::string scenario_path;
+  std::string output_path;               // empty: results/<name>.h5
+  std::vector<std::string> controllers;  // empty: the scenario's
+  std::vector<std::string> overrides;    // --set KEY=VALUE, in order
+  std::string summary_csv_path;          // empty: none
+  bool quiet = false;
+};
+
+int run_command(const RunOptions& options);
+int check_command(const std::string& scenario_path, const std::vector<std::string>& overrides);
+
+}  // namespace formation

@@ -1,0 +1,39 @@
+#include "summary_table.hpp"
+
+#include <cstdio>
+#include <string>
+
+namespace formation {
+namespace {
+double metric(const ControllerResult& r, const std::string& name) {
+  for (const auto& [key, value] : r.metrics) {
+    if (key == name) return value;
+  }
+  return 0.0;
+}
+}  // namespace
+
+void print_summary_table(std::ostream& out, const Scenario& s,
+                         const std::vector<ControllerResult>& results) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%s: %g s, dt %g s, %d steps, horizon %d, noise %g m, seed %llu\n",
+                s.name.c_str(), s.duration_s, s.dt_s, s.num_steps(), s.mpc.horizon,
+                s.sensors.leader_position_noise_m, static_cast<unsigned long long>(s.seed));
+  out << line;
+  std::snprintf(line, sizeof line, "%-10s %9s %10s %9s %9s %9s %10s %6s %10s %10s %7s\n",
+                "controller", "settle_s", "iae_m_s", "final_m", "over_x_m", "over_y_m", "min_sep_m",
+                "models", "solve_us", "solve_p99", "qp_fail");
+  out << line;
+  for (const ControllerResult& r : results) {
+    std::snprintf(line, sizeof line,
+                  "%-10s %9.2f %10.2f %9.3f %9.3f %9.3f %10.2f %6.0f %10.2f %10.2f %7.0f%s\n",
+                  r.controller.c_str(), metric(r, "settle_time_s"), metric(r, "iae_m_s"),
+                  metric(r, "final_error_m"), metric(r, "overshoot_x_m"), metric(r, "overshoot_y_m"),
+                  metric(r, "min_separation_m"), metric(r, "num_models"),
+                  metric(r, "solve_time_mean_us"), metric(r, "solve_time_p99_us"),
+                  metric(r, "qp_failures"), r.completed ? "" : ("  [stopped: " + r.status_text + "]").c_str());
+    out << line;
+  }
+}
+
+}  // namespace formation

@@ -1,0 +1,40 @@
+#include "version.hpp"
+
+#include <hdf5.h>
+#include <nlopt.h>
+
+#include <Eigen/Core>
+#include <ctime>
+#include <sstream>
+
+namespace formation {
+
+std::string version_string() {
+  std::string v = FORMATION_VERSION;
+  const std::string commit = FORMATION_GIT_COMMIT;
+  if (!commit.empty()) v += " (git " + commit + ")";
+  return v;
+}
+
+std::string dependency_versions() {
+  int nlopt_major = 0, nlopt_minor = 0, nlopt_bugfix = 0;
+  nlopt_version(&nlopt_major, &nlopt_minor, &nlopt_bugfix);
+  unsigned h5_major = 0, h5_minor = 0, h5_release = 0;
+  H5get_libversion(&h5_major, &h5_minor, &h5_release);
+  std::ostringstream s;
+  s << "Eigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION
+    << "; NLopt " << nlopt_major << "." << nlopt_minor << "." << nlopt_bugfix << "; yaml-cpp "
+    << FORMATION_YAML_CPP_VERSION << "; HDF5 " << h5_major << "." << h5_minor << "." << h5_release;
+  return s.str();
+}
+
+std::string utc_now_iso8601() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buffer;
+}
+
+}  // namespace formation

@@ -1,0 +1,14 @@
+# scenario_io: scenario YAML loading (SPEC section 5): a source-located YAML tree built from
+# yaml-cpp's event stream (yaml_tree), the schema and its validation (scenario_schema), include
+# resolution and --set overrides (scenario_loader), and the resolved-YAML printer.
+add_library(formation_scenario_io
+    ${CMAKE_CURRENT_LIST_DIR}/yaml_tree.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/scenario_schema.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/scenario_loader.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/scenario_printer.cpp)
+add_library(formation::scenario_io ALIAS formation_scenario_io)
+target_include_directories(formation_scenario_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(formation_scenario_io
+    PUBLIC formation::scenario
+    PRIVATE yaml-cpp formation_warnings)
+target_compile_features(formation_scenario_io PUBLIC cxx_std_17)

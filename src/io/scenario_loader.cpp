@@ -1,0 +1,230 @@
+// Scenario loading (SPEC section 5): read the file, resolve includes (merged in list order, later
+// wins, this file last; nested; cycles are errors), apply --set overrides, then read and validate
+// the merged tree (scenario_schema.cpp). Precedence: defaults < includes < the file < --set.
+
+#include "io/scenario_loader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+#include "io/scenario_schema.hpp"
+#include "io/yaml_tree.hpp"
+
+namespace formation {
+
+namespace {
+
+namespace fs = std::filesystem;
+using yaml::Node;
+using yaml::SourceLocation;
+
+/// Deeper nesting than this is taken for a mistake (a cycle is caught before).
+constexpr std::size_t kMaxIncludeDepth = 32;
+
+[[noreturn]] void fail(const SourceLocation& where, const std::string& path,
+                       const std::string& expected, const std::string& found) {
+  std::string message = where.str() + ": ";
+  if (!path.empty()) message += path + ": ";
+  throw InputError(message + "expected " + expected + ", found " + found);
+}
+
+/// The whole file, or nullopt with the reason in `reason`.
+std::optional<std::string> read_text(const fs::path& path, std::string& reason) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    reason = "it is a directory";
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    reason = std::strerror(errno);
+    return std::nullopt;
+  }
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) {
+    reason = "read error";
+    return std::nullopt;
+  }
+  return text;
+}
+
+/// Parses one file and checks that it holds a map of keys.
+Node parse_file(const std::string& text, const std::string& origin) {
+  std::optional<Node> root = yaml::parse(text, origin);
+  if (!root) {
+    fail(SourceLocation{origin, 1, 1}, "", "a map of scenario keys",
+         "an empty file (no YAML document)");
+  }
+  if (!root->is_map()) {
+    fail(root->where, "", "a map of scenario keys at the top level", yaml::describe(*root));
+  }
+  return std::move(*root);
+}
+
+std::string canonical_key(const fs::path& path) {
+  std::error_code ec;
+  fs::path canonical = fs::weakly_canonical(path, ec);
+  if (ec) canonical = fs::absolute(path, ec).lexically_normal();
+  return canonical.string();
+}
+
+/// The files being read, outermost first, for cycle detection and its message.
+struct IncludeChain {
+  std::vector<std::string> canonical;
+  std::vector<std::string> shown;
+};
+
+/// One file's tree with its includes merged under it; `include` removed.
+Node resolve_includes(const std::string& text, const std::string& origin, const fs::path& base_dir,
+                      IncludeChain& chain) {
+  Node root = parse_file(text, origin);
+  Node merged;
+  merged.kind = Node::Kind::kMap;
+  merged.where = root.where;
+
+  if (const Node* include = root.find("include")) {
+    std::vector<std::pair<const Node*, std::string>> files;  // the path node, its key path
+    if (include->is_sequence()) {
+      for (std::size_t i = 0; i < include->items.size(); ++i) {
+        files.emplace_back(&include->items[i], "include[" + std::to_string(i) + "]");
+      }
+    } else if (!include->is_null()) {
+      files.emplace_back(include, "include");
+    }
+    for (const auto& [node, path] : files) {
+      if (!node->is_scalar() || yaml::scalar_type(*node) != yaml::ScalarType::kString) {
+        fail(node->where, path,
+             include->is_sequence() ? "a file path" : "a file path or a list of file paths",
+             yaml::describe(*node));
+      }
+      const fs::path relative = node->scalar;
+      const fs::path full = (relative.is_absolute() ? relative : base_dir / relative).lexically_normal();
+      const std::string shown = full.string();
+      const std::string key = canonical_key(full);
+      for (std::size_t k = 0; k < chain.canonical.size(); ++k) {
+        if (chain.canonical[k] != key) continue;
+        std::string cycle;
+        for (std::size_t j = k; j < chain.shown.size(); ++j) cycle += chain.shown[j] + " -> ";
+        fail(node->where, path, "no include cycle", "the cycle " + cycle + shown);
+      }
+      if (chain.canonical.size() >= kMaxIncludeDepth) {
+        fail(node->where, path,
+             "includes nested at most " + std::to_string(kMaxIncludeDepth) + " deep",
+             "deeper nesting at " + yaml::quote(node->scalar));
+      }
+      std::string reason;
+      const std::optional<std::string> included = read_text(full, reason);
+      if (!included) {
+        fail(node->where, path, "a readable file",
+             yaml::quote(node->scalar) + " (" + (shown == node->scalar ? "" : shown + ": ") +
+                 reason + ")");
+      }
+      chain.canonical.push_back(key);
+      chain.shown.push_back(shown);
+      Node child = resolve_includes(*included, shown, full.parent_path(), chain);
+      chain.canonical.pop_back();
+      chain.shown.pop_back();
+      child.erase("name");  // SPEC section 5: `name` is not inherited
+      yaml::merge_into(merged, child);
+    }
+  }
+  root.erase("include");
+  yaml::merge_into(merged, root);
+  return merged;
+}
+
+std::string trim(std::string_view text) {
+  const std::size_t first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return "";
+  const std::size_t last = text.find_last_not_of(" \t");
+  return std::string(text.substr(first, last - first + 1));
+}
+
+/// Applies one --set "dotted.key.path=VALUE" to the merged tree. The key path must name a key
+/// of the schema; the value is YAML and merges like one more layer.
+void apply_override(Node& root, const std::string& text) {
+  const SourceLocation where{"--set " + text, 0, 0};
+  const std::size_t equals = text.find('=');
+  if (equals == std::string::npos) {
+    fail(where, "", "KEY=VALUE (a dotted key path such as mpc.horizon, '=', a YAML value)",
+         "no '='");
+  }
+  const std::string key = trim(std::string_view(text).substr(0, equals));
+  std::vector<std::string> components;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = key.find('.', start);
+    components.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  const scenario_schema::SchemaMap* schema = &scenario_schema::scenario_schema();
+  std::string path;
+  for (const std::string& component : components) {
+    if (component.empty()) {
+      fail(where, key, "a dotted key path such as mpc.horizon", yaml::quote(key));
+    }
+    const std::string next = path.empty() ? component : path + "." + component;
+    if (schema == nullptr) {
+      fail(where, next, "a key path that ends at '" + path + "'",
+           "'" + component + "' under it ('" + path + "' is not a map of keys)");
+    }
+    if (scenario_schema::find_key(*schema, component) == nullptr) {
+      fail(where, next, path.empty() ? "a scenario key" : "a key of " + path,
+           scenario_schema::unknown_key_message(*schema, component));
+    }
+    if (next == "include") {
+      fail(where, next, "a key other than include (includes belong in the file)", "include");
+    }
+    schema = scenario_schema::find_key(*schema, component)->section;
+    path = next;
+  }
+
+  std::optional<Node> value = yaml::parse(text.substr(equals + 1), where.origin, false);
+  Node over;  // an empty VALUE is null
+  over.where = where;
+  if (value) over = std::move(*value);
+  for (auto it = components.rbegin(); it != components.rend(); ++it) {
+    Node map;
+    map.kind = Node::Kind::kMap;
+    map.where = where;
+    map.entries.push_back(yaml::MapEntry{*it, where, std::move(over)});
+    over = std::move(map);
+  }
+  yaml::merge_into(root, over);
+}
+
+}  // namespace
+
+LoadedScenario load_scenario_from_string(const std::string& text, const std::string& origin,
+                                         const std::string& base_dir,
+                                         const std::vector<std::string>& overrides) {
+  IncludeChain chain;
+  chain.canonical.push_back(canonical_key(fs::path(base_dir) / fs::path(origin).filename()));
+  chain.shown.push_back(origin);
+  Node root = resolve_includes(text, origin, fs::path(base_dir), chain);
+  for (const std::string& override_text : overrides) apply_override(root, override_text);
+
+  LoadedScenario loaded;
+  loaded.scenario = scenario_schema::read_scenario(root, fs::path(origin).stem().string());
+  loaded.scenario_yaml = text;
+  loaded.resolved_yaml = to_yaml(loaded.scenario);
+  return loaded;
+}
+
+LoadedScenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::string reason;
+  const std::optional<std::string> text = read_text(path, reason);
+  if (!text) {
+    throw InputError(path + ": expected a readable scenario file, found an error opening it (" +
+                     reason + ")");
+  }
+  return load_scenario_from_string(*text, path, fs::path(path).parent_path().string(), overrides);
+}
+
+}  // namespace formation

@@ -1,0 +1,34 @@
+#pragma once
+// Reads a scenario YAML file (SPEC section 5) into a resolved Scenario: includes merged in list
+// order (later wins, this file last), defaults filled in, --set overrides applied last, every
+// value validated. Any problem throws InputError with file:line:column, key path, expected and
+// found.
+
+#include <string>
+#include <vector>
+
+#include "io/errors.hpp"
+#include "sim/scenario.hpp"
+
+namespace formation {
+
+struct LoadedScenario {
+  Scenario scenario;
+  std::string scenario_yaml;  // the top-level file's text, as read
+  std::string resolved_yaml;  // the complete resolved scenario (every key), loadable again
+};
+
+/// `overrides` are "dotted.key.path=YAML value" strings from --set, applied in order.
+LoadedScenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The same, from text (for tests); `origin` plays the file name in messages and includes are
+/// resolved relative to `base_dir`.
+LoadedScenario load_scenario_from_string(const std::string& text, const std::string& origin,
+                                         const std::string& base_dir,
+                                         const std::vector<std::string>& overrides = {});
+
+/// Every key of the scenario, as YAML that load_scenario_from_string reads back to an equal
+/// Scenario (numbers printed round-trip exact).
+std::string to_yaml(const Scenario& scenario);
+
+}  // namespace formation

@@ -1,0 +1,19 @@
+#pragma once
+// --summary-csv: one row per controller appended to a CSV file (SPEC section 6): scenario name,
+// controller, every --set given (one column per key), every metric. The header is written when
+// the file is new; appending to a file whose header differs is an InputError.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/errors.hpp"
+#include "sim/run_result.hpp"
+
+namespace formation {
+
+void append_summary_csv(const std::string& path, const std::string& scenario_name,
+                        const std::vector<std::pair<std::string, std::string>>& set_overrides,
+                        const std::vector<ControllerResult>& controllers);
+
+}  // namespace formation

@@ -1,0 +1,60 @@
+#pragma once
+// Condensing of the MPC problem of SPEC section 3 into a dense QP in the 2N inputs
+// u = (v_0, omega_0, v_1, omega_1, ..., v_{N-1}, omega_{N-1}).
+//
+// Prediction (27)-(31) with transition m using the linearization point p_m = (x^m, y^m):
+//   s_{m+1} = A s_m + B(p_m) u_m + c,  y_hat_i = (x_i, y_i) + e(k)     (37)-(38)
+// Cost (39): J = sum_i ||y_hat_i - r_i||^2 + lambda_speed sum (v_m - v_prev)^2
+//                + lambda_turn sum omega_m^2
+//           = 0.5 u'Hu + g'u + constant,  H = 2 (G'G + R),  g = 2 (G'f - lambda_speed v_prev 1_v).
+// Constraints (40): bounds on v and omega (v_0 also within v_prev +- dv), rows v_m - v_{m-1}.
+
+#include <Eigen/Core>
+
+#include "model/relative.hpp"
+#include "mpc/mpc_settings.hpp"
+#include "qp/qp_problem.hpp"
+
+namespace formation {
+
+/// Everything one control step's QP depends on. Column m of the 2 x N matrices belongs to
+/// transition m (from s_m to s_{m+1}), i.e. to time t_k + (m+1) dt.
+struct PredictionProblem {
+  RelativeState initial_state;               // s_0: the measured (x, y, psi) at t_k
+  Eigen::Vector2d correction_m;              // e(k) of (37)
+  double leader_speed_mps = 0.0;             // held over the horizon (14)
+  double dt_s = 0.2;
+  double previous_speed_mps = 0.0;           // v_prev: the speed applied at step k-1
+  Eigen::Matrix2Xd linearization_points_m;   // 2 x N
+  Eigen::Matrix2Xd reference_m;              // 2 x N: r(t_k + (m+1) dt)
+};
+
+class CondensedQp {
+ public:
+  /// Allocates for horizon N (2N variables, N-1 rows).
+  void setup(int horizon);
+  int horizon() const { return horizon_; }
+
+  /// Fills `qp` (already sized by setup's dimensions) for one step. Allocation-free.
+  void build(const PredictionProblem& problem, const MpcSettings& mpc,
+             const LimitsSettings& limits, qp::QpProblem& qp);
+
+  /// J of (39) = qp objective + constant_term() for the last build.
+  double constant_term() const { return constant_; }
+
+  /// Predicted corrected outputs y_hat_i (2 x N) for a plan u, from the last build.
+  void predict_outputs(const Eigen::VectorXd& u, Eigen::Matrix2Xd& outputs) const;
+
+ private:
+  int horizon_ = 0;
+  Eigen::MatrixXd gamma_;     // 2N x 2N: outputs (x_1, y_1, ..., x_N, y_N) from inputs
+  Eigen::VectorXd free_;      // 2N: outputs with u = 0, minus the reference (f)
+  Eigen::VectorXd free_outputs_;  // 2N: outputs with u = 0 (y_hat without the input's effect)
+  double constant_ = 0.0;
+};
+
+/// Forward simulation of the same linear prediction, for tests: J of (39) for plan u.
+double evaluate_cost_by_simulation(const PredictionProblem& problem, const MpcSettings& mpc,
+                                   const Eigen::VectorXd& u);
+
+}  // namespace formation

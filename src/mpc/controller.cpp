@@ -1,0 +1,161 @@
+#include "mpc/controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "qp/active_set_solver.hpp"
+#include "qp/nlopt_solver.hpp"
+
+namespace formation {
+
+const char* to_string(ControllerKind kind) {
+  return kind == ControllerKind::kSmpc ? "smpc" : "mmpc";
+}
+
+std::optional<ControllerKind> controller_kind_from_name(const std::string& name) {
+  if (name == "smpc") return ControllerKind::kSmpc;
+  if (name == "mmpc") return ControllerKind::kMmpc;
+  return std::nullopt;
+}
+
+int choose_model_axis(ModelAxis setting, const Eigen::Vector2d& initial_m,
+                      const Eigen::Vector2d& target_m) {
+  switch (setting) {
+    case ModelAxis::kX: return 0;
+    case ModelAxis::kY: return 1;
+    case ModelAxis::kAuto: break;
+  }
+  const Eigen::Vector2d span = (initial_m - target_m).cwiseAbs();
+  return span.y() > 1.05 * span.x() ? 1 : 0;
+}
+
+MpcController::MpcController(const ControllerConfig& config) : config_(config) {
+  const int n = config.mpc.horizon;
+  condensed_.setup(n);
+  qp_.resize(2 * n, n - 1);
+  solution_.resize(2 * n, n - 1);
+  qp::QpSettings qp_settings;
+  qp_settings.max_iterations = config.mpc.qp_max_iterations;
+  if (config.mpc.solver == SolverKind::kNlopt) {
+    solver_ = std::make_unique<qp::NloptSlsqpSolver>(qp_settings);
+  } else {
+    solver_ = std::make_unique<qp::ActiveSetSolver>(qp_settings);
+  }
+  solver_->setup(2 * n, n - 1);
+  prediction_.dt_s = config.dt_s;
+  prediction_.linearization_points_m.setZero(2, n);
+  prediction_.reference_m.setZero(2, n);
+  plan_.setZero(2 * n);
+  first_weights_.setOnes(1);
+}
+
+MpcController::~MpcController() = default;
+
+void MpcController::start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
+                          double initial_turn_rate_rps) {
+  reference_ = ExponentialReference(measured_position_m, config_.target_m, config_.reference.xi);
+  if (config_.kind == ControllerKind::kMmpc) {
+    const int axis = choose_model_axis(config_.mpc.model_axis, measured_position_m, config_.target_m);
+    model_set_ = ModelSet(reference_, axis, config_.dt_s, config_.num_steps + config_.mpc.horizon,
+                          config_.mpc.e_max_m, config_.mpc.max_models);
+    weights_scratch_.setZero(model_set_.size());
+    first_weights_.setZero(model_set_.size());
+  } else {
+    smpc_point_m_ = config_.mpc.smpc_point == SmpcPoint::kInitial ? measured_position_m
+                                                                   : config_.target_m;
+    weights_scratch_.setOnes(1);
+    first_weights_.setOnes(1);
+  }
+  has_previous_ = false;
+  has_plan_ = false;
+  steps_since_plan_ = 0;
+  previous_speed_mps_ = initial_speed_mps;
+  previous_turn_rate_rps_ = initial_turn_rate_rps;
+}
+
+Eigen::Vector2d MpcController::linearization_point(int grid_index,
+                                                   Eigen::Ref<Eigen::VectorXd> weights) const {
+  if (config_.kind == ControllerKind::kSmpc) return smpc_point_m_;
+  return model_set_.blend(grid_index, weights);  // (32)-(35) at tau = grid_index dt
+}
+
+void MpcController::fallback_command(StepResult& result) const {
+  // The previous plan's next move, else the previous input, projected onto (40).
+  double v = previous_speed_mps_;
+  double w = previous_turn_rate_rps_;
+  const int next = steps_since_plan_;  // plan made `next` steps ago: its move `next` is due now
+  if (has_plan_ && next < config_.mpc.horizon) {
+    v = plan_(2 * next);
+    w = plan_(2 * next + 1);
+  }
+  const LimitsSettings& lim = config_.limits;
+  const double v_lo = std::max(lim.speed_min_mps, previous_speed_mps_ - lim.speed_step_mps);
+  const double v_hi = std::min(lim.speed_max_mps, previous_speed_mps_ + lim.speed_step_mps);
+  result.speed_mps = std::clamp(v, v_lo, v_hi);
+  result.turn_rate_rps = std::clamp(w, lim.turn_rate_min_rps, lim.turn_rate_max_rps);
+}
+
+StepResult MpcController::step(int k, const RelativeState& measured, double leader_speed_mps) {
+  StepResult result;
+  const double dt = config_.dt_s;
+  const int n = config_.mpc.horizon;
+
+  // (37): e(k) = measured output - the previous step's one-step open-loop prediction with the
+  // input actually applied; e(0) = 0.
+  if (has_previous_) {
+    const double a = previous_leader_speed_mps_ * dt;
+    const Eigen::Vector2d predicted(
+        previous_state_(0) + dt * (previous_speed_mps_ +
+                                   previous_point_m_.y() * previous_turn_rate_rps_) - a,
+        previous_state_(1) + a * previous_state_(2) -
+            dt * previous_point_m_.x() * previous_turn_rate_rps_);
+    result.correction_m = measured.head<2>() - predicted;
+  }
+
+  prediction_.initial_state = measured;
+  prediction_.correction_m = result.correction_m;
+  prediction_.leader_speed_mps = leader_speed_mps;
+  prediction_.previous_speed_mps = previous_speed_mps_;
+  for (int m = 0; m < n; ++m) {
+    const int grid_index = k + m + 1;  // transition m produces prediction m+1, at t_k + (m+1) dt
+    if (m == 0) {
+      prediction_.linearization_points_m.col(0) = linearization_point(grid_index, first_weights_);
+    } else {
+      prediction_.linearization_points_m.col(m) = linearization_point(grid_index, weights_scratch_);
+    }
+    prediction_.reference_m.col(m) = reference_.position(grid_index * dt);
+  }
+  condensed_.build(prediction_, config_.mpc, config_.limits, qp_);
+
+  const auto qp_start = std::chrono::steady_clock::now();
+  result.status = solver_->solve(qp_, solution_);
+  const auto qp_end = std::chrono::steady_clock::now();
+  result.qp_time_us = std::chrono::duration<double, std::micro>(qp_end - qp_start).count();
+  result.iterations = solution_.iterations;
+
+  if (qp::is_optimal(result.status) && solution_.x.allFinite()) {
+    plan_ = solution_.x;
+    has_plan_ = true;
+    steps_since_plan_ = 0;
+    result.speed_mps = plan_(0);
+    result.turn_rate_rps = plan_(1);
+    result.objective = solution_.objective + condensed_.constant_term();
+  } else {
+    if (qp::is_optimal(result.status)) result.status = qp::QpStatus::kNumericalError;
+    if (has_plan_) ++steps_since_plan_;
+    fallback_command(result);
+    result.objective = std::numeric_limits<double>::quiet_NaN();
+  }
+
+  has_previous_ = true;
+  previous_state_ = measured;
+  previous_point_m_ = prediction_.linearization_points_m.col(0);
+  previous_leader_speed_mps_ = leader_speed_mps;
+  previous_speed_mps_ = result.speed_mps;
+  previous_turn_rate_rps_ = result.turn_rate_rps;
+  return result;
+}
+
+}  // namespace formation

@@ -1,0 +1,106 @@
+#pragma once
+// The receding-horizon controllers of SPEC section 3: SMPC (one linear model) and MMPC (models
+// blended with Takagi-Sugeno weights). Both solve the same QP; they differ only in the
+// linearization point of each transition.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "model/relative.hpp"
+#include "mpc/condensed_qp.hpp"
+#include "mpc/mpc_settings.hpp"
+#include "qp/qp_problem.hpp"
+#include "reference/model_set.hpp"
+#include "reference/reference.hpp"
+
+namespace formation {
+
+enum class ControllerKind { kSmpc, kMmpc };
+
+const char* to_string(ControllerKind kind);
+std::optional<ControllerKind> controller_kind_from_name(const std::string& name);
+
+/// Reference axis used for the characteristic points: 0 = x, 1 = y. `auto` takes y only when
+/// |q0_y - q_c_y| > 1.05 |q0_x - q_c_x| (the margin keeps noise from deciding a near tie).
+int choose_model_axis(ModelAxis setting, const Eigen::Vector2d& initial_m,
+                      const Eigen::Vector2d& target_m);
+
+struct ControllerConfig {
+  ControllerKind kind = ControllerKind::kMmpc;
+  MpcSettings mpc;
+  LimitsSettings limits;
+  ReferenceSettings reference;
+  double dt_s = 0.2;
+  int num_steps = 0;  // K: characteristic points are scanned up to grid index K + N
+  Eigen::Vector2d target_m = Eigen::Vector2d::Zero();
+};
+
+/// What one control step did.
+struct StepResult {
+  double speed_mps = 0.0;      // the applied command
+  double turn_rate_rps = 0.0;
+  qp::QpStatus status = qp::QpStatus::kOptimal;
+  int iterations = 0;
+  double objective = 0.0;      // J of (39) with constants; NaN on a failed solve
+  double qp_time_us = 0.0;     // the QP solve alone
+  Eigen::Vector2d correction_m = Eigen::Vector2d::Zero();  // e(k)
+};
+
+class MpcController {
+ public:
+  /// Allocates every workspace (QP, condensing, solver).
+  explicit MpcController(const ControllerConfig& config);
+  ~MpcController();
+  MpcController(const MpcController&) = delete;
+  MpcController& operator=(const MpcController&) = delete;
+
+  /// At t = 0, with the first measured relative position: builds the reference (16) and, for
+  /// MMPC, the characteristic points. May allocate. `initial_speed_mps` is v_prev at k = 0.
+  void start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
+             double initial_turn_rate_rps);
+
+  /// Control step k at t_k = k dt with the measured (x, y, psi). Allocation-free.
+  StepResult step(int k, const RelativeState& measured, double leader_speed_mps);
+
+  ControllerKind kind() const { return config_.kind; }
+  const ExponentialReference& reference() const { return reference_; }
+  const ModelSet& model_set() const { return model_set_; }  // MMPC only
+  int num_models() const { return config_.kind == ControllerKind::kMmpc ? model_set_.size() : 1; }
+  /// Normalized weights of the first transition of the last step (MMPC; size num_models()).
+  const Eigen::VectorXd& first_transition_weights() const { return first_weights_; }
+  /// The whole plan of the last successful solve, u = (v_0, omega_0, ...).
+  const Eigen::VectorXd& plan() const { return plan_; }
+
+ private:
+  Eigen::Vector2d linearization_point(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const;
+  void fallback_command(StepResult& result) const;
+
+  ControllerConfig config_;
+  ExponentialReference reference_;
+  ModelSet model_set_;
+  Eigen::Vector2d smpc_point_m_ = Eigen::Vector2d::Zero();
+  CondensedQp condensed_;
+  qp::QpProblem qp_;
+  qp::QpSolution solution_;
+  std::unique_ptr<qp::QpSolver> solver_;
+  PredictionProblem prediction_;
+  Eigen::VectorXd weights_scratch_;
+  Eigen::VectorXd first_weights_;
+
+  // Feedback correction (37): the one-step open-loop prediction of the previous step.
+  bool has_previous_ = false;
+  RelativeState previous_state_ = RelativeState::Zero();
+  Eigen::Vector2d previous_point_m_ = Eigen::Vector2d::Zero();
+  double previous_leader_speed_mps_ = 0.0;
+  double previous_speed_mps_ = 0.0;      // v_prev of (39)-(40)
+  double previous_turn_rate_rps_ = 0.0;
+
+  // Fallback: the last successful plan and how many steps ago it was made.
+  Eigen::VectorXd plan_;
+  bool has_plan_ = false;
+  int steps_since_plan_ = 0;
+};
+
+}  // namespace formation

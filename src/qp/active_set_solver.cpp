@@ -1,0 +1,471 @@
+// Goldfarb-Idnani dual active-set method for the dense strictly convex QP of qp_problem.hpp.
+//
+// Reference: D. Goldfarb and A. Idnani, "A numerically stable dual method for solving strictly
+// convex quadratic programs", Mathematical Programming 27 (1983) 1-33. Section numbers and
+// symbols below (J, R, z, r, t1, t2, "S-pair") are the paper's; the update formulas follow its
+// section 4 ("the J = L^{-T} Q, R factorization"), as in Berwin Turlach's quadprog and Luca Di
+// Gaspero's QuadProg++.
+//
+// Problem, with every side of every bound and row written as  n' x >= b :
+//   lower side of a_i (a'x >= lo):   n = +a,  b = +lo      (sign +1)
+//   upper side        (a'x <= up):   n = -a,  b = -up      (sign -1)
+//   a_i = e_i for bound i, a_i = C_i' for row i.
+// A bound or row enters the active set with one side only (never both: they cannot both be
+// violated when lo <= up), so narrow boxes and two-sided rows need no special case. When lo == up
+// exactly it is an equality: its multiplier is free in sign and it is never dropped.
+//
+// Method. Start from the unconstrained minimizer x = -H^{-1} g with an empty active set A: a dual
+// feasible point (u = 0). Repeat:
+//   1. Pick the most violated constraint p (violation scaled by ||a_p||); if none, (x, A) is
+//      optimal: primal feasible, and dual feasible and complementary by construction.
+//   2. Move along the primal direction z (which keeps the active constraints satisfied with
+//      equality) and the dual direction (-r, 1), increasing the multiplier of p from 0, until
+//      either p becomes satisfied (full step t2: add p to A) or some multiplier of A reaches 0
+//      (partial step t1: drop it from A and repeat step 2 with the same p). If z = 0 (n_p is a
+//      combination of the active normals) and no multiplier limits the dual step, the dual is
+//      unbounded: the problem is infeasible (paper, step 2(c)(i)).
+// Every iteration increases the dual objective, so no active set repeats (paper, Theorem 3).
+//
+// Factorization kept (paper, section 4): H = L L', J = L^{-T} Q where L^{-1} N = Q [R; 0] is a QR
+// factorization of the active normals N (n x q). Then with J = [J1 J2] (q and n - q columns)
+//   z = J2 J2' n_p                (primal step: H^{-1} projected on the null space of N')
+//   r = R^{-1} J1' n_p            (N^* n_p, the change of the active multipliers per unit step)
+// and adding or dropping a constraint is O(n^2) Givens rotations on J and R.
+//
+// Exactness: when step 1 finds nothing violated, x is recomputed in closed form from the final
+// active set (polish()): in the coordinates w = J^{-1} x the problem is  min 0.5 w'w + (J'g)'w
+// s.t. R' w1 = b_A, so w1 = R^{-T} b_A, w2 = -J2' g, x = J w, and u = R^{-1} (w1 + J1' g). That
+// removes the round-off accumulated along the iterations (each step is x += t z); step 1 is then
+// re-run on the polished point.
+//
+// Allocation: setup() sizes every workspace; solve() uses only those (explicit loops, or Eigen
+// products whose operands are contiguous and whose destination is `noalias()`: no temporaries).
+
+#include "qp/active_set_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace formation::qp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A side counts as violated when  violation > kFeasibilityTol * (||a|| + |b|)  (relative to the
+// magnitudes in the constraint; far below the 1e-8 the tests ask, far above the ~1e-15 of
+// round-off in a'x, so a polished point is never "violated" by noise).
+constexpr double kFeasibilityTol = 1e-12;
+
+// n_p counts as a combination of the active normals when ||J2' n_p|| <= kDependenceTol ||J' n_p||,
+// i.e. the part of n_p outside span(N), measured in the H^{-1} metric, is at round-off level.
+constexpr double kDependenceTol = 1e-12;
+
+// Cholesky pivots below this fraction of the diagonal entry mean H is not (numerically) positive
+// definite: its condition number would exceed ~1e13.
+constexpr double kPivotRelTol = 64 * std::numeric_limits<double>::epsilon();
+
+template <typename Derived>
+bool all_finite(const Eigen::DenseBase<Derived>& a) {
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.rows(); ++i)
+      if (!std::isfinite(a(i, j))) return false;
+  return true;
+}
+
+template <typename Derived>
+bool no_nan(const Eigen::DenseBase<Derived>& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (std::isnan(v(i))) return false;
+  return true;
+}
+
+// A side of a bound or row is contradictory on its own: lo > up, or lo = +inf, or up = -inf.
+bool contradictory(double lo, double up) { return lo > up || lo == kInf || up == -kInf; }
+
+}  // namespace
+
+ActiveSetSolver::ActiveSetSolver(QpSettings settings) : settings_(settings) {}
+
+void ActiveSetSolver::setup(int num_variables, int num_rows) {
+  n_ = std::max(num_variables, 0);
+  m_ = std::max(num_rows, 0);
+  J_.setZero(n_, n_);
+  R_.setZero(n_, n_);
+  x_.setZero(n_);
+  d_.setZero(n_);
+  z_.setZero(n_);
+  r_.setZero(n_);
+  u_.setZero(n_);
+  work_.setZero(n_);
+  work2_.setZero(n_);
+  cx_.setZero(m_);
+  row_norm_.setZero(m_);
+  active_index_.assign(static_cast<size_t>(n_), -1);
+  active_sign_.assign(static_cast<size_t>(n_), 0.0);
+  active_equality_.assign(static_cast<size_t>(n_), 0);
+  is_active_.assign(static_cast<size_t>(n_ + m_), 0);
+  q_ = 0;
+}
+
+// H = L L' (right-looking, column oriented, L stored in R_ as scratch), then J = L^{-T}, the
+// initial J of the paper (Q = I for the empty active set). Only the lower triangle of H is read.
+bool ActiveSetSolver::factorize(const Eigen::MatrixXd& H) {
+  const int n = n_;
+  Eigen::MatrixXd& L = R_;
+  for (int j = 0; j < n; ++j)
+    for (int i = j; i < n; ++i) L(i, j) = H(i, j);
+  for (int j = 0; j < n; ++j) {
+    const double pivot = L(j, j);
+    if (!(pivot > kPivotRelTol * std::abs(H(j, j))) || !std::isfinite(pivot)) return false;
+    const double ljj = std::sqrt(pivot);
+    L(j, j) = ljj;
+    for (int i = j + 1; i < n; ++i) L(i, j) /= ljj;
+    // Trailing update A(k:n, k) -= L(k, j) L(k:n, j), k > j (columns stay contiguous).
+    for (int k = j + 1; k < n; ++k) {
+      const double lkj = L(k, j);
+      if (lkj == 0.0) continue;
+      for (int i = k; i < n; ++i) L(i, k) -= lkj * L(i, j);
+    }
+  }
+  // J = L^{-T}: solve L' J = I column by column (J upper triangular): J(j,j) = 1/L(j,j),
+  // J(i,j) = -(sum_{k=i+1..j} L(k,i) J(k,j)) / L(i,i) for i < j.
+  J_.setZero();
+  for (int j = 0; j < n; ++j) {
+    J_(j, j) = 1.0 / L(j, j);
+    for (int i = j - 1; i >= 0; --i) {
+      double s = 0.0;
+      for (int k = i + 1; k <= j; ++k) s += L(k, i) * J_(k, j);
+      J_(i, j) = -s / L(i, i);
+    }
+  }
+  R_.setZero();
+  return true;
+}
+
+// d = J' n_p with n_p = sign * a_index.
+void ActiveSetSolver::compute_d(const QpProblem& problem, int index, double sign) {
+  const int n = n_;
+  if (index < n) {
+    for (int j = 0; j < n; ++j) d_(j) = sign * J_(index, j);
+  } else {
+    const int row = index - n;
+    for (int k = 0; k < n; ++k) work2_(k) = problem.C(row, k);
+    for (int j = 0; j < n; ++j) d_(j) = sign * J_.col(j).dot(work2_);
+  }
+}
+
+// a_index' x at the current x (C x must be current in cx_ for rows... recomputed here instead,
+// since x moves within step 2).
+double ActiveSetSolver::constraint_value(const QpProblem& problem, int index) const {
+  if (index < n_) return x_(index);
+  const int row = index - n_;
+  double s = 0.0;
+  for (int k = 0; k < n_; ++k) s += problem.C(row, k) * x_(k);
+  return s;
+}
+
+// Paper, section 4.1 (adding a constraint): rotate columns q..n-1 of J so that d = J' n_p becomes
+// (d1, +-||d2||, 0, ..., 0); then [R d1; 0 +-||d2||] is the new R and J1 gains one column.
+// A rotation G of columns (j-1, j) of J changes d to G' d: choose it to zero d(j).
+void ActiveSetSolver::add_active(int index, double sign, bool equality, double multiplier) {
+  const int n = n_;
+  const int q = q_;
+  for (int j = n - 1; j > q; --j) {
+    const double a = d_(j - 1);
+    const double b = d_(j);
+    if (b == 0.0) continue;
+    const double h = std::sqrt(a * a + b * b);
+    const double c = a / h;
+    const double s = b / h;
+    d_(j - 1) = h;
+    d_(j) = 0.0;
+    double* cj1 = J_.col(j - 1).data();
+    double* cj = J_.col(j).data();
+    for (int k = 0; k < n; ++k) {
+      const double t1 = cj1[k];
+      const double t2 = cj[k];
+      cj1[k] = c * t1 + s * t2;
+      cj[k] = -s * t1 + c * t2;
+    }
+  }
+  for (int i = 0; i <= q; ++i) R_(i, q) = d_(i);
+  active_index_[q] = index;
+  active_sign_[q] = sign;
+  active_equality_[q] = equality ? 1 : 0;
+  u_(q) = multiplier;
+  is_active_[index] = 1;
+  q_ = q + 1;
+}
+
+// Paper, section 4.2 (dropping a constraint): delete column `position` of R; the columns after it
+// leave R upper Hessenberg; Givens rotations on rows (k, k+1) restore the triangle, and the same
+// rotations on columns (k, k+1) of J keep J1' N = R (G R = (J G')' N).
+void ActiveSetSolver::drop_active(int position) {
+  const int n = n_;
+  const int q = q_;
+  is_active_[active_index_[position]] = 0;
+  for (int k = position; k < q - 1; ++k) {
+    active_index_[k] = active_index_[k + 1];
+    active_sign_[k] = active_sign_[k + 1];
+    active_equality_[k] = active_equality_[k + 1];
+    u_(k) = u_(k + 1);
+    for (int i = 0; i <= k + 1; ++i) R_(i, k) = R_(i, k + 1);
+  }
+  for (int i = 0; i < n; ++i) R_(i, q - 1) = 0.0;
+  const int qn = q - 1;
+  for (int k = position; k < qn; ++k) {
+    const double a = R_(k, k);
+    const double b = R_(k + 1, k);
+    if (b == 0.0) continue;
+    const double h = std::sqrt(a * a + b * b);
+    const double c = a / h;
+    const double s = b / h;
+    R_(k, k) = h;
+    R_(k + 1, k) = 0.0;
+    for (int jj = k + 1; jj < qn; ++jj) {
+      const double t1 = R_(k, jj);
+      const double t2 = R_(k + 1, jj);
+      R_(k, jj) = c * t1 + s * t2;
+      R_(k + 1, jj) = -s * t1 + c * t2;
+    }
+    double* ck = J_.col(k).data();
+    double* ck1 = J_.col(k + 1).data();
+    for (int i = 0; i < n; ++i) {
+      const double t1 = ck[i];
+      const double t2 = ck1[i];
+      ck[i] = c * t1 + s * t2;
+      ck1[i] = -s * t1 + c * t2;
+    }
+  }
+  q_ = qn;
+}
+
+// Closed-form point and multipliers of the current active set (see the header comment):
+//   c = J' g,  R' w1 = b_A (forward substitution),  w2 = -c2,  x = J w,  R u = w1 + c1.
+void ActiveSetSolver::polish(const QpProblem& problem) {
+  const int n = n_;
+  const int q = q_;
+  work_.noalias() = J_.transpose() * problem.g;
+  for (int k = 0; k < q; ++k) {
+    const int index = active_index_[k];
+    const double sign = active_sign_[k];
+    double bound;
+    if (index < n) {
+      bound = sign > 0 ? problem.lb(index) : problem.ub(index);
+    } else {
+      bound = sign > 0 ? problem.cl(index - n) : problem.cu(index - n);
+    }
+    double s = sign * bound;
+    for (int i = 0; i < k; ++i) s -= R_(i, k) * work2_(i);
+    work2_(k) = s / R_(k, k);
+  }
+  // u = R^{-1} (w1 + c1), back substitution (uses r_ as scratch for the right-hand side).
+  for (int k = 0; k < q; ++k) r_(k) = work2_(k) + work_(k);
+  for (int k = q - 1; k >= 0; --k) {
+    double s = r_(k);
+    for (int j = k + 1; j < q; ++j) s -= R_(k, j) * u_(j);
+    u_(k) = s / R_(k, k);
+  }
+  for (int k = q; k < n; ++k) work2_(k) = -work_(k);
+  x_.noalias() = J_ * work2_;
+}
+
+void ActiveSetSolver::write_solution(const QpProblem& problem, QpSolution& solution,
+                                     QpStatus status, int iterations) {
+  const int n = n_;
+  solution.x = x_;
+  solution.y_bounds.setZero();
+  solution.y_rows.setZero();
+  // Lagrangian 0.5x'Hx + g'x - sum u_k (n_k'x - b_k): stationarity H x + g - N u = 0 with
+  // n_k = sign_k a_k, so the multiplier on a_k in  H x + g + sum y_k a_k = 0  is y_k = -sign_k u_k
+  // (positive on the upper side, negative on the lower side, as qp_problem.hpp asks).
+  for (int k = 0; k < q_; ++k) {
+    const int index = active_index_[k];
+    const double y = -active_sign_[k] * u_(k);
+    if (index < n) {
+      solution.y_bounds(index) = y;
+    } else {
+      solution.y_rows(index - n) = y;
+    }
+  }
+  work_.noalias() = problem.H * x_;
+  solution.objective = 0.5 * x_.dot(work_) + problem.g.dot(x_);
+  solution.iterations = iterations;
+  solution.status = status;
+}
+
+QpStatus ActiveSetSolver::solve(const QpProblem& problem, QpSolution& solution) {
+  const int n = problem.num_variables();
+  const int m = problem.num_rows();
+  const bool shapes_ok = problem.H.rows() == n && problem.H.cols() == n &&
+                         problem.lb.size() == n && problem.ub.size() == n &&
+                         (m == 0 || problem.C.cols() == n) && problem.cl.size() == m &&
+                         problem.cu.size() == m;
+  if (solution.x.size() != n || solution.y_bounds.size() != n || solution.y_rows.size() != m) {
+    solution.resize(n, m);
+  }
+  if (!shapes_ok) {  // misuse, but solve() reports rather than throws
+    solution.status = QpStatus::kSolverFailure;
+    return solution.status;
+  }
+  if (n != n_ || m != m_) setup(n, m);
+  q_ = 0;
+  std::fill(is_active_.begin(), is_active_.end(), 0);
+  x_.setZero();
+
+  auto fail = [&](QpStatus status, int iterations) {
+    write_solution(problem, solution, status, iterations);
+    return status;
+  };
+
+  // Input checks: NaN anywhere, or an infinite H / g / C entry, is a numerical error; a bound or
+  // row whose own two sides contradict makes the problem infeasible.
+  if (!all_finite(problem.H) || !all_finite(problem.g) || !all_finite(problem.C) ||
+      !no_nan(problem.lb) || !no_nan(problem.ub) || !no_nan(problem.cl) || !no_nan(problem.cu)) {
+    solution.x.setZero();
+    solution.y_bounds.setZero();
+    solution.y_rows.setZero();
+    solution.objective = 0.0;
+    solution.iterations = 0;
+    solution.status = QpStatus::kNumericalError;
+    return solution.status;
+  }
+  for (int i = 0; i < n; ++i)
+    if (contradictory(problem.lb(i), problem.ub(i))) return fail(QpStatus::kInfeasible, 0);
+  for (int i = 0; i < m; ++i)
+    if (contradictory(problem.cl(i), problem.cu(i))) return fail(QpStatus::kInfeasible, 0);
+
+  if (!factorize(problem.H)) return fail(QpStatus::kNumericalError, 0);
+
+  // Unconstrained minimizer x = -H^{-1} g = -J J' g (the paper's starting S-pair (x, {})).
+  work_.noalias() = J_.transpose() * problem.g;
+  x_.noalias() = J_ * work_;
+  x_ = -x_;
+
+  for (int i = 0; i < m; ++i) row_norm_(i) = problem.C.row(i).norm();
+
+  int iterations = 0;
+  bool polished = false;
+  const int max_iterations = settings_.max_iterations;
+
+  for (;;) {
+    // ---- Step 1: the most violated constraint side, violation scaled by ||a|| (a distance).
+    if (m > 0) cx_.noalias() = problem.C * x_;
+    int p = -1;
+    double p_sign = 0.0;
+    double best = 0.0;
+    for (int i = 0; i < n + m; ++i) {
+      if (is_active_[i]) continue;
+      double value, lo, up, norm;
+      if (i < n) {
+        value = x_(i);
+        lo = problem.lb(i);
+        up = problem.ub(i);
+        norm = 1.0;
+      } else {
+        value = cx_(i - n);
+        lo = problem.cl(i - n);
+        up = problem.cu(i - n);
+        norm = row_norm_(i - n);
+      }
+      const double viol_lo = lo - value;
+      const double viol_up = value - up;
+      const bool lower = viol_lo >= viol_up;
+      const double viol = lower ? viol_lo : viol_up;
+      const double tol = kFeasibilityTol * (norm + std::abs(lower ? lo : up));
+      if (!(viol > tol)) continue;  // also skips infinite sides (viol = -inf, tol = inf)
+      const double distance = norm > 0.0 ? viol / norm : kInf;  // a zero row violated: infeasible
+      if (distance > best) {
+        best = distance;
+        p = i;
+        p_sign = lower ? 1.0 : -1.0;
+      }
+    }
+    if (p < 0) {
+      if (polished) break;
+      polish(problem);
+      polished = true;
+      continue;
+    }
+    polished = false;
+    if (iterations >= max_iterations) return fail(QpStatus::kIterationLimit, iterations);
+
+    const bool p_equality =
+        p < n ? problem.lb(p) == problem.ub(p) : problem.cl(p - n) == problem.cu(p - n);
+    const double p_bound = p < n ? (p_sign > 0 ? problem.lb(p) : problem.ub(p))
+                                 : (p_sign > 0 ? problem.cl(p - n) : problem.cu(p - n));
+    const double b_p = p_sign * p_bound;  // n_p' x >= b_p
+    double u_p = 0.0;                     // multiplier of p, grows from 0 (dual step)
+
+    // ---- Step 2: steps towards satisfying p.
+    for (;;) {
+      const int q = q_;
+      compute_d(problem, p, p_sign);
+      double d2_sq = 0.0;
+      double d_sq = 0.0;
+      for (int j = 0; j < n; ++j) {
+        const double dj2 = d_(j) * d_(j);
+        d_sq += dj2;
+        if (j >= q) d2_sq += dj2;
+      }
+      // r = R^{-1} d1 (back substitution): the active multipliers change by -t r per step t.
+      for (int k = q - 1; k >= 0; --k) {
+        double s = d_(k);
+        for (int j = k + 1; j < q; ++j) s -= R_(k, j) * r_(j);
+        r_(k) = s / R_(k, k);
+      }
+      // Dual (partial) step length t1 = min { u_k / r_k : r_k > 0, k an inequality }: the
+      // largest step keeping every inequality multiplier u_k - t r_k >= 0 (paper, step 2(b)).
+      double t1 = kInf;
+      int blocking = -1;
+      for (int k = 0; k < q; ++k) {
+        if (active_equality_[k] || !(r_(k) > 0.0)) continue;
+        const double ratio = u_(k) / r_(k);
+        if (ratio < t1) {
+          t1 = ratio;
+          blocking = k;
+        }
+      }
+      const bool dependent = !(d2_sq > kDependenceTol * kDependenceTol * d_sq);
+      if (dependent) {
+        // z = 0: x cannot move towards p without leaving an active constraint. With no
+        // blocking multiplier the dual ray (-r, 1) is unbounded: infeasible (step 2(c)(i)).
+        if (blocking < 0) return fail(QpStatus::kInfeasible, iterations);
+        // Dual-only step (step 2(c)(ii)): u -= t1 r, u_p += t1, drop the blocking constraint.
+        if (iterations >= max_iterations) return fail(QpStatus::kIterationLimit, iterations);
+        for (int k = 0; k < q; ++k) u_(k) -= t1 * r_(k);
+        u_p += t1;
+        drop_active(blocking);
+        ++iterations;
+        continue;
+      }
+      // z = J2 d2; n_p' z = d2' d2 > 0. Full (primal) step t2 = -s_p / (z' n_p) makes p active.
+      z_.noalias() = J_.rightCols(n - q) * d_.tail(n - q);
+      const double s_p = p_sign * constraint_value(problem, p) - b_p;
+      const double t2 = std::max(-s_p / d2_sq, 0.0);
+      if (!std::isfinite(t2)) {
+        return fail(QpStatus::kNumericalError, iterations);
+      }
+      if (iterations >= max_iterations) return fail(QpStatus::kIterationLimit, iterations);
+      const double t = std::min(t1, t2);
+      x_ += t * z_;
+      for (int k = 0; k < q; ++k) u_(k) -= t * r_(k);
+      u_p += t;
+      ++iterations;
+      if (t2 <= t1) {  // full step (step 2(c)(iii)): p joins A; d = J' n_p is still current
+        add_active(p, p_sign, p_equality, u_p);
+        break;
+      }
+      drop_active(blocking);  // partial step: a multiplier reached 0, then retry p
+    }
+  }
+
+  if (!all_finite(x_) || !all_finite(u_.head(q_))) {
+    return fail(QpStatus::kNumericalError, iterations);
+  }
+  write_solution(problem, solution, QpStatus::kOptimal, iterations);
+  return QpStatus::kOptimal;
+}
+
+}  // namespace formation::qp

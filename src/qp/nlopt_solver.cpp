@@ -1,0 +1,245 @@
+// SLSQP (D. Kraft, "A software package for sequential quadratic programming", DFVLR-FB 88-28,
+// 1988) through NLopt's C API, on the Jacobi-scaled QP
+//   minimize 0.5 z' (D H D) z + (D g)' z   s.t.  lb/D <= z <= ub/D,  cl <= (C D) z <= cu,
+// with x = D z, D = diag(1/sqrt(H_ii)): the scaled Hessian has a unit diagonal, which is what
+// SLSQP's BFGS start (the identity) and its LSQ subproblem need on our ill-scaled MPC QPs.
+// This backend allocates (NLopt does, per nlopt_optimize) and is a slow reference only.
+
+#include "qp/nlopt_solver.hpp"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <new>
+
+#include <Eigen/Cholesky>
+
+namespace formation::qp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <typename Derived>
+bool has_nan(const Eigen::DenseBase<Derived>& a) {
+  return a.hasNaN();
+}
+
+QpStatus map_result(nlopt_result result) {
+  switch (result) {
+    case NLOPT_SUCCESS:
+    case NLOPT_FTOL_REACHED:
+    case NLOPT_XTOL_REACHED:
+    case NLOPT_STOPVAL_REACHED:
+      return QpStatus::kOptimal;
+    case NLOPT_ROUNDOFF_LIMITED:
+      return QpStatus::kRoundoffLimited;
+    case NLOPT_MAXEVAL_REACHED:
+    case NLOPT_MAXTIME_REACHED:
+      return QpStatus::kIterationLimit;
+    default:  // FAILURE, INVALID_ARGS, OUT_OF_MEMORY, FORCED_STOP
+      return QpStatus::kSolverFailure;
+  }
+}
+
+}  // namespace
+
+NloptSlsqpSolver::NloptSlsqpSolver(QpSettings settings) : settings_(settings) {}
+
+NloptSlsqpSolver::~NloptSlsqpSolver() {
+  if (opt_ != nullptr) nlopt_destroy(opt_);
+}
+
+void NloptSlsqpSolver::setup(int num_variables, int num_rows) {
+  n_ = std::max(num_variables, 0);
+  m_ = std::max(num_rows, 0);
+  if (opt_ != nullptr) nlopt_destroy(opt_);
+  opt_ = n_ > 0 ? nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n_)) : nullptr;
+  if (opt_ != nullptr) {
+    nlopt_set_min_objective(opt_, &NloptSlsqpSolver::objective, this);
+    nlopt_set_ftol_rel(opt_, kFtolRel);
+    nlopt_set_xtol_rel(opt_, kXtolRel);
+  }
+  scale_.setOnes(n_);
+  hs_.setZero(n_, n_);
+  gs_.setZero(n_);
+  cs_.setZero(m_, n_);
+  z_.setZero(n_);
+  hz_.setZero(n_);
+  lbz_.setZero(n_);
+  ubz_.setZero(n_);
+  ineq_row_.reserve(static_cast<size_t>(2 * m_));
+  ineq_sign_.reserve(static_cast<size_t>(2 * m_));
+  ineq_bound_.reserve(static_cast<size_t>(2 * m_));
+  eq_row_.reserve(static_cast<size_t>(m_));
+  eq_bound_.reserve(static_cast<size_t>(m_));
+}
+
+double NloptSlsqpSolver::objective(unsigned n, const double* z, double* grad, void* data) {
+  auto* self = static_cast<NloptSlsqpSolver*>(data);
+  ++self->evaluations_;
+  const Eigen::Map<const Eigen::VectorXd> zv(z, n);
+  self->hz_.noalias() = self->hs_ * zv;
+  if (grad != nullptr) {
+    Eigen::Map<Eigen::VectorXd>(grad, n) = self->hz_ + self->gs_;
+  }
+  return 0.5 * zv.dot(self->hz_) + self->gs_.dot(zv);
+}
+
+// result[k] = sign_k (C_k D z - bound_k) <= 0; grad is count x n, row-major (NLopt's layout).
+void NloptSlsqpSolver::inequalities(unsigned count, double* result, unsigned n, const double* z,
+                                    double* grad, void* data) {
+  auto* self = static_cast<NloptSlsqpSolver*>(data);
+  const Eigen::Map<const Eigen::VectorXd> zv(z, n);
+  for (unsigned k = 0; k < count; ++k) {
+    const int row = self->ineq_row_[k];
+    const double sign = self->ineq_sign_[k];
+    result[k] = sign * (self->cs_.row(row).dot(zv) - self->ineq_bound_[k]);
+    if (grad != nullptr) {
+      for (unsigned j = 0; j < n; ++j) grad[k * n + j] = sign * self->cs_(row, j);
+    }
+  }
+}
+
+// result[k] = C_k D z - cl_k = 0 for the rows with cl == cu.
+void NloptSlsqpSolver::equalities(unsigned count, double* result, unsigned n, const double* z,
+                                  double* grad, void* data) {
+  auto* self = static_cast<NloptSlsqpSolver*>(data);
+  const Eigen::Map<const Eigen::VectorXd> zv(z, n);
+  for (unsigned k = 0; k < count; ++k) {
+    const int row = self->eq_row_[k];
+    result[k] = self->cs_.row(row).dot(zv) - self->eq_bound_[k];
+    if (grad != nullptr) {
+      for (unsigned j = 0; j < n; ++j) grad[k * n + j] = self->cs_(row, j);
+    }
+  }
+}
+
+QpStatus NloptSlsqpSolver::solve(const QpProblem& problem, QpSolution& solution) {
+  try {
+    return run(problem, solution);
+  } catch (const std::bad_alloc&) {
+    solution.status = QpStatus::kSolverFailure;
+    return solution.status;
+  }
+}
+
+QpStatus NloptSlsqpSolver::run(const QpProblem& problem, QpSolution& solution) {
+  const int n = problem.num_variables();
+  const int m = problem.num_rows();
+  last_result_ = 0;
+  if (solution.x.size() != n || solution.y_bounds.size() != n || solution.y_rows.size() != m) {
+    solution.resize(n, m);
+  }
+  solution.y_bounds.setZero();  // NLopt returns no multipliers
+  solution.y_rows.setZero();
+  solution.iterations = 0;
+  auto finish = [&](QpStatus status) {
+    solution.objective = 0.5 * solution.x.dot(problem.H * solution.x) + problem.g.dot(solution.x);
+    solution.status = status;
+    return status;
+  };
+  const bool shapes_ok = problem.H.rows() == n && problem.H.cols() == n &&
+                         problem.lb.size() == n && problem.ub.size() == n &&
+                         (m == 0 || problem.C.cols() == n) && problem.cl.size() == m &&
+                         problem.cu.size() == m;
+  if (!shapes_ok) {
+    solution.status = QpStatus::kSolverFailure;
+    return solution.status;
+  }
+  solution.x.setZero();
+  if (!problem.H.allFinite() || !problem.g.allFinite() || !problem.C.allFinite() ||
+      has_nan(problem.lb) || has_nan(problem.ub) || has_nan(problem.cl) || has_nan(problem.cu)) {
+    solution.objective = 0.0;
+    solution.status = QpStatus::kNumericalError;
+    return solution.status;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (problem.lb(i) > problem.ub(i) || problem.lb(i) == kInf || problem.ub(i) == -kInf) {
+      return finish(QpStatus::kInfeasible);
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    if (problem.cl(i) > problem.cu(i) || problem.cl(i) == kInf || problem.cu(i) == -kInf) {
+      return finish(QpStatus::kInfeasible);
+    }
+  }
+  // Strict convexity is a precondition of the QP; SLSQP on an indefinite H would return a
+  // meaningless point, so check it as the active-set solver does.
+  const Eigen::LLT<Eigen::MatrixXd> llt(problem.H);
+  if (llt.info() != Eigen::Success) return finish(QpStatus::kNumericalError);
+  if (n == 0) {
+    for (int i = 0; i < m; ++i) {
+      if (problem.cl(i) > 0.0 || problem.cu(i) < 0.0) return finish(QpStatus::kInfeasible);
+    }
+    return finish(QpStatus::kOptimal);
+  }
+  if (n != n_ || m != m_ || opt_ == nullptr) setup(n, m);
+  if (opt_ == nullptr) return finish(QpStatus::kSolverFailure);
+
+  // Scaled data: x = D z.
+  for (int i = 0; i < n; ++i) scale_(i) = 1.0 / std::sqrt(problem.H(i, i));
+  hs_ = scale_.asDiagonal() * problem.H * scale_.asDiagonal();
+  gs_ = scale_.cwiseProduct(problem.g);
+  cs_ = problem.C * scale_.asDiagonal();
+  for (int i = 0; i < n; ++i) {
+    lbz_(i) = problem.lb(i) / scale_(i);
+    ubz_(i) = problem.ub(i) / scale_(i);
+  }
+  nlopt_set_lower_bounds(opt_, lbz_.data());
+  nlopt_set_upper_bounds(opt_, ubz_.data());
+
+  // Constraints: every finite side of every row with cl < cu; the rows with cl == cu as equalities.
+  nlopt_remove_inequality_constraints(opt_);
+  nlopt_remove_equality_constraints(opt_);
+  ineq_row_.clear();
+  ineq_sign_.clear();
+  ineq_bound_.clear();
+  eq_row_.clear();
+  eq_bound_.clear();
+  for (int i = 0; i < m; ++i) {
+    if (problem.cl(i) == problem.cu(i)) continue;
+    if (std::isfinite(problem.cu(i))) {
+      ineq_row_.push_back(i);
+      ineq_sign_.push_back(1.0);
+      ineq_bound_.push_back(problem.cu(i));
+    }
+    if (std::isfinite(problem.cl(i))) {
+      ineq_row_.push_back(i);
+      ineq_sign_.push_back(-1.0);
+      ineq_bound_.push_back(problem.cl(i));
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    if (problem.cl(i) == problem.cu(i)) {
+      eq_row_.push_back(i);
+      eq_bound_.push_back(problem.cl(i));
+    }
+  }
+  if (!ineq_row_.empty()) {
+    nlopt_add_inequality_mconstraint(opt_, static_cast<unsigned>(ineq_row_.size()),
+                                     &NloptSlsqpSolver::inequalities, this, nullptr);
+  }
+  if (!eq_row_.empty()) {
+    nlopt_add_equality_mconstraint(opt_, static_cast<unsigned>(eq_row_.size()),
+                                   &NloptSlsqpSolver::equalities, this, nullptr);
+  }
+  nlopt_set_maxeval(opt_, std::max(settings_.max_iterations, 1));
+
+  // Start: the unconstrained minimizer, projected onto the bounds (in z).
+  const Eigen::VectorXd x_free = llt.solve(-problem.g);
+  for (int i = 0; i < n; ++i) {
+    z_(i) = std::clamp(x_free(i) / scale_(i), lbz_(i), ubz_(i));
+  }
+
+  evaluations_ = 0;
+  double f = 0.0;
+  const nlopt_result result = nlopt_optimize(opt_, z_.data(), &f);
+  last_result_ = static_cast<int>(result);
+  solution.x = scale_.cwiseProduct(z_);
+  solution.iterations = evaluations_;
+  return finish(map_result(result));
+}
+
+}  // namespace formation::qp

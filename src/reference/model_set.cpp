@@ -1,0 +1,78 @@
+#include "reference/model_set.hpp"
+
+#include <cmath>
+
+namespace formation {
+
+LinearModel local_model(const Eigen::Vector2d& point_m, double leader_speed_mps, double dt_s) {
+  LinearModel m;
+  m.A.setIdentity();
+  m.A(1, 2) = leader_speed_mps * dt_s;  // y' = v_l sin(psi) ~ v_l psi
+  m.B << 1.0, point_m.y(),              // x' = v_w + omega_w y^j - v_l
+      0.0, -point_m.x(),                // y' = -omega_w x^j
+      0.0, 1.0;                         // psi' = omega_w (omega_l = 0 over the horizon, (14))
+  m.B *= dt_s;
+  m.c << -leader_speed_mps * dt_s, 0.0, 0.0;
+  return m;
+}
+
+ModelSet::ModelSet(const ExponentialReference& reference, int axis, double dt_s,
+                   int last_grid_index, double e_max_m, int max_models)
+    : reference_(reference), axis_(axis), dt_s_(dt_s), e_max_m_(e_max_m) {
+  auto make_point = [&](int grid_index) {
+    CharacteristicPoint p;
+    p.grid_index = grid_index;
+    p.time_s = grid_index * dt_s;
+    p.position_m = reference.position(p.time_s);
+    p.axis_value_m = p.position_m(axis);
+    p.axis_rate_mps = reference.rate(p.time_s)(axis);
+    return p;
+  };
+  points_.push_back(make_point(0));  // t_1 = 0 (21)
+  while (size() < max_models) {
+    int next = -1;
+    for (int n = points_.back().grid_index + 1; n <= last_grid_index; ++n) {
+      if (std::abs(tangent_error(size() - 1, n * dt_s)) > e_max_m) {
+        next = n;
+        break;
+      }
+    }
+    if (next < 0) break;  // no grid time leaves the tangent by more than e_max: the set is complete
+    points_.push_back(make_point(next));
+  }
+}
+
+double ModelSet::tangent_error(int j, double t_s) const {
+  const CharacteristicPoint& p = points_[j];
+  const double tangent = p.axis_value_m + p.axis_rate_mps * (t_s - p.time_s);  // (22), (24)
+  return reference_.position(t_s)(axis_) - tangent;
+}
+
+Eigen::Vector2d ModelSet::blend(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const {
+  const double tau_s = grid_index * dt_s_;
+  const double r_axis = reference_.position(tau_s)(axis_);
+  double total = 0.0;
+  for (int j = 0; j < size(); ++j) {
+    const CharacteristicPoint& p = points_[j];
+    const double e = r_axis - (p.axis_value_m + p.axis_rate_mps * (tau_s - p.time_s));
+    const double ratio = e / e_max_m_;
+    weights(j) = std::abs(e) <= e_max_m_ ? std::exp(-ratio * ratio) : 0.0;  // (32)
+    total += weights(j);
+  }
+  if (total > 0.0) {
+    weights /= total;  // (33)-(34)
+  } else {
+    // Time-region fallback: the point with the largest t_j <= tau, compared as grid indices.
+    int region = 0;
+    for (int j = 0; j < size(); ++j) {
+      if (points_[j].grid_index <= grid_index) region = j;
+    }
+    weights.setZero();
+    weights(region) = 1.0;
+  }
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  for (int j = 0; j < size(); ++j) point += weights(j) * points_[j].position_m;
+  return point;
+}
+
+}  // namespace formation

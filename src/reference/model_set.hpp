@@ -1,0 +1,61 @@
+#pragma once
+// Characteristic points (17)-(25), local linear models (27)-(31) and the Takagi-Sugeno blending
+// weights (32)-(35), with the conventions of SPEC section 3.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "reference/reference.hpp"
+
+namespace formation {
+
+/// Linear model s_{i+1} = A s_i + B u_i + c on s = (x, y, psi), u = (v_w, omega_w), linearized at
+/// the characteristic point (x^j, y^j), psi = 0, v_w = v_l, omega_w = 0 (20). This is (30)-(31) in
+/// the follower-relative-to-leader convention of SPEC section 1 (signs of B(1,1) and A(2,3)
+/// flipped against the paper).
+struct LinearModel {
+  Eigen::Matrix3d A;
+  Eigen::Matrix<double, 3, 2> B;
+  Eigen::Vector3d c;
+};
+
+/// A = [[1,0,0],[0,1,v_l dt],[0,0,1]], B = dt [[1, y^j],[0, -x^j],[0, 1]], c = [-v_l dt, 0, 0].
+LinearModel local_model(const Eigen::Vector2d& point_m, double leader_speed_mps, double dt_s);
+
+struct CharacteristicPoint {
+  int grid_index = 0;           // t_j = grid_index * dt
+  double time_s = 0.0;
+  Eigen::Vector2d position_m;   // (r_x(t_j), r_y(t_j))
+  double axis_value_m = 0.0;    // r(t_j) on the model axis
+  double axis_rate_mps = 0.0;   // r'(t_j) on the model axis
+};
+
+class ModelSet {
+ public:
+  ModelSet() = default;
+  /// Scans grid times t_j + m dt (m = 1, 2, ...) up to grid index last_grid_index (the grid time
+  /// duration + N dt) for the first with |E_j| > e_max; at most max_models points.
+  ModelSet(const ExponentialReference& reference, int axis, double dt_s, int last_grid_index,
+           double e_max_m, int max_models);
+
+  int size() const { return static_cast<int>(points_.size()); }
+  int axis() const { return axis_; }
+  const std::vector<CharacteristicPoint>& points() const { return points_; }
+
+  /// Tangent error E_j(t) = r(t) - r(t_j) - r'(t_j) (t - t_j) on the model axis; also before t_j.
+  double tangent_error(int j, double t_s) const;
+
+  /// Normalized weights (32)-(35) at tau = grid_index dt, written to weights (size() entries),
+  /// and the blended linearization point returned. Where every weight is zero, the point of the
+  /// time region (largest t_j <= tau) gets weight 1. Allocation-free.
+  Eigen::Vector2d blend(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const;
+
+ private:
+  ExponentialReference reference_;
+  std::vector<CharacteristicPoint> points_;
+  int axis_ = 0;
+  double dt_s_ = 0.2;
+  double e_max_m_ = 5.0;
+};
+
+}  // namespace formation

@@ -1,0 +1,211 @@
+#include "sim/closed_loop.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+#include "model/relative.hpp"
+#include "sim/leader_program.hpp"
+#include "sim/sensors.hpp"
+
+namespace formation {
+namespace {
+
+ControllerConfig controller_config(const Scenario& scenario, ControllerKind kind) {
+  ControllerConfig config;
+  config.kind = kind;
+  config.mpc = scenario.mpc;
+  config.limits = scenario.limits;
+  config.reference = scenario.reference;
+  config.dt_s = scenario.dt_s;
+  config.num_steps = scenario.num_steps();
+  config.target_m = scenario.target_m;
+  return config;
+}
+
+// The per-sample (K+1) and per-step (K) series of a record, listed once.
+std::vector<std::vector<double>*> sample_series(ClosedLoopRecord& r) {
+  return {&r.time_s,           &r.leader_x_m,     &r.leader_y_m,     &r.leader_heading_rad,
+          &r.leader_speed_mps, &r.follower_x_m,   &r.follower_y_m,   &r.follower_heading_rad,
+          &r.relative_x_m,     &r.relative_y_m,   &r.heading_error_rad, &r.measured_x_m,
+          &r.measured_y_m,     &r.reference_x_m,  &r.reference_y_m};
+}
+std::vector<std::vector<double>*> step_series(ClosedLoopRecord& r) {
+  return {&r.command_speed_mps, &r.command_turn_rate_rps, &r.solve_time_us, &r.qp_time_us,
+          &r.iterations,        &r.status,                &r.objective,     &r.correction_x_m,
+          &r.correction_y_m};
+}
+
+void size_record(ClosedLoopRecord& r, int num_steps, int num_models) {
+  for (auto* v : sample_series(r)) v->assign(num_steps + 1, 0.0);
+  for (auto* v : step_series(r)) v->assign(num_steps, 0.0);
+  r.weights.assign(static_cast<std::size_t>(num_steps) * num_models, 0.0);
+}
+
+/// Cuts a stopped run down to the samples and steps it recorded.
+void truncate_record(ClosedLoopRecord& r, int samples, int steps, int num_models) {
+  for (auto* v : sample_series(r)) v->resize(samples);
+  for (auto* v : step_series(r)) v->resize(steps);
+  r.weights.resize(static_cast<std::size_t>(steps) * num_models);
+}
+
+bool finite_pose(const Pose& p) { return p.position_m.allFinite() && std::isfinite(p.heading_rad); }
+
+}  // namespace
+
+InitialConditions initial_conditions(const Scenario& s) {
+  InitialConditions ic;
+  ic.leader.position_m = s.leader.position_m;
+  ic.leader.heading_rad = s.leader.heading_rad;
+  ic.follower.heading_rad = s.follower.heading_rad;
+  ic.follower.position_m =
+      s.follower.position_m
+          ? *s.follower.position_m
+          : follower_position_from_relative(s.leader.position_m, s.follower.heading_rad,
+                                            s.follower.relative_m.value_or(Eigen::Vector2d::Zero()));
+  ic.follower_speed_mps = s.follower.speed_mps;
+  return ic;
+}
+
+ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind) {
+  ClosedLoopRun run;
+  run.kind = kind;
+  const int num_steps = scenario.num_steps();
+  const double dt = scenario.dt_s;
+  const LeaderProgram program(scenario.leader);
+  LeaderPositionSensor sensor(scenario.seed, scenario.sensors.leader_position_noise_m);
+  InitialConditions ic = initial_conditions(scenario);
+  Pose leader = ic.leader, follower = ic.follower;
+  ClosedLoopRecord& rec = run.record;
+  int samples_recorded = 0;
+  try {
+    MpcController controller(controller_config(scenario, kind));
+    for (int k = 0; k <= num_steps; ++k) {
+      const double t = k * dt;
+      const RelativeState truth = relative_state(leader, follower);
+      const Eigen::Vector2d leader_measured = sensor.measure(leader.position_m);
+      const Eigen::Vector2d measured_xy = relative_position(leader_measured, follower);
+      const double leader_speed = program.speed_at(t);
+      if (k == 0) {
+        controller.start(measured_xy, ic.follower_speed_mps, 0.0);
+        run.num_models = controller.num_models();
+        if (kind == ControllerKind::kMmpc) run.model_points = controller.model_set().points();
+        size_record(rec, num_steps, run.num_models);
+      }
+      const Eigen::Vector2d reference = controller.reference().position(t);
+      rec.time_s[k] = t;
+      rec.leader_x_m[k] = leader.position_m.x();
+      rec.leader_y_m[k] = leader.position_m.y();
+      rec.leader_heading_rad[k] = leader.heading_rad;
+      rec.leader_speed_mps[k] = leader_speed;
+      rec.follower_x_m[k] = follower.position_m.x();
+      rec.follower_y_m[k] = follower.position_m.y();
+      rec.follower_heading_rad[k] = follower.heading_rad;
+      rec.relative_x_m[k] = truth(0);
+      rec.relative_y_m[k] = truth(1);
+      rec.heading_error_rad[k] = truth(2);
+      rec.measured_x_m[k] = measured_xy.x();
+      rec.measured_y_m[k] = measured_xy.y();
+      rec.reference_x_m[k] = reference.x();
+      rec.reference_y_m[k] = reference.y();
+      samples_recorded = k + 1;
+      if (k == num_steps) break;
+
+      // The follower knows its own pose and the leader's heading exactly (SPEC section 2).
+      const RelativeState measured(measured_xy.x(), measured_xy.y(), truth(2));
+      const auto step_start = std::chrono::steady_clock::now();
+      const StepResult step = controller.step(k, measured, leader_speed);
+      const auto step_end = std::chrono::steady_clock::now();
+
+      rec.command_speed_mps[k] = step.speed_mps;
+      rec.command_turn_rate_rps[k] = step.turn_rate_rps;
+      rec.solve_time_us[k] = std::chrono::duration<double, std::micro>(step_end - step_start).count();
+      rec.qp_time_us[k] = step.qp_time_us;
+      rec.iterations[k] = step.iterations;
+      rec.status[k] = static_cast<double>(static_cast<int>(step.status));
+      rec.objective[k] = step.objective;
+      rec.correction_x_m[k] = step.correction_m.x();
+      rec.correction_y_m[k] = step.correction_m.y();
+      const Eigen::VectorXd& w = controller.first_transition_weights();
+      for (int j = 0; j < run.num_models; ++j) rec.weights[k * run.num_models + j] = w(j);
+
+      if (!std::isfinite(step.speed_mps) || !std::isfinite(step.turn_rate_rps)) {
+        throw std::runtime_error("non-finite command at step " + std::to_string(k));
+      }
+      follower = propagate_exact(follower, step.speed_mps, step.turn_rate_rps, dt);
+      leader = program.advance(leader, t, (k + 1) * dt);
+      if (!finite_pose(follower) || !finite_pose(leader)) {
+        throw std::runtime_error("non-finite state at t = " + std::to_string((k + 1) * dt) + " s");
+      }
+    }
+    rec.steps_done = num_steps;
+    run.completed = true;
+    run.status_text = "ok";
+  } catch (const std::exception& e) {
+    run.completed = false;
+    run.status_text = e.what();
+    if (rec.time_s.empty()) size_record(rec, num_steps, run.num_models);
+    // Keep samples 0..n-1 and the n-1 steps between them: a step's command is kept only when
+    // the sample it led to was recorded.
+    rec.steps_done = samples_recorded > 0 ? samples_recorded - 1 : 0;
+    truncate_record(rec, samples_recorded, rec.steps_done, run.num_models);
+  }
+  return run;
+}
+
+std::optional<std::string> strict_convexity_problem(const Scenario& scenario) {
+  if (scenario.mpc.lambda_speed > 0.0 && scenario.mpc.lambda_turn > 0.0) return std::nullopt;
+  const InitialConditions ic = initial_conditions(scenario);
+  LeaderPositionSensor sensor(scenario.seed, scenario.sensors.leader_position_noise_m);
+  const Eigen::Vector2d q0 = relative_position(sensor.measure(ic.leader.position_m), ic.follower);
+
+  std::vector<Eigen::Vector2d> points = {scenario.target_m, q0};
+  const ExponentialReference reference(q0, scenario.target_m, scenario.reference.xi);
+  const int axis = choose_model_axis(scenario.mpc.model_axis, q0, scenario.target_m);
+  const ModelSet set(reference, axis, scenario.dt_s, scenario.num_steps() + scenario.mpc.horizon,
+                     scenario.mpc.e_max_m, scenario.mpc.max_models);
+  for (const CharacteristicPoint& p : set.points()) points.push_back(p.position_m);
+  std::vector<double> speeds = {scenario.leader.speed_mps};
+  for (const LeaderSegment& seg : scenario.leader.path) {
+    if (seg.speed_mps) speeds.push_back(*seg.speed_mps);
+  }
+
+  const int n = scenario.mpc.horizon;
+  CondensedQp condensed;
+  condensed.setup(n);
+  qp::QpProblem qp;
+  qp.resize(2 * n, n - 1);
+  PredictionProblem prediction;
+  prediction.initial_state.setZero();
+  prediction.correction_m.setZero();
+  prediction.dt_s = scenario.dt_s;
+  prediction.previous_speed_mps = scenario.follower.speed_mps;
+  prediction.reference_m.setZero(2, n);
+  for (const double speed : speeds) {
+    for (const Eigen::Vector2d& point : points) {
+      prediction.leader_speed_mps = speed;
+      prediction.linearization_points_m = point.replicate(1, n);
+      condensed.build(prediction, scenario.mpc, scenario.limits, qp);
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(qp.H, Eigen::EigenvaluesOnly);
+      const double smallest = eig.eigenvalues().minCoeff();
+      const double largest = eig.eigenvalues().maxCoeff();
+      if (!(smallest > 1e-10 * largest)) {
+        std::ostringstream msg;
+        msg << (scenario.mpc.lambda_turn == 0.0 ? "mpc.lambda_turn" : "mpc.lambda_speed")
+            << ": expected a value that keeps every QP strictly convex, found "
+            << (scenario.mpc.lambda_turn == 0.0 ? scenario.mpc.lambda_turn
+                                                : scenario.mpc.lambda_speed)
+            << " (the QP Hessian at linearization point (" << point.x() << ", " << point.y()
+            << ") m with leader speed " << speed << " m/s has smallest eigenvalue " << smallest
+            << " against largest " << largest << ")";
+        return msg.str();
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace formation

@@ -1,0 +1,130 @@
+#include "sim/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sim/closed_loop.hpp"
+
+namespace formation {
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Largest excursion past the target on one axis, in the direction of travel from the true
+/// initial value; 0 when the initial value equals the target.
+double overshoot(const std::vector<double>& values, double target) {
+  if (values.empty() || values.front() == target) return 0.0;
+  const double direction = target > values.front() ? 1.0 : -1.0;
+  double worst = 0.0;
+  for (const double v : values) worst = std::max(worst, direction * (v - target));
+  return worst;
+}
+}  // namespace
+
+double nearest_rank(const std::vector<double>& sorted, double percent) {
+  if (sorted.empty()) return kNaN;
+  const auto n = static_cast<double>(sorted.size());
+  long rank = static_cast<long>(std::ceil(percent / 100.0 * n)) - 1;
+  rank = std::clamp(rank, 0L, static_cast<long>(sorted.size()) - 1);
+  return sorted[rank];
+}
+
+TimingStats timing_stats(std::vector<double> values) {
+  TimingStats s;
+  if (values.empty()) return {kNaN, kNaN, kNaN, kNaN, kNaN};
+  std::sort(values.begin(), values.end());
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  s.mean = sum / static_cast<double>(values.size());
+  s.p50 = nearest_rank(values, 50.0);
+  s.p95 = nearest_rank(values, 95.0);
+  s.p99 = nearest_rank(values, 99.0);
+  s.max = values.back();
+  return s;
+}
+
+std::vector<double> formation_error(const ClosedLoopRecord& r, const Eigen::Vector2d& target_m) {
+  std::vector<double> e(r.relative_x_m.size());
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    e[k] = std::hypot(r.relative_x_m[k] - target_m.x(), r.relative_y_m[k] - target_m.y());
+  }
+  return e;
+}
+
+Metrics compute_metrics(const Scenario& scenario, const ClosedLoopRun& run) {
+  const ClosedLoopRecord& r = run.record;
+  const double dt = scenario.dt_s;
+  Metrics m;
+  m.num_models = run.num_models;
+  const std::vector<double> e = formation_error(r, scenario.target_m);
+  if (e.empty()) {
+    m.settle_time_s = m.iae_m_s = m.final_error_m = m.rms_steady_m = kNaN;
+    m.overshoot_x_m = m.overshoot_y_m = m.min_separation_m = kNaN;
+  } else {
+    const std::size_t last = e.size() - 1;
+    // Settle time: the smallest t_k after which the error stays within the tolerance.
+    const double tol = scenario.metrics.settle_tolerance_m;
+    if (e[last] > tol || !run.completed) {
+      m.settle_time_s = kNaN;
+    } else {
+      std::size_t k = last;
+      while (k > 0 && e[k - 1] <= tol) --k;
+      m.settle_time_s = r.time_s[k];
+    }
+    for (std::size_t k = 0; k < last; ++k) m.iae_m_s += e[k] * dt;  // sum_{k=0}^{K-1} e_k dt
+    m.final_error_m = e[last];
+    // Steady window: t_k >= duration - window (with a grid tolerance).
+    const double window_start = scenario.duration_s - scenario.metrics.steady_window_s - 1e-9;
+    double sum_sq = 0.0;
+    int count = 0;
+    for (std::size_t k = 0; k <= last; ++k) {
+      if (r.time_s[k] >= window_start) {
+        sum_sq += e[k] * e[k];
+        ++count;
+      }
+    }
+    m.rms_steady_m = count > 0 ? std::sqrt(sum_sq / count) : kNaN;
+    m.overshoot_x_m = overshoot(r.relative_x_m, scenario.target_m.x());
+    m.overshoot_y_m = overshoot(r.relative_y_m, scenario.target_m.y());
+    m.min_separation_m = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k <= last; ++k) {
+      m.min_separation_m = std::min(m.min_separation_m,
+                                    std::hypot(r.follower_x_m[k] - r.leader_x_m[k],
+                                               r.follower_y_m[k] - r.leader_y_m[k]));
+    }
+  }
+  m.solve_time_us = timing_stats(r.solve_time_us);
+  m.qp_time_us = timing_stats(r.qp_time_us);
+  double iteration_sum = 0.0;
+  for (std::size_t k = 0; k < r.status.size(); ++k) {
+    if (r.status[k] != 0.0) ++m.qp_failures;
+    iteration_sum += r.iterations[k];
+    m.qp_iterations_max = std::max(m.qp_iterations_max, static_cast<int>(r.iterations[k]));
+  }
+  m.qp_iterations_mean = r.iterations.empty() ? kNaN : iteration_sum / r.iterations.size();
+  return m;
+}
+
+std::vector<Attribute> metric_attributes(const Metrics& m) {
+  std::vector<Attribute> a = {
+      {"settle_time_s", m.settle_time_s},     {"iae_m_s", m.iae_m_s},
+      {"final_error_m", m.final_error_m},     {"rms_steady_m", m.rms_steady_m},
+      {"overshoot_x_m", m.overshoot_x_m},     {"overshoot_y_m", m.overshoot_y_m},
+      {"min_separation_m", m.min_separation_m}, {"num_models", m.num_models}};
+  const std::pair<const char*, const TimingStats*> timings[] = {{"solve_time", &m.solve_time_us},
+                                                                {"qp_time", &m.qp_time_us}};
+  for (const auto& [prefix, stats] : timings) {
+    const std::string p = prefix;
+    a.push_back({p + "_mean_us", stats->mean});
+    a.push_back({p + "_p50_us", stats->p50});
+    a.push_back({p + "_p95_us", stats->p95});
+    a.push_back({p + "_p99_us", stats->p99});
+    a.push_back({p + "_max_us", stats->max});
+  }
+  a.push_back({"qp_failures", m.qp_failures});
+  a.push_back({"qp_iterations_mean", m.qp_iterations_mean});
+  a.push_back({"qp_iterations_max", m.qp_iterations_max});
+  return a;
+}
+
+}  // namespace formation

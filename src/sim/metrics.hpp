@@ -1,0 +1,46 @@
+#pragma once
+// Metrics of SPEC section 4, per controller, on the true relative state.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "sim/closed_loop.hpp"
+#include "sim/run_result.hpp"
+
+namespace formation {
+
+/// Mean and nearest-rank percentiles (sorted value at index ceil(p/100 n) - 1).
+struct TimingStats {
+  double mean = 0.0, p50 = 0.0, p95 = 0.0, p99 = 0.0, max = 0.0;
+};
+TimingStats timing_stats(std::vector<double> values);
+
+/// Nearest-rank percentile of sorted values; NaN for an empty list.
+double nearest_rank(const std::vector<double>& sorted, double percent);
+
+struct Metrics {
+  double settle_time_s = 0.0;
+  double iae_m_s = 0.0;
+  double final_error_m = 0.0;
+  double rms_steady_m = 0.0;
+  double overshoot_x_m = 0.0;
+  double overshoot_y_m = 0.0;
+  double min_separation_m = 0.0;
+  TimingStats solve_time_us;
+  TimingStats qp_time_us;
+  int qp_failures = 0;
+  double qp_iterations_mean = 0.0;
+  int qp_iterations_max = 0;
+  int num_models = 1;
+};
+
+/// Formation error e_k = ||(x_k - x_c, y_k - y_c)|| at every recorded sample.
+std::vector<double> formation_error(const ClosedLoopRecord& record, const Eigen::Vector2d& target_m);
+
+Metrics compute_metrics(const Scenario& scenario, const ClosedLoopRun& run);
+
+/// The metrics as named attributes, in the one fixed order used by the result file, the CSV and
+/// the summary table.
+std::vector<Attribute> metric_attributes(const Metrics& metrics);
+
+}  // namespace formation

@@ -1,0 +1,22 @@
+include(GoogleTest)
+
+# formation_add_test(NAME SOURCES a.cpp b.cpp LIBS formation::x [LABELS long])
+# One GoogleTest binary; its tests are registered with ctest individually.
+function(formation_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
+                                        formation_warnings)
+  target_compile_definitions(${name} PRIVATE
+      FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      FORMATION_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(labels ${ARG_LABELS})
+  if(NOT labels)
+    set(labels unit)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(qp)
+add_subdirectory(io)

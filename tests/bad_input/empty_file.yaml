@@ -1,0 +1,2 @@
+# expect: expected a map of scenario keys, found an empty file
+# at: 1:1

@@ -1,0 +1,2 @@
+# Helper of cycle_a.yaml (not a case): includes it back.
+include: ../cycle_a.yaml

@@ -1,0 +1,10 @@
+# expect: controllers[1]: expected a controller name (one of smpc, mmpc), found "pid"
+# at: 10:21
+duration: 10
+leader:
+  speed: 40
+follower:
+  relative: [-100, -100]
+formation:
+  target: [-50, -50]
+controllers: [smpc, pid]

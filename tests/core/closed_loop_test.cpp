@@ -1,0 +1,131 @@
+// Closed loops on the shipped paper scenarios. Truths: the paper's requirement (formation within
+// 40 s), the constraints (40) checked on every applied command, bit-for-bit repeatability with the
+// same seed, the second QP backend on the same step, and the paired noise of SPEC section 2.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "io/scenario_loader.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/metrics.hpp"
+#include "sim/sensors.hpp"
+
+namespace formation {
+namespace {
+
+std::string scenario_path(const std::string& name) {
+  return std::string(FORMATION_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+class PaperScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PaperScenario, MmpcFormsWithin40sAndRespectsEveryConstraint) {
+  const Scenario s = load_scenario(scenario_path(GetParam())).scenario;
+  ASSERT_EQ(s.sensors.leader_position_noise_m, 0.5);
+  for (ControllerKind kind : {ControllerKind::kMmpc, ControllerKind::kSmpc}) {
+    const ClosedLoopRun run = run_closed_loop(s, kind);
+    ASSERT_TRUE(run.completed) << run.status_text;
+    const Metrics m = compute_metrics(s, run);
+    if (kind == ControllerKind::kMmpc) {
+      EXPECT_LE(m.settle_time_s, 40.0) << to_string(kind);  // NaN fails too
+      EXPECT_GT(m.num_models, 1);
+    }
+    EXPECT_EQ(m.qp_failures, 0);
+    const auto& r = run.record;
+    ASSERT_EQ(static_cast<int>(r.command_speed_mps.size()), s.num_steps());
+    double previous = s.follower.speed_mps;
+    for (int k = 0; k < s.num_steps(); ++k) {
+      const double v = r.command_speed_mps[k], w = r.command_turn_rate_rps[k];
+      EXPECT_GE(v, s.limits.speed_min_mps - 1e-9) << k;
+      EXPECT_LE(v, s.limits.speed_max_mps + 1e-9) << k;
+      EXPECT_GE(w, s.limits.turn_rate_min_rps - 1e-12) << k;
+      EXPECT_LE(w, s.limits.turn_rate_max_rps + 1e-12) << k;
+      EXPECT_LE(std::abs(v - previous), s.limits.speed_step_mps + 1e-9) << k;
+      previous = v;
+    }
+  }
+}
+
+TEST_P(PaperScenario, SameSeedGivesIdenticalData) {
+  const Scenario s = load_scenario(scenario_path(GetParam())).scenario;
+  const ClosedLoopRun a = run_closed_loop(s, ControllerKind::kMmpc);
+  const ClosedLoopRun b = run_closed_loop(s, ControllerKind::kMmpc);
+  EXPECT_EQ(a.record.relative_x_m, b.record.relative_x_m);
+  EXPECT_EQ(a.record.relative_y_m, b.record.relative_y_m);
+  EXPECT_EQ(a.record.measured_x_m, b.record.measured_x_m);
+  EXPECT_EQ(a.record.command_speed_mps, b.record.command_speed_mps);
+  EXPECT_EQ(a.record.command_turn_rate_rps, b.record.command_turn_rate_rps);
+  EXPECT_EQ(a.record.weights, b.record.weights);
+  EXPECT_EQ(a.record.iterations, b.record.iterations);
+  // Another seed changes the noise, hence the data.
+  Scenario other = s;
+  other.seed = s.seed + 1;
+  EXPECT_NE(run_closed_loop(other, ControllerKind::kMmpc).record.measured_x_m,
+            a.record.measured_x_m);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, PaperScenario,
+                         ::testing::Values("paper_straight", "paper_turn"),
+                         [](const auto& info) { return info.param; });
+
+TEST(ClosedLoop, ControllersSeeTheSameNoiseAndTheMeasuredStart) {
+  const Scenario s = load_scenario(scenario_path("paper_turn")).scenario;
+  const ClosedLoopRun smpc = run_closed_loop(s, ControllerKind::kSmpc);
+  const ClosedLoopRun mmpc = run_closed_loop(s, ControllerKind::kMmpc);
+  // At k = 0 both saw the same measurement: the reference starts there (16).
+  EXPECT_EQ(smpc.record.measured_x_m[0], mmpc.record.measured_x_m[0]);
+  EXPECT_EQ(mmpc.record.reference_x_m[0], mmpc.record.measured_x_m[0]);
+  EXPECT_EQ(mmpc.record.reference_y_m[0], mmpc.record.measured_y_m[0]);
+  // The measurement error is the noise of SPEC section 2, redrawn here independently.
+  std::mt19937_64 g(s.seed);
+  const double nx = 0.5 * (2.0 * std::ldexp(static_cast<double>(g()), -64) - 1.0);
+  const double ny = 0.5 * (2.0 * std::ldexp(static_cast<double>(g()), -64) - 1.0);
+  // Leader at the origin heading 0, follower heading 0: x, y shift by minus the noise.
+  EXPECT_NEAR(mmpc.record.measured_x_m[0] - mmpc.record.relative_x_m[0], -nx, 1e-12);
+  EXPECT_NEAR(mmpc.record.measured_y_m[0] - mmpc.record.relative_y_m[0], -ny, 1e-12);
+  EXPECT_LE(std::abs(nx), 0.5);
+  // e(0) = 0.
+  EXPECT_EQ(mmpc.record.correction_x_m[0], 0.0);
+  EXPECT_EQ(mmpc.record.correction_y_m[0], 0.0);
+}
+
+TEST(ClosedLoop, NloptBackendAgreesWithActiveSetOnTheSameSteps) {
+  Scenario s = load_scenario(scenario_path("paper_straight")).scenario;
+  s.duration_s = 4.0;  // 20 steps
+  const ClosedLoopRun active = run_closed_loop(s, ControllerKind::kMmpc);
+  s.mpc.solver = SolverKind::kNlopt;
+  const ClosedLoopRun nlopt = run_closed_loop(s, ControllerKind::kMmpc);
+  ASSERT_TRUE(nlopt.completed);
+  // Same state at k = 0, so the first QP is identical: the first moves agree (SPEC section 3).
+  ASSERT_EQ(nlopt.record.status[0], 0.0);
+  EXPECT_NEAR(nlopt.record.command_speed_mps[0], active.record.command_speed_mps[0], 1e-5);
+  EXPECT_NEAR(nlopt.record.command_turn_rate_rps[0], active.record.command_turn_rate_rps[0], 1e-5);
+  EXPECT_NEAR(nlopt.record.objective[0], active.record.objective[0],
+              1e-8 * std::abs(active.record.objective[0]));
+}
+
+TEST(ClosedLoop, LiteralTable1HeadingRunsToTheEnd) {
+  const Scenario s = load_scenario(scenario_path("paper_turn_heading90")).scenario;
+  const ClosedLoopRun run = run_closed_loop(s, ControllerKind::kMmpc);
+  EXPECT_TRUE(run.completed) << run.status_text;
+  EXPECT_EQ(static_cast<int>(run.record.time_s.size()), s.num_steps() + 1);
+}
+
+TEST(StrictConvexity, ZeroSpeedWeightIsFineZeroTurnWeightAtTheOriginIsNot) {
+  Scenario s = load_scenario(scenario_path("paper_straight")).scenario;
+  s.mpc.lambda_speed = 0.0;
+  EXPECT_FALSE(strict_convexity_problem(s).has_value());
+  // With lambda_turn = 0 and the SMPC model linearized at (0, 0), the last turn rate acts on psi
+  // only, which no output sees within the horizon: that column of the Hessian is zero.
+  s.mpc.lambda_speed = 1.0;
+  s.mpc.lambda_turn = 0.0;
+  s.target_m = Eigen::Vector2d::Zero();
+  const auto problem = strict_convexity_problem(s);
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_NE(problem->find("mpc.lambda_turn"), std::string::npos) << *problem;
+}
+
+}  // namespace
+}  // namespace formation

@@ -1,0 +1,67 @@
+// Metrics of SPEC section 4 on hand-built records with hand-computed answers.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/metrics.hpp"
+
+namespace formation {
+namespace {
+
+TEST(Metrics, NearestRankPercentiles) {
+  // n = 10: p50 -> index ceil(5) - 1 = 4; p95 -> ceil(9.5) - 1 = 9; p99 -> 9.
+  const TimingStats s = timing_stats({10, 1, 9, 2, 8, 3, 7, 4, 6, 5});
+  EXPECT_EQ(s.p50, 5.0);
+  EXPECT_EQ(s.p95, 10.0);
+  EXPECT_EQ(s.p99, 10.0);
+  EXPECT_EQ(s.max, 10.0);
+  EXPECT_DOUBLE_EQ(s.mean, 5.5);
+  // n = 200: p95 -> ceil(190) - 1 = 189 -> value 190 on 1..200.
+  std::vector<double> v;
+  for (int i = 200; i >= 1; --i) v.push_back(i);
+  EXPECT_EQ(timing_stats(v).p95, 190.0);
+  EXPECT_EQ(timing_stats(v).p99, 198.0);
+}
+
+ClosedLoopRun run_with_errors(const std::vector<double>& x) {
+  ClosedLoopRun run;
+  run.completed = true;
+  auto& r = run.record;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    r.time_s.push_back(k * 1.0);
+    r.relative_x_m.push_back(x[k]);
+    r.relative_y_m.push_back(0.0);
+    r.leader_x_m.push_back(0.0);
+    r.leader_y_m.push_back(0.0);
+    r.follower_x_m.push_back(x[k]);
+    r.follower_y_m.push_back(0.0);
+  }
+  return run;
+}
+
+TEST(Metrics, SettleIaeOvershootSeparation) {
+  Scenario s;
+  s.dt_s = 1.0;
+  s.duration_s = 6.0;
+  s.target_m = {-50.0, 0.0};
+  s.metrics.settle_tolerance_m = 2.0;
+  s.metrics.steady_window_s = 2.0;
+  // x: -60 -> -55 -> -51 -> -47 (3 past the target, direction +x) -> -49 -> -50.5 -> -50.
+  const ClosedLoopRun run = run_with_errors({-60, -55, -51, -47, -49, -50.5, -50});
+  const Metrics m = compute_metrics(s, run);
+  // Errors 10, 5, 1, 3, 1, 0.5, 0: within 2 m for good from t = 4.
+  EXPECT_EQ(m.settle_time_s, 4.0);
+  EXPECT_DOUBLE_EQ(m.iae_m_s, 10 + 5 + 1 + 3 + 1 + 0.5);  // k = 0..K-1
+  EXPECT_EQ(m.final_error_m, 0.0);
+  EXPECT_DOUBLE_EQ(m.rms_steady_m, std::sqrt((1.0 + 0.25 + 0.0) / 3.0));  // t >= 4
+  EXPECT_DOUBLE_EQ(m.overshoot_x_m, 3.0);
+  EXPECT_EQ(m.overshoot_y_m, 0.0);  // starts on the target
+  EXPECT_EQ(m.min_separation_m, 47.0);
+  // Never settled at the end: NaN; never above the tolerance: 0.
+  EXPECT_TRUE(std::isnan(compute_metrics(s, run_with_errors({-60, -50, -40})).settle_time_s));
+  EXPECT_EQ(compute_metrics(s, run_with_errors({-51, -50, -49.5})).settle_time_s, 0.0);
+}
+
+}  // namespace
+}  // namespace formation

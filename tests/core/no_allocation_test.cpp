@@ -1,0 +1,102 @@
+// "The step never allocates": counts every malloc in the process (this executable interposes
+// glibc's malloc family, so Eigen's aligned_malloc and operator new inside the libraries are
+// counted too) around MpcController::step, after start().
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include "mpc/controller.hpp"
+
+extern "C" {
+void* __libc_malloc(size_t);
+void* __libc_calloc(size_t, size_t);
+void* __libc_realloc(void*, size_t);
+void* __libc_memalign(size_t, size_t);
+void __libc_free(void*);
+}
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+void count() {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+}
+}  // namespace
+
+extern "C" {
+void* malloc(size_t n) {
+  count();
+  return __libc_malloc(n);
+}
+void* calloc(size_t n, size_t m) {
+  count();
+  return __libc_calloc(n, m);
+}
+void* realloc(void* p, size_t n) {
+  count();
+  return __libc_realloc(p, n);
+}
+void* memalign(size_t a, size_t n) {
+  count();
+  return __libc_memalign(a, n);
+}
+int posix_memalign(void** out, size_t a, size_t n) {
+  count();
+  *out = __libc_memalign(a, n);
+  return *out ? 0 : 12;
+}
+void* aligned_alloc(size_t a, size_t n) {
+  count();
+  return __libc_memalign(a, n);
+}
+void free(void* p) { __libc_free(p); }
+}
+
+namespace formation {
+namespace {
+
+class NoAllocation : public ::testing::TestWithParam<std::tuple<ControllerKind, int>> {};
+
+TEST_P(NoAllocation, ControlStepAfterStart) {
+  ControllerConfig config;
+  config.kind = std::get<0>(GetParam());
+  config.mpc.horizon = std::get<1>(GetParam());
+  config.num_steps = 500;
+  config.target_m = {-50.0, -50.0};
+  MpcController controller(config);
+  controller.start({-100.0, -100.0}, 40.0, 0.0);
+  RelativeState s(-100.0, -100.0, 0.0);
+  // The counter works: a deliberate allocation is seen.
+  g_counting = true;
+  void* probe = std::malloc(64);
+  g_counting = false;
+  std::free(probe);
+  ASSERT_EQ(g_allocations.load(), 1);
+  g_allocations = 0;
+
+  for (int k = 0; k < 200; ++k) {
+    g_counting = true;
+    const StepResult step = controller.step(k, s, 40.0);
+    g_counting = false;
+    ASSERT_EQ(g_allocations.load(), 0) << "step " << k;
+    ASSERT_EQ(step.status, qp::QpStatus::kOptimal) << "step " << k;
+    // Crude plant: move the state with the model's own kinematics to keep the QPs realistic.
+    s(0) += 0.2 * (step.speed_mps - 40.0 + step.turn_rate_rps * s(1));
+    s(1) += 0.2 * (40.0 * std::sin(s(2)) - step.turn_rate_rps * s(0));
+    s(2) += 0.2 * step.turn_rate_rps;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Controllers, NoAllocation,
+    ::testing::Combine(::testing::Values(ControllerKind::kSmpc, ControllerKind::kMmpc),
+                       ::testing::Values(5, 20, 40)),
+    [](const auto& info) {
+      return std::string(to_string(std::get<0>(info.param))) + "_N" +
+             std::to_string(std::get<1>(info.param));
+    });
+
+}  // namespace
+}  // namespace formation
