@@ -379,7 +379,8 @@ std::string unknown_key_message(const SchemaMap& schema, std::string_view key) {
       best = name;
     }
   }
-  const std::size_t allowed = std::max<std::size_t>(2, std::min(key.size(), best.size()) / 3);
+  // Close enough to be a typo: one edit, or one per three letters of the shorter word.
+  const std::size_t allowed = std::max<std::size_t>(1, std::min(key.size(), best.size()) / 3);
   std::string message = "unknown key '" + std::string(key) + "'";
   if (best_distance <= allowed) return message + "; did you mean '" + best + "'?";
   std::string list;

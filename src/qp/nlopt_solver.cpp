@@ -74,6 +74,8 @@ void NloptSlsqpSolver::setup(int num_variables, int num_rows) {
   ineq_bound_.reserve(static_cast<size_t>(2 * m_));
   eq_row_.reserve(static_cast<size_t>(m_));
   eq_bound_.reserve(static_cast<size_t>(m_));
+  ineq_tol_.reserve(static_cast<size_t>(2 * m_));
+  eq_tol_.reserve(static_cast<size_t>(m_));
 }
 
 double NloptSlsqpSolver::objective(unsigned n, const double* z, double* grad, void* data) {
@@ -198,32 +200,37 @@ QpStatus NloptSlsqpSolver::run(const QpProblem& problem, QpSolution& solution) {
   ineq_bound_.clear();
   eq_row_.clear();
   eq_bound_.clear();
+  ineq_tol_.clear();
+  eq_tol_.clear();
   for (int i = 0; i < m; ++i) {
     if (problem.cl(i) == problem.cu(i)) continue;
     if (std::isfinite(problem.cu(i))) {
       ineq_row_.push_back(i);
       ineq_sign_.push_back(1.0);
       ineq_bound_.push_back(problem.cu(i));
+      ineq_tol_.push_back(kConstraintTol * (1.0 + std::abs(problem.cu(i))));
     }
     if (std::isfinite(problem.cl(i))) {
       ineq_row_.push_back(i);
       ineq_sign_.push_back(-1.0);
       ineq_bound_.push_back(problem.cl(i));
+      ineq_tol_.push_back(kConstraintTol * (1.0 + std::abs(problem.cl(i))));
     }
   }
   for (int i = 0; i < m; ++i) {
     if (problem.cl(i) == problem.cu(i)) {
       eq_row_.push_back(i);
       eq_bound_.push_back(problem.cl(i));
+      eq_tol_.push_back(kConstraintTol * (1.0 + std::abs(problem.cl(i))));
     }
   }
   if (!ineq_row_.empty()) {
     nlopt_add_inequality_mconstraint(opt_, static_cast<unsigned>(ineq_row_.size()),
-                                     &NloptSlsqpSolver::inequalities, this, nullptr);
+                                     &NloptSlsqpSolver::inequalities, this, ineq_tol_.data());
   }
   if (!eq_row_.empty()) {
     nlopt_add_equality_mconstraint(opt_, static_cast<unsigned>(eq_row_.size()),
-                                   &NloptSlsqpSolver::equalities, this, nullptr);
+                                   &NloptSlsqpSolver::equalities, this, eq_tol_.data());
   }
   nlopt_set_maxeval(opt_, std::max(settings_.max_iterations, 1));
 

@@ -42,6 +42,10 @@ class NloptSlsqpSolver final : public QpSolver {
   // Stopping tolerances handed to NLopt (relative, in the scaled variables).
   static constexpr double kFtolRel = 1e-15;
   static constexpr double kXtolRel = 1e-13;
+  // A point counts as feasible for NLopt (which returns the best feasible point it evaluated)
+  // when every row side is violated by at most kConstraintTol (1 + |bound|). With tolerance 0,
+  // SLSQP's last iterates, off by round-off, count as infeasible and NLopt returns an early one.
+  static constexpr double kConstraintTol = 1e-10;
 
  private:
   static double objective(unsigned n, const double* z, double* grad, void* data);
@@ -68,6 +72,8 @@ class NloptSlsqpSolver final : public QpSolver {
   std::vector<double> ineq_bound_;   // cu or cl
   std::vector<int> eq_row_;          // rows with cl == cu
   std::vector<double> eq_bound_;     // their cl
+  std::vector<double> ineq_tol_;     // feasibility tolerances handed to NLopt, per constraint
+  std::vector<double> eq_tol_;
   int evaluations_ = 0;
   int last_result_ = 0;
 };

@@ -223,7 +223,6 @@ TEST(ScenarioLoader, ParsesEveryField) {
 TEST(ScenarioLoader, FillsDefaults) {
   const LoadedScenario loaded = load_scenario_from_string(kMinimal, "dir/paper_straight.yaml", ".");
   const Scenario& s = loaded.scenario;
-  const Scenario defaults;
   EXPECT_EQ(s.name, "paper_straight");  // the file name without extension
   EXPECT_EQ(s.description, "");
   EXPECT_EQ(s.dt_s, 0.2);
@@ -255,7 +254,6 @@ TEST(ScenarioLoader, FillsDefaults) {
   EXPECT_EQ(s.controllers, (std::vector<std::string>{"smpc", "mmpc"}));
   EXPECT_EQ(loaded.scenario_yaml, kMinimal);
   EXPECT_EQ(loaded.resolved_yaml, to_yaml(s));
-  (void)defaults;
 }
 
 TEST(ScenarioLoader, EmptySectionsAndPathReadAsDefaults) {
@@ -612,6 +610,26 @@ TEST(ScenarioLoaderErrors, ExactLocationsAndText) {
             "limits, mpc, sensors, metrics, controllers)");
   EXPECT_EQ(LoadError(std::string(kMinimal) + "dt: 0.3\n"),
             "test.yaml:1:11: duration: expected a multiple of dt = 0.3, found 100 (333.3333333 steps)");
+}
+
+TEST(ScenarioLoaderErrors, SuggestsOnlyCloseKeys) {
+  EXPECT_THAT(LoadError(std::string(kMinimal) + "reference: {xii: 0.9}\n"),
+              HasSubstr("unknown key 'xii'; did you mean 'xi'?"));
+  EXPECT_THAT(LoadError(std::string(kMinimal) + "leader_x: {}\n"),
+              HasSubstr("unknown key 'leader_x'; did you mean 'leader'?"));
+  EXPECT_THAT(LoadError(std::string(kMinimal) + "limits: {turnrate_deg: [-1, 1]}\n"),
+              HasSubstr("unknown key 'turnrate_deg'; did you mean 'turn_rate_deg'?"));
+  EXPECT_THAT(LoadError(std::string(kMinimal) + "base: 1\n"),
+              HasSubstr("unknown key 'base' (valid keys: name,"));
+}
+
+TEST(ScenarioLoaderErrors, AnchorsAndAliasesWork) {
+  const Scenario s = Load(std::string(kMinimal) + "limits: {speed: &band [30, 50]}\n"
+                                                  "description: \"x\"\n");
+  EXPECT_EQ(s.limits.speed_max_mps, 50.0);
+  EXPECT_EQ(LoadError(std::string(kMinimal) + "mpc: {horizon: &h 2, e_max: *h, horizon: 3}\n"),
+            "test.yaml:9:33: mpc.horizon: expected each key once in a map, found 'horizon' again "
+            "(first at test.yaml:9:7)");
 }
 
 TEST(ScenarioLoaderErrors, FollowerSpeedDefaultOutsideLimitsPointsAtLeaderSpeed) {

@@ -1,0 +1,140 @@
+#!/usr/bin/python3
+"""Independent reader (h5py) of formation-sim result files, for the CLI tests.
+
+  check_result.py layout FILE CONTROLLER...   every dataset/attribute of SPEC section 7
+  check_result.py same FILE_A FILE_B          identical data, timing figures and created_utc aside
+  check_result.py noise_free FILE             relative_measured equals relative (noise 0)
+  check_result.py attr FILE NAME              print a root attribute
+Exits 1 with a message on the first mismatch.
+"""
+import sys
+
+import h5py
+import numpy as np
+
+SAMPLE_SERIES = ["time", "leader/x", "leader/y", "leader/heading", "leader/speed", "follower/x",
+                 "follower/y", "follower/heading", "relative/x", "relative/y",
+                 "relative/heading_error", "relative_measured/x", "relative_measured/y",
+                 "reference/x", "reference/y"]
+STEP_SERIES = ["command/speed", "command/turn_rate", "solver/solve_time_us", "solver/qp_time_us",
+               "solver/iterations", "solver/status", "solver/objective", "correction/x",
+               "correction/y"]
+METRICS = ["settle_time_s", "iae_m_s", "final_error_m", "rms_steady_m", "overshoot_x_m",
+           "overshoot_y_m", "min_separation_m", "qp_failures", "qp_iterations_mean",
+           "qp_iterations_max"] + [f"{w}_{s}_us" for w in ("solve_time", "qp_time")
+                                   for s in ("mean", "p50", "p95", "p99", "max")]
+ROOT_ATTRS = ["format", "scenario_name", "scenario_yaml", "resolved_yaml", "version",
+              "dependencies", "created_utc", "seed", "dt"]
+TIMING = {"solver/solve_time_us", "solver/qp_time_us"}
+
+
+def fail(msg):
+    print("check_result:", msg)
+    sys.exit(1)
+
+
+def layout(path, controllers):
+    with h5py.File(path, "r") as f:
+        for a in ROOT_ATTRS:
+            if a not in f.attrs:
+                fail(f"root attribute {a} missing")
+        if f.attrs["format"] != "formation-sim/1":
+            fail(f"format is {f.attrs['format']!r}")
+        groups = sorted(k for k in f.keys())
+        if groups != sorted(controllers):
+            fail(f"controller groups {groups}, expected {sorted(controllers)}")
+        dt = float(f.attrs["dt"])
+        for c in controllers:
+            g = f[c]
+            k_plus_1 = g["time"].shape[0]
+            if not np.allclose(g["time"][:], dt * np.arange(k_plus_1), rtol=0, atol=1e-9):
+                fail(f"{c}/time is not k dt")
+            for name in SAMPLE_SERIES + STEP_SERIES:
+                if name not in g:
+                    fail(f"{c}/{name} missing")
+                d = g[name]
+                if d.dtype != np.float64 or "units" not in d.attrs:
+                    fail(f"{c}/{name}: dtype {d.dtype}, attrs {list(d.attrs)}")
+                want = k_plus_1 if name in SAMPLE_SERIES else k_plus_1 - 1
+                if d.shape != (want,):
+                    fail(f"{c}/{name}: shape {d.shape}, expected ({want},)")
+            for m in METRICS + ["completed", "num_models"]:
+                if m not in g.attrs:
+                    fail(f"{c}: metric attribute {m} missing")
+            if int(g.attrs["completed"]) != 1:
+                fail(f"{c}: completed = {g.attrs['completed']}")
+            names = list(g["solver"].attrs["status_names"])
+            if names[0] != "optimal":
+                fail(f"{c}: status_names {names}")
+            psi = g["relative/heading_error"][:]
+            if np.any(psi <= -np.pi) or np.any(psi > np.pi):
+                fail(f"{c}: heading_error not wrapped")
+            if c == "mmpc":
+                s = g["model_set/time"].shape[0]
+                if s != int(g.attrs["num_models"]):
+                    fail("model_set size differs from num_models")
+                w = g["model_set/weights"]
+                if w.shape != (k_plus_1 - 1, s):
+                    fail(f"weights shape {w.shape}")
+                if not np.allclose(w[:].sum(axis=1), 1.0, atol=1e-12):
+                    fail("weights rows do not sum to 1")
+            elif "model_set" in g:
+                fail(f"{c} has a model_set")
+    print(f"layout ok: {path} ({', '.join(controllers)})")
+
+
+def attr_equal(x, y):
+    """Bit-equal numbers (NaN equals NaN), equal strings and string lists."""
+    x, y = np.asarray(x), np.asarray(y)
+    if x.dtype.kind in "OSU" or y.dtype.kind in "OSU":
+        return x.tolist() == y.tolist()
+    return x.tobytes() == y.tobytes()
+
+
+def same(a, b):
+    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+        for attr in ROOT_ATTRS:
+            if attr != "created_utc" and fa.attrs[attr] != fb.attrs[attr]:
+                fail(f"root attribute {attr} differs")
+        names_a, names_b = [], []
+        fa.visit(names_a.append)
+        fb.visit(names_b.append)
+        if names_a != names_b:
+            fail("different object lists")
+        for n in names_a:
+            oa, ob = fa[n], fb[n]
+            if isinstance(oa, h5py.Dataset) and not any(n.endswith(t) for t in TIMING):
+                if oa[()].tobytes() != ob[()].tobytes():
+                    fail(f"{n} differs")
+            if isinstance(oa, h5py.Group):
+                for k, v in oa.attrs.items():
+                    if "time" in k and k.endswith("_us"):
+                        continue
+                    if not attr_equal(v, ob.attrs[k]):
+                        fail(f"{n} attribute {k} differs")
+    print(f"same ok: {a} == {b}")
+
+
+def noise_free(path):
+    with h5py.File(path, "r") as f:
+        for c in f.keys():
+            for ax in "xy":
+                d = np.abs(f[f"{c}/relative_measured/{ax}"][:] - f[f"{c}/relative/{ax}"][:]).max()
+                if d > 1e-9:
+                    fail(f"{c}: measured differs from true by {d} with zero noise")
+    print(f"noise_free ok: {path}")
+
+
+if __name__ == "__main__":
+    cmd = sys.argv[1]
+    if cmd == "layout":
+        layout(sys.argv[2], sys.argv[3:])
+    elif cmd == "same":
+        same(sys.argv[2], sys.argv[3])
+    elif cmd == "noise_free":
+        noise_free(sys.argv[2])
+    elif cmd == "attr":
+        with h5py.File(sys.argv[2], "r") as f:
+            print(f.attrs[sys.argv[3]])
+    else:
+        fail(f"unknown command {cmd}")

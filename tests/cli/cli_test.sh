@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# End-to-end tests of the formation-sim command line (SPEC section 6) with an independent reader
+# of the result file (h5py, tests/cli/check_result.py). Usage: cli_test.sh FORMATION_SIM SOURCE_DIR
+set -uo pipefail
+exe=$1
+src=$2
+check="/usr/bin/python3 $src/tests/cli/check_result.py"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp"
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); echo "ok: $1"; }
+bad() { failed=$((failed + 1)); echo "FAILED: $1"; }
+expect_exit() {  # expect_exit CODE NAME -- command...
+  local want=$1 name=$2
+  shift 3
+  "$@" >"$tmp/out.txt" 2>"$tmp/err.txt"
+  local got=$?
+  if [ "$got" -eq "$want" ]; then ok "$name (exit $got)"; else
+    bad "$name: exit $got, expected $want"; cat "$tmp/out.txt" "$tmp/err.txt"; fi
+}
+
+# 1. The paper's turn scenario: the whole layout of SPEC section 7.
+expect_exit 0 "run paper_turn" -- "$exe" run "$src/scenarios/paper_turn.yaml" -o out.h5
+if $check layout out.h5 smpc mmpc; then ok "layout of out.h5"; else bad "layout of out.h5"; fi
+grep -q "mmpc" out.txt && grep -q "settle_s" out.txt && ok "summary table printed" || bad "summary table"
+if h5dump -H out.h5 >/dev/null 2>&1; then ok "h5dump reads it"; else bad "h5dump cannot read out.h5"; fi
+
+# 2. Same scenario, same seed: identical data (timing figures aside).
+"$exe" run "$src/scenarios/paper_turn.yaml" -o again.h5 --quiet
+if $check same out.h5 again.h5; then ok "same seed, same data"; else bad "same seed, same data"; fi
+
+# 3. --set and noise-free runs.
+expect_exit 0 "run with --set" -- "$exe" run "$src/scenarios/paper_turn.yaml" -o set.h5 \
+  --set mpc.horizon=10 --set sensors.leader_position_noise=0
+if $check noise_free set.h5; then ok "noise 0 via --set"; else bad "noise 0 via --set"; fi
+$check attr set.h5 resolved_yaml >resolved_set.yaml
+grep -Eq "horizon: 10" resolved_set.yaml && ok "resolved_yaml has horizon 10" || bad "resolved_yaml horizon"
+
+# 4. --controllers subset.
+expect_exit 0 "run --controllers mmpc" -- "$exe" run "$src/scenarios/paper_straight.yaml" -o mmpc.h5 --controllers mmpc
+if $check layout mmpc.h5 mmpc; then ok "only the mmpc group"; else bad "only the mmpc group"; fi
+expect_exit 2 "unknown controller" -- "$exe" run "$src/scenarios/paper_straight.yaml" -o nope.h5 --controllers foo
+[ ! -e nope.h5 ] && ok "no file for unknown controller" || bad "file written for unknown controller"
+grep -q "expected one of smpc, mmpc, found 'foo'" err.txt && ok "controller message" || bad "controller message"
+
+# 5. --summary-csv appends rows; the header is written once.
+"$exe" run "$src/scenarios/paper_straight.yaml" -o s1.h5 --quiet --summary-csv sweep.csv --set mpc.e_max=2
+"$exe" run "$src/scenarios/paper_straight.yaml" -o s2.h5 --quiet --summary-csv sweep.csv --set mpc.e_max=10
+lines=$(wc -l <sweep.csv)
+[ "$lines" -eq 5 ] && ok "summary csv has header + 4 rows" || { bad "summary csv has $lines lines"; cat sweep.csv; }
+head -1 sweep.csv | grep -q "^scenario,controller,mpc.e_max,completed,settle_time_s" && ok "csv header" || { bad "csv header"; head -1 sweep.csv; }
+
+# 6. check prints the resolved scenario, which loads back to itself.
+expect_exit 0 "check" -- "$exe" check "$src/scenarios/paper_turn.yaml" --set mpc.horizon=7
+cp out.txt resolved.yaml
+grep -q "horizon: 7" resolved.yaml && ok "check applies --set" || bad "check applies --set"
+"$exe" check resolved.yaml >resolved2.yaml 2>&1
+# The name is the file's own; everything else must round-trip.
+if diff <(grep -v '^name:' resolved.yaml) <(grep -v '^name:' resolved2.yaml) >/dev/null; then
+  ok "resolved YAML round-trips"; else bad "resolved YAML round-trips"; diff resolved.yaml resolved2.yaml; fi
+
+# 7. Unwritable destination: exit 3 before simulating, nothing left behind.
+expect_exit 3 "missing output folder" -- "$exe" run "$src/scenarios/paper_straight.yaml" -o no/such/dir/x.h5
+[ ! -e no ] && ok "nothing created for a missing folder" || bad "something created"
+
+# 8. Overwriting replaces the file; no temporary files are left anywhere.
+"$exe" run "$src/scenarios/paper_straight.yaml" -o out.h5 --quiet
+$check attr out.h5 scenario_name >name.txt
+grep -q paper_straight name.txt && ok "overwrite replaced the file" || bad "overwrite"
+leftovers=$(find . -name '.*tmp*' | wc -l)
+[ "$leftovers" -eq 0 ] && ok "no temporary files" || bad "temporary files left: $(find . -name '.*tmp*')"
+
+# 9. Usage errors exit 2.
+expect_exit 2 "no subcommand" -- "$exe"
+expect_exit 2 "missing scenario file" -- "$exe" run does_not_exist.yaml -o x.h5
+[ ! -e x.h5 ] && ok "no file for a missing scenario" || bad "file for a missing scenario"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
