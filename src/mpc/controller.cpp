@@ -31,18 +31,24 @@ int choose_model_axis(ModelAxis setting, const Eigen::Vector2d& initial_m,
   return span.y() > 1.05 * span.x() ? 1 : 0;
 }
 
-MpcController::MpcController(const ControllerConfig& config) : config_(config) {
+namespace {
+std::unique_ptr<qp::QpSolver> make_solver(const MpcSettings& mpc) {
+  qp::QpSettings settings;
+  settings.max_iterations = mpc.qp_max_iterations;
+  if (mpc.solver == SolverKind::kNlopt) return std::make_unique<qp::NloptSlsqpSolver>(settings);
+  return std::make_unique<qp::ActiveSetSolver>(settings);
+}
+}  // namespace
+
+MpcController::MpcController(const ControllerConfig& config)
+    : MpcController(config, make_solver(config.mpc)) {}
+
+MpcController::MpcController(const ControllerConfig& config, std::unique_ptr<qp::QpSolver> solver)
+    : config_(config), solver_(std::move(solver)) {
   const int n = config.mpc.horizon;
   condensed_.setup(n);
   qp_.resize(2 * n, n - 1);
   solution_.resize(2 * n, n - 1);
-  qp::QpSettings qp_settings;
-  qp_settings.max_iterations = config.mpc.qp_max_iterations;
-  if (config.mpc.solver == SolverKind::kNlopt) {
-    solver_ = std::make_unique<qp::NloptSlsqpSolver>(qp_settings);
-  } else {
-    solver_ = std::make_unique<qp::ActiveSetSolver>(qp_settings);
-  }
   solver_->setup(2 * n, n - 1);
   prediction_.dt_s = config.dt_s;
   prediction_.linearization_points_m.setZero(2, n);
@@ -90,11 +96,16 @@ void MpcController::fallback_command(StepResult& result) const {
     v = plan_(2 * next);
     w = plan_(2 * next + 1);
   }
+  project_onto_limits(v, w, result);
+}
+
+void MpcController::project_onto_limits(double speed_mps, double turn_rate_rps,
+                                        StepResult& result) const {
   const LimitsSettings& lim = config_.limits;
   const double v_lo = std::max(lim.speed_min_mps, previous_speed_mps_ - lim.speed_step_mps);
   const double v_hi = std::min(lim.speed_max_mps, previous_speed_mps_ + lim.speed_step_mps);
-  result.speed_mps = std::clamp(v, v_lo, v_hi);
-  result.turn_rate_rps = std::clamp(w, lim.turn_rate_min_rps, lim.turn_rate_max_rps);
+  result.speed_mps = std::clamp(speed_mps, v_lo, v_hi);
+  result.turn_rate_rps = std::clamp(turn_rate_rps, lim.turn_rate_min_rps, lim.turn_rate_max_rps);
 }
 
 StepResult MpcController::step(int k, const RelativeState& measured, double leader_speed_mps) {
@@ -139,8 +150,8 @@ StepResult MpcController::step(int k, const RelativeState& measured, double lead
     plan_ = solution_.x;
     has_plan_ = true;
     steps_since_plan_ = 0;
-    result.speed_mps = plan_(0);
-    result.turn_rate_rps = plan_(1);
+    // The solver's bounds hold to round-off; the aircraft gets a command inside (40) exactly.
+    project_onto_limits(plan_(0), plan_(1), result);
     result.objective = solution_.objective + condensed_.constant_term();
   } else {
     if (qp::is_optimal(result.status)) result.status = qp::QpStatus::kNumericalError;

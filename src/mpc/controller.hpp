@@ -52,6 +52,8 @@ class MpcController {
  public:
   /// Allocates every workspace (QP, condensing, solver).
   explicit MpcController(const ControllerConfig& config);
+  /// With a QP backend of the caller's (fault injection in tests, other backends).
+  MpcController(const ControllerConfig& config, std::unique_ptr<qp::QpSolver> solver);
   ~MpcController();
   MpcController(const MpcController&) = delete;
   MpcController& operator=(const MpcController&) = delete;
@@ -76,6 +78,8 @@ class MpcController {
  private:
   Eigen::Vector2d linearization_point(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const;
   void fallback_command(StepResult& result) const;
+  /// The first move clamped onto the box of (40) at this step (v_prev +- dv within the limits).
+  void project_onto_limits(double speed_mps, double turn_rate_rps, StepResult& result) const;
 
   ControllerConfig config_;
   ExponentialReference reference_;

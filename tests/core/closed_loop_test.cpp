@@ -4,10 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <string>
 
 #include "io/scenario_loader.hpp"
+#include "qp/active_set_solver.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/metrics.hpp"
 #include "sim/sensors.hpp"
@@ -38,11 +42,13 @@ TEST_P(PaperScenario, MmpcFormsWithin40sAndRespectsEveryConstraint) {
     double previous = s.follower.speed_mps;
     for (int k = 0; k < s.num_steps(); ++k) {
       const double v = r.command_speed_mps[k], w = r.command_turn_rate_rps[k];
-      EXPECT_GE(v, s.limits.speed_min_mps - 1e-9) << k;
-      EXPECT_LE(v, s.limits.speed_max_mps + 1e-9) << k;
-      EXPECT_GE(w, s.limits.turn_rate_min_rps - 1e-12) << k;
-      EXPECT_LE(w, s.limits.turn_rate_max_rps + 1e-12) << k;
-      EXPECT_LE(std::abs(v - previous), s.limits.speed_step_mps + 1e-9) << k;
+      // Exactly inside the limits (the applied move is projected onto (40)); the step up to the
+      // round-off of v_prev +- dv.
+      EXPECT_GE(v, s.limits.speed_min_mps) << k;
+      EXPECT_LE(v, s.limits.speed_max_mps) << k;
+      EXPECT_GE(w, s.limits.turn_rate_min_rps) << k;
+      EXPECT_LE(w, s.limits.turn_rate_max_rps) << k;
+      EXPECT_LE(std::abs(v - previous), s.limits.speed_step_mps + 1e-12) << k;
       previous = v;
     }
   }
@@ -125,6 +131,99 @@ TEST(StrictConvexity, ZeroSpeedWeightIsFineZeroTurnWeightAtTheOriginIsNot) {
   const auto problem = strict_convexity_problem(s);
   ASSERT_TRUE(problem.has_value());
   EXPECT_NE(problem->find("mpc.lambda_turn"), std::string::npos) << *problem;
+}
+
+}  // namespace
+}  // namespace formation
+
+namespace formation {
+namespace {
+
+// A backend that fails on chosen calls (reporting `failure`) and solves the others exactly.
+class FailingSolver : public qp::QpSolver {
+ public:
+  FailingSolver(std::vector<int> failing_calls, qp::QpStatus failure)
+      : failing_(std::move(failing_calls)), failure_(failure) {}
+  void setup(int n, int m) override { inner_.setup(n, m); }
+  qp::QpStatus solve(const qp::QpProblem& problem, qp::QpSolution& solution) override {
+    const int call = calls_++;
+    if (std::find(failing_.begin(), failing_.end(), call) != failing_.end()) {
+      solution.x.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return solution.status = failure_;
+    }
+    return inner_.solve(problem, solution);
+  }
+  const char* name() const override { return "failing"; }
+
+ private:
+  qp::ActiveSetSolver inner_;
+  std::vector<int> failing_;
+  qp::QpStatus failure_;
+  int calls_ = 0;
+};
+
+// SPEC section 3's fallback: on a failed solve the previous plan's next move, projected onto
+// (40), is applied (the previous input when there is no plan); the status is recorded.
+TEST(Fallback, FailedSolveAppliesThePreviousPlansNextMove) {
+  ControllerConfig config;
+  config.kind = ControllerKind::kMmpc;
+  config.num_steps = 40;
+  config.target_m = {-60.0, 30.0};
+  // Step 0 fails with no plan yet; steps 6..11 fail in a row, outliving the 5-step plan.
+  const std::vector<int> failing = {0, 6, 7, 8, 9, 10, 11, 20};
+  MpcController controller(config,
+                           std::make_unique<FailingSolver>(failing, qp::QpStatus::kInfeasible));
+  controller.start({-141.4, 0.0}, 40.0, 0.0);
+  RelativeState s(-141.4, 0.0, 0.0);
+  Eigen::VectorXd last_plan;  // of the last optimal step, made `since` steps ago
+  int since = 0, from_plan = 0, held = 0;
+  double previous_speed = 40.0, previous_turn = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    const StepResult step = controller.step(k, s, 40.0);
+    const bool should_fail = std::find(failing.begin(), failing.end(), k) != failing.end();
+    ASSERT_EQ(step.status, should_fail ? qp::QpStatus::kInfeasible : qp::QpStatus::kOptimal);
+    if (should_fail) {
+      ++since;
+      EXPECT_TRUE(std::isnan(step.objective));
+      const bool use_plan = last_plan.size() > 0 && since < config.mpc.horizon;
+      const double v = use_plan ? last_plan(2 * since) : previous_speed;
+      const double w = use_plan ? last_plan(2 * since + 1) : previous_turn;
+      const double v_lo = std::max(35.0, previous_speed - 0.5);
+      const double v_hi = std::min(45.0, previous_speed + 0.5);
+      EXPECT_EQ(step.speed_mps, std::clamp(v, v_lo, v_hi)) << k;
+      EXPECT_EQ(step.turn_rate_rps, std::clamp(w, -0.1, 0.1)) << k;
+      ++(use_plan ? from_plan : held);
+    } else {
+      EXPECT_TRUE(std::isfinite(step.objective));
+      last_plan = controller.plan();
+      since = 0;
+    }
+    previous_speed = step.speed_mps;
+    previous_turn = step.turn_rate_rps;
+    s(0) += 0.2 * (step.speed_mps - 40.0 + step.turn_rate_rps * s(1));
+    s(1) += 0.2 * (40.0 * std::sin(s(2)) - step.turn_rate_rps * s(0));
+    s(2) += 0.2 * step.turn_rate_rps;
+  }
+  EXPECT_EQ(from_plan, 5);  // steps 6, 7, 8, 9 and 20
+  EXPECT_EQ(held, 3);       // step 0 (no plan), steps 10 and 11 (plan exhausted)
+}
+
+TEST(Fallback, FailedSolvesAreCountedAndTheRunCompletes) {
+  Scenario s = load_scenario(scenario_path("paper_straight")).scenario;
+  s.mpc.qp_max_iterations = 1;
+  const ClosedLoopRun run = run_closed_loop(s, ControllerKind::kMmpc);
+  ASSERT_TRUE(run.completed);
+  const Metrics m = compute_metrics(s, run);
+  int nonzero = 0;
+  for (std::size_t k = 0; k < run.record.status.size(); ++k) {
+    if (run.record.status[k] != 0.0) {
+      ++nonzero;
+      EXPECT_EQ(run.record.status[k], static_cast<double>(qp::QpStatus::kIterationLimit));
+      EXPECT_TRUE(std::isnan(run.record.objective[k]));
+    }
+  }
+  EXPECT_GT(nonzero, 0);
+  EXPECT_EQ(m.qp_failures, nonzero);
 }
 
 }  // namespace
