@@ -48,7 +48,7 @@ LoadedScenario load_checked(const std::string& path, const std::vector<std::stri
     loaded.resolved_yaml = to_yaml(loaded.scenario);
   }
   if (auto problem = strict_convexity_problem(loaded.scenario)) {
-    throw InputError(path + ": " + *problem);
+    throw InputError(loaded.location_of(problem->key) + ": " + problem->message);
   }
   return loaded;
 }

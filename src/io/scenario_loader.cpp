@@ -199,7 +199,25 @@ void apply_override(Node& root, const std::string& text) {
   yaml::merge_into(root, over);
 }
 
+/// Records where every map key of the merged tree came from, by dotted path.
+void collect_key_locations(const Node& node, const std::string& prefix,
+                           std::map<std::string, std::string>& out) {
+  if (!node.is_map()) return;
+  for (const yaml::MapEntry& entry : node.entries) {
+    const std::string path = prefix.empty() ? entry.key : prefix + "." + entry.key;
+    out[path] = entry.key_where.str();
+    collect_key_locations(entry.value, path, out);
+  }
+}
+
 }  // namespace
+
+std::string LoadedScenario::location_of(const std::string& dotted_key) const {
+  const auto it = key_locations.find(dotted_key);
+  if (it != key_locations.end()) return it->second;
+  const auto any = key_locations.begin();
+  return any == key_locations.end() ? scenario.name : any->second;
+}
 
 LoadedScenario load_scenario_from_string(const std::string& text, const std::string& origin,
                                          const std::string& base_dir,
@@ -214,6 +232,7 @@ LoadedScenario load_scenario_from_string(const std::string& text, const std::str
   loaded.scenario = scenario_schema::read_scenario(root, fs::path(origin).stem().string());
   loaded.scenario_yaml = text;
   loaded.resolved_yaml = to_yaml(loaded.scenario);
+  collect_key_locations(root, "", loaded.key_locations);
   return loaded;
 }
 

@@ -4,6 +4,7 @@
 // value validated. Any problem throws InputError with file:line:column, key path, expected and
 // found.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,12 @@ struct LoadedScenario {
   Scenario scenario;
   std::string scenario_yaml;  // the top-level file's text, as read
   std::string resolved_yaml;  // the complete resolved scenario (every key), loadable again
+  /// "FILE:LINE:COLUMN" (or "--set KEY=VALUE") of every key given in the merged input, by dotted
+  /// path ("mpc.lambda_turn"), for errors found after loading.
+  std::map<std::string, std::string> key_locations;
+
+  /// The location of `dotted_key`, or of the scenario file when the key was not given.
+  std::string location_of(const std::string& dotted_key) const;
 };
 
 /// `overrides` are "dotted.key.path=YAML value" strings from --set, applied in order.

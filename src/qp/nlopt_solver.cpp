@@ -246,7 +246,25 @@ QpStatus NloptSlsqpSolver::run(const QpProblem& problem, QpSolution& solution) {
   last_result_ = static_cast<int>(result);
   solution.x = scale_.cwiseProduct(z_);
   solution.iterations = evaluations_;
-  return finish(map_result(result));
+  QpStatus status = map_result(result);
+  // NLopt may report success for a point it never made feasible (seen with redundant equality
+  // rows): a point outside the constraints by more than kFeasibilityCheckTol (1 + |side|) is
+  // not an optimum that may be applied, whatever NLopt says.
+  if (status == QpStatus::kOptimal) {
+    auto outside = [](double v, double lo, double up) {
+      return lo - v > kFeasibilityCheckTol * (1.0 + std::abs(lo)) ||
+             v - up > kFeasibilityCheckTol * (1.0 + std::abs(up));
+    };
+    for (int i = 0; i < n; ++i) {
+      if (outside(solution.x(i), problem.lb(i), problem.ub(i))) status = QpStatus::kSolverFailure;
+    }
+    for (int i = 0; i < m; ++i) {
+      if (outside(problem.C.row(i).dot(solution.x), problem.cl(i), problem.cu(i))) {
+        status = QpStatus::kSolverFailure;
+      }
+    }
+  }
+  return finish(status);
 }
 
 }  // namespace formation::qp

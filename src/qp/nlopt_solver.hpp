@@ -9,6 +9,11 @@
 // - Start: the unconstrained minimizer -H^{-1} g projected onto the bounds.
 // - iterations = number of objective evaluations; max_iterations is NLopt's maxeval.
 // - Multipliers: NLopt does not return them, so y_bounds and y_rows are set to zero.
+// - Status: NLopt's result mapped as SUCCESS/FTOL/XTOL/STOPVAL -> kOptimal, ROUNDOFF_LIMITED ->
+//   kRoundoffLimited, MAXEVAL/MAXTIME -> kIterationLimit, other failures -> kSolverFailure; a
+//   reported success whose point violates the constraints (beyond kFeasibilityCheckTol) is
+//   kSolverFailure too. lb > ub or cl > cu -> kInfeasible, H not positive definite or NaN ->
+//   kNumericalError, both before NLopt is called.
 // - Allocation: NLopt allocates inside nlopt_optimize (and this class when re-adding the
 //   constraints each solve); accepted for this reference backend. Never throws.
 
@@ -40,12 +45,17 @@ class NloptSlsqpSolver final : public QpSolver {
   int last_nlopt_result() const { return last_result_; }
 
   // Stopping tolerances handed to NLopt (relative, in the scaled variables).
+  // (Measured on the random and MPC-like test QPs: 1e-15 / 1e-13 is as accurate as any tighter
+  // pair and needs fewer evaluations; NLopt also stops when f stagnates, see nlopt's slsqp.c.)
   static constexpr double kFtolRel = 1e-15;
   static constexpr double kXtolRel = 1e-13;
   // A point counts as feasible for NLopt (which returns the best feasible point it evaluated)
   // when every row side is violated by at most kConstraintTol (1 + |bound|). With tolerance 0,
   // SLSQP's last iterates, off by round-off, count as infeasible and NLopt returns an early one.
   static constexpr double kConstraintTol = 1e-10;
+  // A reported success whose x lies outside a bound or row by more than this (relative, in the
+  // original variables) is returned as kSolverFailure.
+  static constexpr double kFeasibilityCheckTol = 1e-6;
 
  private:
   static double objective(unsigned n, const double* z, double* grad, void* data);

@@ -156,7 +156,7 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind) {
   return run;
 }
 
-std::optional<std::string> strict_convexity_problem(const Scenario& scenario) {
+std::optional<ConvexityProblem> strict_convexity_problem(const Scenario& scenario) {
   if (scenario.mpc.lambda_speed > 0.0 && scenario.mpc.lambda_turn > 0.0) return std::nullopt;
   const InitialConditions ic = initial_conditions(scenario);
   LeaderPositionSensor sensor(scenario.seed, scenario.sensors.leader_position_noise_m);
@@ -193,15 +193,16 @@ std::optional<std::string> strict_convexity_problem(const Scenario& scenario) {
       const double smallest = eig.eigenvalues().minCoeff();
       const double largest = eig.eigenvalues().maxCoeff();
       if (!(smallest > 1e-10 * largest)) {
+        const std::string key =
+            scenario.mpc.lambda_turn == 0.0 ? "mpc.lambda_turn" : "mpc.lambda_speed";
         std::ostringstream msg;
-        msg << (scenario.mpc.lambda_turn == 0.0 ? "mpc.lambda_turn" : "mpc.lambda_speed")
-            << ": expected a value that keeps every QP strictly convex, found "
+        msg << key << ": expected a value that keeps every QP strictly convex, found "
             << (scenario.mpc.lambda_turn == 0.0 ? scenario.mpc.lambda_turn
                                                 : scenario.mpc.lambda_speed)
             << " (the QP Hessian at linearization point (" << point.x() << ", " << point.y()
             << ") m with leader speed " << speed << " m/s has smallest eigenvalue " << smallest
             << " against largest " << largest << ")";
-        return msg.str();
+        return ConvexityProblem{key, msg.str()};
       }
     }
   }

@@ -51,8 +51,12 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind);
 
 /// With a zero lambda the QP may stop being strictly convex. Checks the condensed Hessian at
 /// every linearization point the run can use (characteristic points, the SMPC point) and every
-/// leader speed of the program; returns a message naming the key when one is not positive
-/// definite, nothing when every QP is strictly convex.
-std::optional<std::string> strict_convexity_problem(const Scenario& scenario);
+/// leader speed of the program; when one is not positive definite, returns the offending key
+/// ("mpc.lambda_turn") and a message "KEY: expected ..., found ...".
+struct ConvexityProblem {
+  std::string key;
+  std::string message;
+};
+std::optional<ConvexityProblem> strict_convexity_problem(const Scenario& scenario);
 
 }  // namespace formation

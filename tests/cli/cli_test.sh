@@ -77,5 +77,13 @@ expect_exit 2 "no subcommand" -- "$exe"
 expect_exit 2 "missing scenario file" -- "$exe" run does_not_exist.yaml -o x.h5
 [ ! -e x.h5 ] && ok "no file for a missing scenario" || bad "file for a missing scenario"
 
+# 10. A zero lambda that leaves a QP singular is refused with the key's location, exit 2.
+printf 'include: [%s/scenarios/paper_turn.yaml]\nformation: {target: [0, 0]}\nmpc:\n  lambda_turn: 0\n' "$src" >singular.yaml
+expect_exit 2 "singular QP refused" -- "$exe" run singular.yaml -o singular.h5
+grep -q "singular.yaml:4:3: mpc.lambda_turn: expected a value that keeps every QP strictly convex, found 0" err.txt \
+  && ok "singular QP message" || { bad "singular QP message"; cat err.txt; }
+[ ! -e singular.h5 ] && ok "no file for a singular QP" || bad "file written for a singular QP"
+expect_exit 0 "zero lambda_speed accepted" -- "$exe" run "$src/scenarios/paper_straight.yaml" -o zero.h5 --set mpc.lambda_speed=0
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -130,7 +130,8 @@ TEST(StrictConvexity, ZeroSpeedWeightIsFineZeroTurnWeightAtTheOriginIsNot) {
   s.target_m = Eigen::Vector2d::Zero();
   const auto problem = strict_convexity_problem(s);
   ASSERT_TRUE(problem.has_value());
-  EXPECT_NE(problem->find("mpc.lambda_turn"), std::string::npos) << *problem;
+  EXPECT_EQ(problem->key, "mpc.lambda_turn");
+  EXPECT_EQ(problem->message.rfind("mpc.lambda_turn: expected", 0), 0u) << problem->message;
 }
 
 }  // namespace
