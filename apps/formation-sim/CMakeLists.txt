@@ -1,4 +1,9 @@
-add_executable(formation-sim main.cpp run_command.cpp summary_table.cpp version.cpp)
+# The formation-sim command line. Sources by concern, each list in its own fragment:
+#   run.cmake       run and check (main.cpp, run_command, summary table, version)
+#   analysis.cmake  compare and diff
+add_executable(formation-sim)
+include(${CMAKE_CURRENT_SOURCE_DIR}/run.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/analysis.cmake)
 target_include_directories(formation-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_C_INCLUDE_DIRS}
                            ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(formation-sim PRIVATE

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "analysis_commands.hpp"
 #include "run_command.hpp"
 #include "version.hpp"
 
@@ -29,6 +30,8 @@ int main(int argc, char** argv) {
   check_cmd->add_option("scenario", check_path, "scenario YAML file")->required();
   check_cmd->add_option("--set", check_overrides, "KEY=VALUE override")->take_all();
 
+  const std::function<int()> run_analysis = formation::add_analysis_commands(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -50,5 +53,6 @@ int main(int argc, char** argv) {
     }
     return formation::run_command(run);
   }
-  return formation::check_command(check_path, check_overrides);
+  if (*check_cmd) return formation::check_command(check_path, check_overrides);
+  return run_analysis();
 }

@@ -70,7 +70,8 @@ InitialConditions initial_conditions(const Scenario& s) {
   return ic;
 }
 
-ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind) {
+ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
+                              const RunControl& control) {
   ClosedLoopRun run;
   run.kind = kind;
   const int num_steps = scenario.num_steps();
@@ -113,6 +114,9 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind) {
       rec.reference_y_m[k] = reference.y();
       samples_recorded = k + 1;
       if (k == num_steps) break;
+      if (control.stop_requested && control.stop_requested->load(std::memory_order_relaxed)) {
+        throw std::runtime_error("interrupted");
+      }
 
       // The follower knows its own pose and the leader's heading exactly (SPEC section 2).
       const RelativeState measured(measured_xy.x(), measured_xy.y(), truth(2));
@@ -140,6 +144,7 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind) {
       if (!finite_pose(follower) || !finite_pose(leader)) {
         throw std::runtime_error("non-finite state at t = " + std::to_string((k + 1) * dt) + " s");
       }
+      if (control.progress) control.progress(k + 1, num_steps);
     }
     rec.steps_done = num_steps;
     run.completed = true;

@@ -2,6 +2,8 @@
 // One controller flying the scenario's closed loop (SPEC section 2): exact plant, noisy leader
 // position, one control step per sample. Everything recorded at the sample times.
 
+#include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,9 +47,19 @@ struct InitialConditions {
 };
 InitialConditions initial_conditions(const Scenario& scenario);
 
+/// Observation and interruption of a run from outside (progress bars, signal handlers).
+struct RunControl {
+  /// Called after every step with (steps done, total steps). Empty: not called.
+  std::function<void(int, int)> progress;
+  /// Polled before every step; once true, the run stops there with completed = false and the
+  /// status text "interrupted" (what was recorded is kept).
+  const std::atomic<bool>* stop_requested = nullptr;
+};
+
 /// Flies the whole run. Never throws for a failing controller: a non-finite state or command,
 /// or an exception inside the controller, ends the run with completed = false and a status text.
-ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind);
+ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
+                              const RunControl& control = {});
 
 /// With a zero lambda the QP may stop being strictly convex. Checks the condensed Hessian at
 /// every linearization point the run can use (characteristic points, the SMPC point) and every
