@@ -1,10 +1,10 @@
 // Goldfarb-Idnani dual active-set method for the dense strictly convex QP of qp_problem.hpp.
 //
 // Reference: D. Goldfarb and A. Idnani, "A numerically stable dual method for solving strictly
-// convex quadratic programs", Mathematical Programming 27 (1983) 1-33. Section numbers and
-// symbols below (J, R, z, r, t1, t2, "S-pair") are the paper's; the update formulas follow its
-// section 4 ("the J = L^{-T} Q, R factorization"), as in Berwin Turlach's quadprog and Luca Di
-// Gaspero's QuadProg++.
+// convex quadratic programs", Mathematical Programming 27 (1983) 1-33. The symbols below (J, R,
+// z, r, t1, t2, "S-pair") and the step labels 1, 2(a)-(c) are the paper's; the factorization
+// updates are its J = L^{-T} Q, R scheme (as also used by Turlach's quadprog and Di Gaspero's
+// QuadProg++; no code is taken from either).
 //
 // Problem, with every side of every bound and row written as  n' x >= b :
 //   lower side of a_i (a'x >= lo):   n = +a,  b = +lo      (sign +1)
@@ -24,9 +24,11 @@
 //      (partial step t1: drop it from A and repeat step 2 with the same p). If z = 0 (n_p is a
 //      combination of the active normals) and no multiplier limits the dual step, the dual is
 //      unbounded: the problem is infeasible (paper, step 2(c)(i)).
-// Every iteration increases the dual objective, so no active set repeats (paper, Theorem 3).
+// Every step increases the dual objective (strictly, unless a step length is 0 at a degenerate
+// vertex), so no active set recurs and the method terminates (the paper proves finiteness);
+// max_iterations bounds it regardless.
 //
-// Factorization kept (paper, section 4): H = L L', J = L^{-T} Q where L^{-1} N = Q [R; 0] is a QR
+// Factorization kept: H = L L', J = L^{-T} Q where L^{-1} N = Q [R; 0] is a QR
 // factorization of the active normals N (n x q). Then with J = [J1 J2] (q and n - q columns)
 //   z = J2 J2' n_p                (primal step: H^{-1} projected on the null space of N')
 //   r = R^{-1} J1' n_p            (N^* n_p, the change of the active multipliers per unit step)
@@ -155,8 +157,7 @@ void ActiveSetSolver::compute_d(const QpProblem& problem, int index, double sign
   }
 }
 
-// a_index' x at the current x (C x must be current in cx_ for rows... recomputed here instead,
-// since x moves within step 2).
+// a_index' x at the current x (computed afresh: x moves within step 2, so cx_ is stale there).
 double ActiveSetSolver::constraint_value(const QpProblem& problem, int index) const {
   if (index < n_) return x_(index);
   const int row = index - n_;
@@ -165,7 +166,7 @@ double ActiveSetSolver::constraint_value(const QpProblem& problem, int index) co
   return s;
 }
 
-// Paper, section 4.1 (adding a constraint): rotate columns q..n-1 of J so that d = J' n_p becomes
+// Adding a constraint: rotate columns q..n-1 of J so that d = J' n_p becomes
 // (d1, +-||d2||, 0, ..., 0); then [R d1; 0 +-||d2||] is the new R and J1 gains one column.
 // A rotation G of columns (j-1, j) of J changes d to G' d: choose it to zero d(j).
 void ActiveSetSolver::add_active(int index, double sign, bool equality, double multiplier) {
@@ -198,7 +199,7 @@ void ActiveSetSolver::add_active(int index, double sign, bool equality, double m
   q_ = q + 1;
 }
 
-// Paper, section 4.2 (dropping a constraint): delete column `position` of R; the columns after it
+// Dropping a constraint: delete column `position` of R; the columns after it
 // leave R upper Hessenberg; Givens rotations on rows (k, k+1) restore the triangle, and the same
 // rotations on columns (k, k+1) of J keep J1' N = R (G R = (J G')' N).
 void ActiveSetSolver::drop_active(int position) {

@@ -189,8 +189,10 @@ QpStatus NloptSlsqpSolver::run(const QpProblem& problem, QpSolution& solution) {
     lbz_(i) = problem.lb(i) / scale_(i);
     ubz_(i) = problem.ub(i) / scale_(i);
   }
-  nlopt_set_lower_bounds(opt_, lbz_.data());
-  nlopt_set_upper_bounds(opt_, ubz_.data());
+  if (nlopt_set_lower_bounds(opt_, lbz_.data()) != NLOPT_SUCCESS ||
+      nlopt_set_upper_bounds(opt_, ubz_.data()) != NLOPT_SUCCESS) {
+    return finish(QpStatus::kSolverFailure);
+  }
 
   // Constraints: every finite side of every row with cl < cu; the rows with cl == cu as equalities.
   nlopt_remove_inequality_constraints(opt_);
@@ -224,15 +226,19 @@ QpStatus NloptSlsqpSolver::run(const QpProblem& problem, QpSolution& solution) {
       eq_tol_.push_back(kConstraintTol * (1.0 + std::abs(problem.cl(i))));
     }
   }
+  bool configured = true;
   if (!ineq_row_.empty()) {
-    nlopt_add_inequality_mconstraint(opt_, static_cast<unsigned>(ineq_row_.size()),
-                                     &NloptSlsqpSolver::inequalities, this, ineq_tol_.data());
+    configured &= nlopt_add_inequality_mconstraint(
+                      opt_, static_cast<unsigned>(ineq_row_.size()),
+                      &NloptSlsqpSolver::inequalities, this, ineq_tol_.data()) == NLOPT_SUCCESS;
   }
   if (!eq_row_.empty()) {
-    nlopt_add_equality_mconstraint(opt_, static_cast<unsigned>(eq_row_.size()),
-                                   &NloptSlsqpSolver::equalities, this, eq_tol_.data());
+    configured &= nlopt_add_equality_mconstraint(
+                      opt_, static_cast<unsigned>(eq_row_.size()), &NloptSlsqpSolver::equalities,
+                      this, eq_tol_.data()) == NLOPT_SUCCESS;
   }
-  nlopt_set_maxeval(opt_, std::max(settings_.max_iterations, 1));
+  configured &= nlopt_set_maxeval(opt_, std::max(settings_.max_iterations, 1)) == NLOPT_SUCCESS;
+  if (!configured) return finish(QpStatus::kSolverFailure);
 
   // Start: the unconstrained minimizer, projected onto the bounds (in z).
   const Eigen::VectorXd x_free = llt.solve(-problem.g);

@@ -1,1 +1,18 @@
-# tests of this area
+# Tests of formation::qp (each file states the truth it checks against).
+formation_add_test(test_qp
+  SOURCES random_qp_test.cpp closed_form_test.cpp kkt_test.cpp
+  LIBS formation::qp)
+
+# Allocation test: its own binary, compiling the active-set solver's sources itself with
+# EIGEN_RUNTIME_NO_MALLOC and assertions enabled (-UNDEBUG: Eigen's guard is an eigen_assert), so
+# every Eigen function in the binary carries the same check (no ODR mix with the library build),
+# and a counting replacement of operator new that must not leak into other test binaries.
+formation_add_test(test_qp_no_malloc
+  SOURCES no_malloc_test.cpp
+          ${PROJECT_SOURCE_DIR}/src/qp/active_set_solver.cpp
+          ${PROJECT_SOURCE_DIR}/src/qp/qp_problem.cpp
+  LIBS Eigen3::Eigen)
+target_include_directories(test_qp_no_malloc PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_qp_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(test_qp_no_malloc PRIVATE -UNDEBUG)
+target_compile_features(test_qp_no_malloc PRIVATE cxx_std_17)

@@ -25,7 +25,7 @@
 #include "qp/kkt.hpp"
 #include "qp/qp_problem.hpp"
 
-namespace formation::qp::testing {
+namespace formation::qp::testutil {
 
 /// Relative tolerance of the KKT checks (the brief's 1e-8, scaled as in kkt_holds).
 inline constexpr double kKktTol = 1e-8;
@@ -108,4 +108,4 @@ inline ::testing::AssertionResult second_point_consistent(const QpProblem& qp,
          << (f2 - f_star) << " + " << wv << " + " << slack << " = " << rhs;
 }
 
-}  // namespace formation::qp::testing
+}  // namespace formation::qp::testutil

@@ -17,7 +17,7 @@
 
 #include "qp/qp_problem.hpp"
 
-namespace formation::qp::testing {
+namespace formation::qp::testutil {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -187,4 +187,4 @@ inline QpProblem mpc_like_qp(std::mt19937_64& rng, int horizon, bool tall_random
   return qp;
 }
 
-}  // namespace formation::qp::testing
+}  // namespace formation::qp::testutil

@@ -24,8 +24,8 @@
 namespace formation::qp {
 namespace {
 
-using testing::kkt_holds;
-using testing::second_point_consistent;
+using testutil::kkt_holds;
+using testutil::second_point_consistent;
 
 constexpr double kAgreementTol = 1e-6;    // ||x_as - x_nl||_inf <= kAgreementTol (1 + ||x||_inf)
 constexpr double kMinAgreement = 0.95;    // fraction of NLopt successes that must agree
@@ -52,7 +52,7 @@ bool check_one(const QpProblem& qp, ActiveSetSolver& active_set, NloptSlsqpSolve
   const ::testing::AssertionResult kkt = kkt_holds(qp, sol);
   EXPECT_TRUE(kkt) << label;
   if (!kkt) return false;
-  EXPECT_NEAR(sol.objective, testing::objective(qp, sol.x),
+  EXPECT_NEAR(sol.objective, testutil::objective(qp, sol.x),
               1e-12 * (1.0 + std::abs(sol.objective)))
       << label;
   tally.max_iterations = std::max(tally.max_iterations, sol.iterations);
@@ -101,9 +101,9 @@ TEST(qpRandom, ActiveSetIsOptimalAndAgreesWithNlopt) {
   NloptSlsqpSolver nlopt(QpSettings{5000});
   Tally tally;
   for (int k = 0; k < kCount; ++k) {
-    const int n = testing::uniform_int(rng, 1, 30);
-    const int m = testing::uniform_int(rng, 0, 2 * n);
-    const QpProblem qp = testing::random_qp(rng, n, m);
+    const int n = testutil::uniform_int(rng, 1, 30);
+    const int m = testutil::uniform_int(rng, 0, 2 * n);
+    const QpProblem qp = testutil::random_qp(rng, n, m);
     const std::string label = "random QP " + std::to_string(k) + " (n " + std::to_string(n) +
                               ", m " + std::to_string(m) + ")";
     if (!check_one(qp, active_set, nlopt, tally, label)) break;
@@ -116,14 +116,15 @@ class qpMpcLike : public ::testing::TestWithParam<int> {};
 
 TEST_P(qpMpcLike, ActiveSetIsOptimalAndAgreesWithNlopt) {
   const int horizon = GetParam();
-  constexpr int kCountPerVariant = 150;
+  // NLopt dominates the run time, most of all at N = 20 (n = 40): fewer problems there.
+  const int kCountPerVariant = horizon >= 20 ? 60 : 150;
   std::mt19937_64 rng(777 + horizon);
   ActiveSetSolver active_set(QpSettings{1000});
   NloptSlsqpSolver nlopt(QpSettings{5000});
   Tally tally;
   for (int variant = 0; variant < 2; ++variant) {
     for (int k = 0; k < kCountPerVariant; ++k) {
-      const QpProblem qp = testing::mpc_like_qp(rng, horizon, variant == 1);
+      const QpProblem qp = testutil::mpc_like_qp(rng, horizon, variant == 1);
       const std::string label = std::string(variant == 1 ? "random tall G" : "model G") +
                                 " N " + std::to_string(horizon) + " #" + std::to_string(k);
       if (!check_one(qp, active_set, nlopt, tally, label)) break;
