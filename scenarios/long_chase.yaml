@@ -1,0 +1,15 @@
+# A long chase: the follower starts 2 km behind the leader and must close to 50 m behind. With
+# both at 40 m/s and the speed limited to 45 m/s, closing takes minutes at the limit: the
+# reference (16) runs far ahead of what the aircraft can do, the speed bound is active for most
+# of the run, and the characteristic points (on the x reference) are spread along the whole
+# approach. The `compare` verdict is in the README.
+name: long_chase
+description: Straight leader; follower from 2000 m behind to 50 m behind.
+include: [../configs/paper.yaml]
+duration: 600
+leader:
+  heading: 0
+follower:
+  relative: [-2000, 0]
+formation:
+  target: [-50, 0]
