@@ -2,7 +2,11 @@
 # both at 40 m/s and the speed limited to 45 m/s, closing takes minutes at the limit: the
 # reference (16) runs far ahead of what the aircraft can do, the speed bound is active for most
 # of the run, and the characteristic points (on the x reference) are spread along the whole
-# approach. The `compare` verdict is in the README.
+# approach.
+#
+# `compare` (seed 1): no significant difference (IAE ratio 0.9999, both settle at 393.4 s); with
+# `--set mpc.smpc_point=initial` still no significant difference (0.996), though SMPC never gets
+# within 2 m (final error 7.8 m).
 name: long_chase
 description: Straight leader; follower from 2000 m behind to 50 m behind.
 include: [../configs/paper.yaml]
