@@ -31,6 +31,8 @@ if(FORMATION_WERROR)
   target_compile_options(formation_warnings INTERFACE -Werror)
 endif()
 
+include(cmake/sanitize.cmake)  # FORMATION_SANITIZE, FORMATION_FUZZ
+
 # Layering (lower never includes higher): model < reference < qp < mpc < sim < io < apps.
 add_subdirectory(src/model)
 add_subdirectory(src/reference)
@@ -38,10 +40,20 @@ add_subdirectory(src/qp)
 add_subdirectory(src/mpc)
 add_subdirectory(src/sim)
 add_subdirectory(src/io)
+add_subdirectory(src/analysis)
 add_subdirectory(apps/formation-sim)
+# The benchmark of issue 4 (Debian's libbenchmark-dev); skipped when it is not installed.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(apps/formation-bench)
+endif()
 
 if(FORMATION_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(FORMATION_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -1,9 +1,67 @@
 #include "analysis_commands.hpp"
 
+#include <memory>
+
+#include "compare_command.hpp"
+#include "diff_command.hpp"
+
 namespace formation {
 
-std::function<int()> add_analysis_commands(CLI::App& /*app*/) {
-  return [] { return -1; };
+std::function<int()> add_analysis_commands(CLI::App& app) {
+  // Owned by the returned function: CLI11 writes the parsed values into them.
+  auto compare = std::make_shared<CompareOptions>();
+  auto diff = std::make_shared<DiffCommandOptions>();
+
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare",
+      "the controllers of one result file side by side, and the SMPC-vs-MMPC verdict");
+  compare_cmd->footer(
+      "Rows: every metric of the controller groups (SPEC section 4) and 'completed'; columns:\n"
+      "each controller and the ratio mmpc/smpc. Verdict (SPEC section 6): 'MMPC better' when\n"
+      "MMPC's IAE is below (1 - tolerance) x SMPC's and it settles no later (never settled =\n"
+      "later than any time); 'SMPC better' the mirror case; else 'no significant difference'.\n"
+      "Exit codes: 0 success; 1 --expect not met; 2 not a formation-sim result file, or\n"
+      "--expect given and no verdict possible (no smpc or mmpc group, a run incomplete).");
+  compare_cmd->add_option("result", compare->result_path, "formation-sim result file (HDF5)")
+      ->required();
+  compare_cmd->add_option("--tolerance", compare->tolerance,
+                          "relative IAE difference below which there is no winner")
+      ->default_val(0.02);
+  compare_cmd->add_option("--expect", compare->expect,
+                          "exit 1 unless the verdict is 'MMPC better' (mmpc-better) or anything "
+                          "but 'SMPC better' (no-worse)")
+      ->check(CLI::IsMember({"mmpc-better", "no-worse"}));
+  compare_cmd->add_flag("--json", compare->json,
+                        "print controllers, metrics, ratios, verdict and tolerance as JSON "
+                        "(NaN and infinity as null)");
+
+  CLI::App* diff_cmd = app.add_subcommand(
+      "diff", "regression check: a candidate result file against a baseline");
+  diff_cmd->footer(
+      "Equal means: the same controller groups; the same datasets with the same shapes and\n"
+      "units; every dataset value and every metric attribute (and 'completed') within\n"
+      "|baseline - candidate| <= atol + rtol |baseline|, NaN equal to NaN. Not compared (not\n"
+      "reproducible): datasets solver/solve_time_us, solver/qp_time_us and metrics\n"
+      "solve_time_*_us, qp_time_*_us. Prints per controller the first differing dataset with\n"
+      "its index, both values and the difference, and how many datasets differ.\n"
+      "Exit codes: 0 equal within tolerance; 1 regression; 2 unusable input (missing file, not\n"
+      "a formation-sim result file, bad tolerance).");
+  diff_cmd->add_option("baseline", diff->baseline_path, "reference result file (HDF5)")
+      ->required();
+  diff_cmd->add_option("candidate", diff->candidate_path, "result file to check (HDF5)")
+      ->required();
+  diff_cmd->add_option("--rtol", diff->tolerances.rtol, "relative tolerance")
+      ->default_val(diff->tolerances.rtol);
+  diff_cmd->add_option("--atol", diff->tolerances.atol, "absolute tolerance, in each value's units")
+      ->default_val(diff->tolerances.atol);
+  diff_cmd->add_flag("--metrics-only", diff->tolerances.metrics_only,
+                     "compare only the metric attributes of the controller groups");
+
+  return [=]() -> int {
+    if (*compare_cmd) return compare_command(*compare);
+    if (*diff_cmd) return diff_command(*diff);
+    return -1;
+  };
 }
 
 }  // namespace formation

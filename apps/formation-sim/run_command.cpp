@@ -1,6 +1,9 @@
 #include "run_command.hpp"
 
 #include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <utility>
@@ -8,6 +11,8 @@
 #include "io/result_file.hpp"
 #include "io/scenario_loader.hpp"
 #include "io/summary_csv.hpp"
+#include "progress.hpp"
+#include "signals.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/metrics.hpp"
 #include "sim/result_export.hpp"
@@ -88,17 +93,39 @@ int run_command(const RunOptions& options) {
     return 3;
   }
 
+  // SIGINT/SIGTERM from here on: the loop stops at the next step, the results so far are
+  // written (completed = 0), and the exit code is 128 + the signal's number.
+  const std::atomic<bool>& stop_requested = install_stop_signal_handlers();
+  const int num_controllers = static_cast<int>(scenario.controllers.size());
+  ProgressBar bar(progress_bar_wanted(options.quiet), num_controllers);
+  RunControl control;
+  control.stop_requested = &stop_requested;
+  control.progress = [&bar](int done, int total) { bar.update(done, total); };
+
   std::vector<ControllerResult> results;
   bool all_completed = true;
-  for (const std::string& name : scenario.controllers) {
+  for (int i = 0; i < num_controllers; ++i) {
+    const std::string& name = scenario.controllers[i];
     const ControllerKind kind = *controller_kind_from_name(name);
-    const ClosedLoopRun run = run_closed_loop(scenario, kind);
+    // A controller not yet started when the signal came still gets its group (the initial
+    // sample only, completed = 0), so every file lists every controller of its scenario.
+    const bool started = !stop_requested.load();
+    bar.begin_controller(i, name);
+    ClosedLoopRun run = run_closed_loop(scenario, kind, control);
+    if (!started) run.status_text = "not run: interrupted before it started";
     results.push_back(to_controller_result(scenario, run, compute_metrics(scenario, run)));
     if (!run.completed) {
       all_completed = false;
+      bar.clear();
       std::cerr << "formation-sim: controller " << name << " stopped early: " << run.status_text
                 << "\n";
     }
+  }
+  bar.clear();
+  const int stop_signal = stop_requested.load() ? received_stop_signal() : 0;
+  if (stop_signal != 0) {
+    std::cerr << "formation-sim: interrupted by " << (stop_signal == SIGINT ? "SIGINT" : "SIGTERM")
+              << ": writing the results so far to " << output << "\n";
   }
 
   RunMetadata metadata;
@@ -112,7 +139,8 @@ int run_command(const RunOptions& options) {
   metadata.dt_s = scenario.dt_s;
   try {
     write_result_file(output, metadata, results);
-    if (!options.summary_csv_path.empty()) {
+    // An interrupted run adds no summary row: a sweep must not take it for a finished point.
+    if (!options.summary_csv_path.empty() && stop_signal == 0) {
       std::vector<std::pair<std::string, std::string>> sets;
       for (const std::string& o : options.overrides) sets.push_back(split_override(o));
       append_summary_csv(options.summary_csv_path, scenario.name, sets, results);
@@ -120,11 +148,15 @@ int run_command(const RunOptions& options) {
   } catch (const InputError& e) {
     std::cerr << "formation-sim: " << e.what() << "\n";
     return 2;
+  } catch (const IoError& e) {
+    std::cerr << "formation-sim: " << e.what() << std::endl;
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "formation-sim: " << e.what() << "\n";
     return 3;
   }
 
+  if (stop_signal != 0) return 128 + stop_signal;  // 130 SIGINT, 143 SIGTERM
   if (!options.quiet) {
     print_summary_table(std::cout, scenario, results);
     std::cout << "results: " << output << "\n";

@@ -13,8 +13,13 @@
 
 #include <hdf5.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <cstdint>
 #include <filesystem>
 #include <mutex>
@@ -329,14 +334,20 @@ void write_controller(hid_t file, const ControllerResult& result, const WriteCon
   group.close("cannot close group " + squote(name));
 }
 
-/// Writes the complete file at `file_path` (an existing file is truncated) and closes it.
-void write_hdf5(const std::string& file_path, const RunMetadata& meta,
-                const std::vector<ControllerResult>& controllers) {
+/// Builds the complete file in memory (HDF5's core driver, no backing store) and returns its
+/// image. HDF5 never touches the disk: a full disk or an I/O error is met by write_image, with
+/// errno, instead of inside HDF5 (whose 1.10 exit-time cleanup crashes on a file whose close
+/// failed half-way).
+std::vector<unsigned char> build_hdf5_image(const std::string& file_name, const RunMetadata& meta,
+                                            const std::vector<ControllerResult>& controllers) {
+  const std::string& file_path = file_name;
   Hid fcpl = checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "cannot create property list");
   set_group_properties(fcpl.get());
   Hid fapl = checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot create property list");
   // H5Fclose fails instead of silently keeping the file open should an object remain open.
   check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI), "cannot set file close degree");
+  check(H5Pset_fapl_core(fapl.get(), std::size_t{1} << 20, /*backing_store=*/0),
+        "cannot select the in-memory file driver");
 
   WriteContext ctx;
   ctx.gcpl = checked(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, "cannot create property list");
@@ -363,7 +374,34 @@ void write_hdf5(const std::string& file_path, const RunMetadata& meta,
     for (const ControllerResult& c : controllers) write_controller(r, c, ctx);
     root.close("cannot close the root group");
   }
+  check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "cannot flush HDF5 file " + squote(file_path));
+  const ssize_t size = check(H5Fget_file_image(file.get(), nullptr, 0),
+                             "cannot size the image of HDF5 file " + squote(file_path));
+  std::vector<unsigned char> image(static_cast<std::size_t>(size));
+  check(H5Fget_file_image(file.get(), image.data(), image.size()),
+        "cannot copy the image of HDF5 file " + squote(file_path));
   file.close("cannot close HDF5 file " + squote(file_path));
+  return image;
+}
+
+/// Writes `image` to the (existing, empty) file at `path` with POSIX calls, reporting errno.
+void write_image(const std::string& path, const std::vector<unsigned char>& image) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) throw Failure("cannot open " + squote(path) + " (" + std::strerror(errno) + ")");
+  std::size_t written = 0;
+  while (written < image.size()) {
+    const ssize_t n = ::write(fd, image.data() + written, image.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      ::close(fd);
+      throw Failure("cannot write " + squote(path) + " (" + std::strerror(err) + ")");
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) {
+    throw Failure("cannot close " + squote(path) + " (" + std::strerror(errno) + ")");
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -583,7 +621,7 @@ void write_result_file(const std::string& path, const RunMetadata& metadata,
   QuietHdf5Errors quiet;
   AtomicFile out(path, prefix);  // removes the temporary file unless committed
   try {
-    write_hdf5(out.temp_path(), metadata, controllers);
+    write_image(out.temp_path(), build_hdf5_image(out.temp_path(), metadata, controllers));
   } catch (const Failure& e) {
     throw IoError(prefix + ": " + e.what());
   }

@@ -97,6 +97,7 @@ std::string to_yaml(const Scenario& s) {
   out << "  solver: " << to_string(s.mpc.solver) << "\n";
   out << "  max_models: " << s.mpc.max_models << "\n";
   out << "  qp_max_iterations: " << s.mpc.qp_max_iterations << "\n";
+  out << "  warm_start: " << (s.mpc.warm_start ? "true" : "false") << "\n";
 
   out << "sensors:\n";
   out << "  leader_position_noise: " << number(s.sensors.leader_position_noise_m) << "\n";

@@ -66,7 +66,7 @@ const SchemaMap& mpc_schema() {
                               value_key("lambda_turn"), value_key("e_max"),
                               value_key("model_axis"), value_key("smpc_point"),
                               value_key("solver"), value_key("max_models"),
-                              value_key("qp_max_iterations")}};
+                              value_key("qp_max_iterations"), value_key("warm_start")}};
   return map;
 }
 const SchemaMap& sensors_schema() {
@@ -175,6 +175,13 @@ int read_int(const Node& node, const std::string& path, int lo, int hi) {
          yaml::describe(node));
   }
   return static_cast<int>(value);
+}
+
+bool read_bool(const Node& node, const std::string& path) {
+  if (!node.is_scalar() || yaml::scalar_type(node) != ScalarType::kBool) {
+    fail(node.where, path, "true or false", yaml::describe(node));
+  }
+  return node.scalar == "true" || node.scalar == "True" || node.scalar == "TRUE";
 }
 
 std::uint64_t read_uint64(const Node& node, const std::string& path) {
@@ -496,6 +503,7 @@ Scenario read_scenario(const Node& root, const std::string& default_name) {
   if (const Node* n = mpc.get("qp_max_iterations")) {
     m.qp_max_iterations = read_int(*n, "mpc.qp_max_iterations", 1, kIntMax);
   }
+  if (const Node* n = mpc.get("warm_start")) m.warm_start = read_bool(*n, "mpc.warm_start");
 
   const Section sensors(top.get("sensors"), sensors_schema(), "sensors", top.where());
   if (const Node* n = sensors.get("leader_position_noise")) {

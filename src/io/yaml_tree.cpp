@@ -56,6 +56,18 @@ std::string join_path(const std::string& parent, const std::string& key) {
   throw InputError(where.str() + ": " + what);
 }
 
+/// Nodes in one file's tree after aliases are expanded (a scenario has about a hundred). Without
+/// a bound, nested aliases ("billion laughs", found by fuzz/fuzz_scenario_loader) expand
+/// exponentially: a 500-byte file took gigabytes and minutes.
+constexpr std::size_t kMaxNodes = 100000;
+
+std::size_t count_nodes(const Node& node) {
+  std::size_t count = 1;
+  for (const Node& item : node.items) count += count_nodes(item);
+  for (const MapEntry& entry : node.entries) count += count_nodes(entry.value);
+  return count;
+}
+
 /// Builds a Node tree from yaml-cpp's events, checking keys as they arrive.
 class TreeBuilder : public YAML::EventHandler {
  public:
@@ -80,6 +92,7 @@ class TreeBuilder : public YAML::EventHandler {
     if (it == anchors_.end()) {
       fail(at(mark), current_path() + ": expected an alias of a complete node, found a recursive alias");
     }
+    add_nodes(count_nodes(it->second) - 1, at(mark));
     complete(it->second, 0);
   }
 
@@ -158,7 +171,18 @@ class TreeBuilder : public YAML::EventHandler {
     complete(std::move(frame.node), frame.anchor);
   }
 
+  void add_nodes(std::size_t count, const SourceLocation& where) {
+    nodes_ += count;
+    if (nodes_ > kMaxNodes) {
+      const std::string path = current_path();
+      fail(where, (path.empty() ? std::string() : path + ": ") + "expected at most " +
+                         std::to_string(kMaxNodes) +
+                         " YAML nodes (aliases expanded), found more");
+    }
+  }
+
   void complete(Node node, YAML::anchor_t anchor) {
+    add_nodes(1, node.where);
     if (anchor != 0) anchors_[anchor] = node;
     if (stack_.empty()) {
       root_ = std::move(node);
@@ -196,6 +220,7 @@ class TreeBuilder : public YAML::EventHandler {
   bool with_positions_;
   std::vector<Frame> stack_;
   std::map<YAML::anchor_t, Node> anchors_;
+  std::size_t nodes_ = 0;
   std::optional<Node> root_;
   SourceLocation document_start_;
 };

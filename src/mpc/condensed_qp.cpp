@@ -12,38 +12,31 @@ void CondensedQp::setup(int horizon) {
   gamma_.setZero(2 * horizon, 2 * horizon);
   free_.setZero(2 * horizon);
   free_outputs_.setZero(2 * horizon);
+  points_m_.setZero(2, horizon);
 }
 
-void CondensedQp::build(const PredictionProblem& p, const MpcSettings& mpc,
-                        const LimitsSettings& limits, qp::QpProblem& qp) {
+// Outputs with u = 0: A^i s_0 + sum A^q c = (x_0 - i v_l dt, y_0 + i a psi_0), plus e(k); and f,
+// the same minus the reference.
+void CondensedQp::fill_free_response(const PredictionProblem& p) {
   const int n = horizon_;
   const double dt = p.dt_s;
-  // A = I + a E_23 with a = v_l dt, so A^q = I + q a E_23, and A^q c = c (c has no psi part).
-  // Output rows of A^q B(p_m): x: dt [1, y^m];  y: dt [0, -x^m + q a].
   const double a = p.leader_speed_mps * dt;
   const RelativeState& s0 = p.initial_state;
-  for (int i = 1; i <= n; ++i) {  // output y_hat_i, rows 2(i-1) (x) and 2(i-1)+1 (y)
+  dt_s_ = dt;
+  a_ = a;
+  points_m_ = p.linearization_points_m;  // same size: no allocation
+  for (int i = 1; i <= n; ++i) {
     const int rx = 2 * (i - 1), ry = rx + 1;
-    for (int m = 0; m < n; ++m) {
-      const int cv = 2 * m, cw = cv + 1;
-      if (m < i) {
-        const int q = i - 1 - m;  // powers of A between transition m and output i
-        gamma_(rx, cv) = dt;
-        gamma_(rx, cw) = dt * p.linearization_points_m(1, m);
-        gamma_(ry, cv) = 0.0;
-        gamma_(ry, cw) = dt * (-p.linearization_points_m(0, m) + q * a);
-      } else {
-        gamma_(rx, cv) = gamma_(rx, cw) = gamma_(ry, cv) = gamma_(ry, cw) = 0.0;
-      }
-    }
     free_outputs_(rx) = s0(0) - i * p.leader_speed_mps * dt + p.correction_m.x();
     free_outputs_(ry) = s0(1) + i * a * s0(2) + p.correction_m.y();
     free_(rx) = free_outputs_(rx) - p.reference_m(0, i - 1);
     free_(ry) = free_outputs_(ry) - p.reference_m(1, i - 1);
   }
+}
 
-  qp.H.noalias() = 2.0 * gamma_.transpose() * gamma_;
-  qp.g.noalias() = 2.0 * gamma_.transpose() * free_;
+void CondensedQp::fill_bounds_rows_constant(const PredictionProblem& p, const MpcSettings& mpc,
+                                            const LimitsSettings& limits, qp::QpProblem& qp) {
+  const int n = horizon_;
   for (int m = 0; m < n; ++m) {
     qp.H(2 * m, 2 * m) += 2.0 * mpc.lambda_speed;
     qp.H(2 * m + 1, 2 * m + 1) += 2.0 * mpc.lambda_turn;
@@ -68,9 +61,111 @@ void CondensedQp::build(const PredictionProblem& p, const MpcSettings& mpc,
               mpc.lambda_speed * n * p.previous_speed_mps * p.previous_speed_mps;
 }
 
+// Structure. A = I + a E_23 with a = v_l dt, so A^q = I + q a E_23, and A^q c = c (c has no psi
+// part). Output j = i - 1 (0-based, y_hat_{j+1}) depends on transition m <= j through
+//   x row: dt [1, y^m],   y row: dt [0, beta_m + (j - M) a]  with  beta_m = -x^m + (M - m) a
+// for any reference index M <= j (the power of A is q = j - m). For columns m, l the outputs
+// j = M..N-1 with M = max(m, l) see both; with c = N - M of them, T1 = sum (j - M) =
+// c (c-1)/2 and T2 = sum (j - M)^2 = (c-1) c (2c-1)/6:
+//   (G'G)(v_m, v_l) = dt^2 c,   (G'G)(v_m, w_l) = dt^2 y^l c,
+//   (G'G)(w_m, w_l) = dt^2 [ y^m y^l c + beta_m beta_l c + a (beta_m + beta_l) T1 + a^2 T2 ].
+// (beta measured from M keeps the terms of one sign: no cancellation.) And with suffix sums
+// Fx(m) = sum_{j>=m} f_x(j), Fy(m) likewise, D(m) = sum_{j>=m} (j - m) f_y(j) = D(m+1) + Fy(m+1):
+//   (G'f)(v_m) = dt Fx(m),   (G'f)(w_m) = dt [ y^m Fx(m) - x^m Fy(m) + a D(m) ].
+// O(N^2) against the O(N^3) of the dense product (build_dense), with the same H and g to
+// round-off (tests/core/condensed_qp_test.cpp compares them).
+void CondensedQp::build(const PredictionProblem& p, const MpcSettings& mpc,
+                        const LimitsSettings& limits, qp::QpProblem& qp) {
+  const int n = horizon_;
+  fill_free_response(p);
+  const double dt = p.dt_s;
+  const double a = a_;
+  const double dt2x2 = 2.0 * dt * dt;
+  const Eigen::Matrix2Xd& pts = p.linearization_points_m;
+  for (int l = 0; l < n; ++l) {
+    const double xl = pts(0, l), yl = pts(1, l);
+    for (int m = 0; m <= l; ++m) {  // M = l
+      const double xm = pts(0, m), ym = pts(1, m);
+      const double c = n - l;
+      const double t1 = 0.5 * c * (c - 1.0);
+      const double t2 = (c - 1.0) * c * (2.0 * c - 1.0) / 6.0;
+      const double beta_m = -xm + (l - m) * a;
+      const double beta_l = -xl;
+      const double vv = dt2x2 * c;
+      const double vw_ml = dt2x2 * yl * c;  // (v_m, w_l)
+      const double vw_lm = dt2x2 * ym * c;  // (v_l, w_m)
+      const double ww = dt2x2 * (ym * yl * c + beta_m * beta_l * c + a * (beta_m + beta_l) * t1 +
+                                 a * a * t2);
+      const int vm = 2 * m, wm = vm + 1, vl = 2 * l, wl = vl + 1;
+      qp.H(vm, vl) = qp.H(vl, vm) = vv;
+      qp.H(vm, wl) = qp.H(wl, vm) = vw_ml;
+      qp.H(vl, wm) = qp.H(wm, vl) = vw_lm;
+      qp.H(wm, wl) = qp.H(wl, wm) = ww;
+    }
+  }
+  double fx = 0.0, fy = 0.0, d = 0.0;
+  for (int m = n - 1; m >= 0; --m) {
+    d += fy;  // D(m) = D(m+1) + Fy(m+1), before Fy gains f_y(m)
+    fx += free_(2 * m);
+    fy += free_(2 * m + 1);
+    qp.g(2 * m) = 2.0 * dt * fx;
+    qp.g(2 * m + 1) = 2.0 * dt * (pts(1, m) * fx - pts(0, m) * fy + a * d);
+  }
+  fill_bounds_rows_constant(p, mpc, limits, qp);
+}
+
+void CondensedQp::build_dense(const PredictionProblem& p, const MpcSettings& mpc,
+                              const LimitsSettings& limits, qp::QpProblem& qp) {
+  const int n = horizon_;
+  fill_free_response(p);
+  const double dt = p.dt_s;
+  const double a = a_;
+  // Output rows of A^q B(p_m): x: dt [1, y^m];  y: dt [0, -x^m + q a].
+  for (int i = 1; i <= n; ++i) {  // output y_hat_i, rows 2(i-1) (x) and 2(i-1)+1 (y)
+    const int rx = 2 * (i - 1), ry = rx + 1;
+    for (int m = 0; m < n; ++m) {
+      const int cv = 2 * m, cw = cv + 1;
+      if (m < i) {
+        const int q = i - 1 - m;  // powers of A between transition m and output i
+        gamma_(rx, cv) = dt;
+        gamma_(rx, cw) = dt * p.linearization_points_m(1, m);
+        gamma_(ry, cv) = 0.0;
+        gamma_(ry, cw) = dt * (-p.linearization_points_m(0, m) + q * a);
+      } else {
+        gamma_(rx, cv) = gamma_(rx, cw) = gamma_(ry, cv) = gamma_(ry, cw) = 0.0;
+      }
+    }
+  }
+  qp.H.noalias() = 2.0 * gamma_.transpose() * gamma_;
+  qp.g.noalias() = 2.0 * gamma_.transpose() * free_;
+  fill_bounds_rows_constant(p, mpc, limits, qp);
+}
+
 void CondensedQp::predict_outputs(const Eigen::VectorXd& u, Eigen::Matrix2Xd& outputs) const {
-  const Eigen::VectorXd y = free_outputs_ + gamma_ * u;
-  outputs = Eigen::Map<const Eigen::Matrix2Xd>(y.data(), 2, horizon_);
+  // y_hat_i = free output + sum_{m < i} dt [v_m + y^m w_m ;  (-x^m + (i-1-m) a) w_m].
+  outputs.resize(2, horizon_);
+  for (int i = 1; i <= horizon_; ++i) {
+    double x = free_outputs_(2 * (i - 1)), y = free_outputs_(2 * (i - 1) + 1);
+    for (int m = 0; m < i; ++m) {
+      const double v = u(2 * m), w = u(2 * m + 1);
+      x += dt_s_ * (v + points_m_(1, m) * w);
+      y += dt_s_ * (-points_m_(0, m) + (i - 1 - m) * a_) * w;
+    }
+    outputs(0, i - 1) = x;
+    outputs(1, i - 1) = y;
+  }
+}
+
+void shift_active_set(const qp::QpActiveSet& current, qp::QpActiveSet& next) {
+  const int n = static_cast<int>(current.bounds.size()) / 2;  // horizon
+  const int rows = static_cast<int>(current.rows.size());
+  for (int m = 0; m < n; ++m) {
+    const int from = std::min(m + 1, n - 1);
+    next.bounds(2 * m) = current.bounds(2 * from);
+    next.bounds(2 * m + 1) = current.bounds(2 * from + 1);
+  }
+  for (int r = 0; r < rows; ++r) next.rows(r) = current.rows(std::min(r + 1, rows - 1));
+  if (rows > 0 && current.rows(0) != 0) next.bounds(0) = current.rows(0);
 }
 
 double evaluate_cost_by_simulation(const PredictionProblem& p, const MpcSettings& mpc,

@@ -36,8 +36,14 @@ class CondensedQp {
   int horizon() const { return horizon_; }
 
   /// Fills `qp` (already sized by setup's dimensions) for one step. Allocation-free.
+  /// O(N^2): H and g in closed form from the structure A = I + a E_23 (see the .cpp).
   void build(const PredictionProblem& problem, const MpcSettings& mpc,
              const LimitsSettings& limits, qp::QpProblem& qp);
+
+  /// The same QP by the generic dense products H = 2 (Gamma'Gamma + R), g = 2 Gamma' f
+  /// (O(N^3)); kept as the second method for tests and the benchmark. Allocation-free.
+  void build_dense(const PredictionProblem& problem, const MpcSettings& mpc,
+                   const LimitsSettings& limits, qp::QpProblem& qp);
 
   /// J of (39) = qp objective + constant_term() for the last build.
   double constant_term() const { return constant_; }
@@ -46,12 +52,25 @@ class CondensedQp {
   void predict_outputs(const Eigen::VectorXd& u, Eigen::Matrix2Xd& outputs) const;
 
  private:
+  void fill_free_response(const PredictionProblem& problem);
+  void fill_bounds_rows_constant(const PredictionProblem& problem, const MpcSettings& mpc,
+                                 const LimitsSettings& limits, qp::QpProblem& qp);
+
   int horizon_ = 0;
+  double dt_s_ = 0.0;
+  double a_ = 0.0;                 // v_l dt of the last build
+  Eigen::Matrix2Xd points_m_;      // 2 x N: linearization points of the last build
   Eigen::MatrixXd gamma_;     // 2N x 2N: outputs (x_1, y_1, ..., x_N, y_N) from inputs
   Eigen::VectorXd free_;      // 2N: outputs with u = 0, minus the reference (f)
   Eigen::VectorXd free_outputs_;  // 2N: outputs with u = 0 (y_hat without the input's effect)
   double constant_ = 0.0;
 };
+
+/// Warm-start guess for the next step from this step's optimal active set, shifted one sample
+/// (the receding horizon): transition m+1's bounds and row m+1 become transition m's, the last
+/// ones repeat, and v_0's bound (v_prev +- dv next step) takes the side of this step's row
+/// v_1 - v_0 when that was active, else v_1's bound. Sizes: 2N bounds and N-1 rows.
+void shift_active_set(const qp::QpActiveSet& current, qp::QpActiveSet& next);
 
 /// Forward simulation of the same linear prediction, for tests: J of (39) for plan u.
 double evaluate_cost_by_simulation(const PredictionProblem& problem, const MpcSettings& mpc,

@@ -50,6 +50,8 @@ MpcController::MpcController(const ControllerConfig& config, std::unique_ptr<qp:
   qp_.resize(2 * n, n - 1);
   solution_.resize(2 * n, n - 1);
   solver_->setup(2 * n, n - 1);
+  active_set_.resize(2 * n, n - 1);
+  warm_guess_.resize(2 * n, n - 1);
   prediction_.dt_s = config.dt_s;
   prediction_.linearization_points_m.setZero(2, n);
   prediction_.reference_m.setZero(2, n);
@@ -74,6 +76,7 @@ void MpcController::start(const Eigen::Vector2d& measured_position_m, double ini
     weights_scratch_.setOnes(1);
     first_weights_.setOnes(1);
   }
+  solver_->clear_warm_start();  // a new run starts cold
   has_previous_ = false;
   has_plan_ = false;
   steps_since_plan_ = 0;
@@ -153,7 +156,15 @@ StepResult MpcController::step(int k, const RelativeState& measured, double lead
     // The solver's bounds hold to round-off; the aircraft gets a command inside (40) exactly.
     project_onto_limits(plan_(0), plan_(1), result);
     result.objective = solution_.objective + condensed_.constant_term();
+    // Warm start: this optimum's active set, shifted one sample, guesses the next one.
+    if (config_.mpc.warm_start && solver_->active_set(active_set_)) {
+      shift_active_set(active_set_, warm_guess_);
+      solver_->set_warm_start(warm_guess_);
+    } else {
+      solver_->clear_warm_start();
+    }
   } else {
+    solver_->clear_warm_start();
     if (qp::is_optimal(result.status)) result.status = qp::QpStatus::kNumericalError;
     if (has_plan_) ++steps_since_plan_;
     fallback_command(result);

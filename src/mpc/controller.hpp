@@ -89,6 +89,8 @@ class MpcController {
   qp::QpProblem qp_;
   qp::QpSolution solution_;
   std::unique_ptr<qp::QpSolver> solver_;
+  qp::QpActiveSet active_set_;  // of the last optimal solve
+  qp::QpActiveSet warm_guess_;  // shifted one sample: the next solve's warm start
   PredictionProblem prediction_;
   Eigen::VectorXd weights_scratch_;
   Eigen::VectorXd first_weights_;

@@ -35,6 +35,7 @@ struct MpcSettings {
   SolverKind solver = SolverKind::kActiveSet;
   int max_models = 64;
   int qp_max_iterations = 1000;  // iteration cap of either backend (not in SPEC; a safety net)
+  bool warm_start = true;  // mpc.warm_start: start each QP from the previous step's active set
 };
 
 inline const char* to_string(ModelAxis axis) {

@@ -8,6 +8,14 @@
 // Exact to round-off (the final point is recomputed from the active set in closed form), counts
 // iterations (one per change of the active set), never throws. See active_set_solver.cpp for the
 // algorithm and its reference.
+//
+// Warm start: set_warm_start(guess) before solve() makes it first solve the KKT system of the
+// guessed active set reduced to the free variables (a Cholesky factorization of H_FF only, plus
+// a Schur complement for active rows); when that point is primal feasible and every multiplier
+// has the right sign it is the optimum (0 iterations). Otherwise the set is corrected (violated
+// sides in, wrong-sign multipliers out) and solved again a few times; failing that the cold
+// method runs. Either
+// way the result is the unique optimum, to round-off. The guess stays until replaced or cleared.
 
 #include <vector>
 
@@ -32,6 +40,13 @@ class ActiveSetSolver final : public QpSolver {
 
   const QpSettings& settings() const { return settings_; }
 
+  void set_warm_start(const QpActiveSet& guess) override;
+  void clear_warm_start() override { has_guess_ = false; }
+  bool active_set(QpActiveSet& out) const override;
+
+  /// Whether the last solve() ended on the warm-start path (the guess was the optimal set).
+  bool last_solve_was_warm() const { return last_warm_; }
+
  private:
   // One side of one constraint in the form  n' x >= b, as held in the active set.
   //   index < n:   bound `index`,        n = sign * e_index
@@ -47,6 +62,8 @@ class ActiveSetSolver final : public QpSolver {
   void polish(const QpProblem& problem);
   void write_solution(const QpProblem& problem, QpSolution& solution, QpStatus status,
                       int iterations);
+  bool try_guess(const QpProblem& problem, QpSolution& solution);
+  void record_active_set();
 
   QpSettings settings_;
   int n_ = -1;
@@ -69,6 +86,22 @@ class ActiveSetSolver final : public QpSolver {
   std::vector<char> active_equality_;// n
   std::vector<char> is_active_;      // n + m
   int q_ = 0;                        // number of active constraints
+
+  // Warm start (sized in setup()).
+  QpActiveSet guess_;                // the guess for the next solve
+  QpActiveSet trial_;                // the guess as corrected within one solve
+  bool has_guess_ = false;
+  QpActiveSet final_;                // active set of the last optimal solve
+  bool has_final_ = false;
+  bool last_warm_ = false;
+  std::vector<int> free_;            // n: free variables of the guess
+  std::vector<int> rows_;            // m: active rows of the guess
+  Eigen::MatrixXd Lf_;               // n x n: Cholesky factor of H_FF (lower)
+  Eigen::MatrixXd W_;                // n x m: L^{-1} C_RF'
+  Eigen::MatrixXd S_;                // m x m: W'W and its Cholesky factor (lower)
+  Eigen::VectorXd h_;                // n: reduced gradient, then solves
+  Eigen::VectorXd yr_;               // m: active-row multipliers, then scratch
+  Eigen::VectorXd grad_;             // n: H x + g + C_R' y_R
 };
 
 }  // namespace formation::qp

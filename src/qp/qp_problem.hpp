@@ -57,6 +57,22 @@ struct QpSolution {
   void resize(int n, int m);
 };
 
+/// Which side of each bound and row is active: -1 the lower side, +1 the upper side, 0 neither
+/// (an equality, lo == up, is reported as -1). A warm start's guess and a solve's outcome.
+struct QpActiveSet {
+  Eigen::VectorXi bounds;  // n
+  Eigen::VectorXi rows;    // m
+
+  void resize(int n, int m) {
+    bounds.setZero(n);
+    rows.setZero(m);
+  }
+  void clear() {
+    bounds.setZero();
+    rows.setZero();
+  }
+};
+
 struct QpSettings {
   int max_iterations = 1000;  // an iteration cap, not a time cap: output must not depend on the machine
 };
@@ -69,6 +85,18 @@ class QpSolver {
   virtual void setup(int num_variables, int num_rows) = 0;
   virtual QpStatus solve(const QpProblem& problem, QpSolution& solution) = 0;
   virtual const char* name() const = 0;
+
+  /// Warm start: a guess of the next solve's optimal active set (sizes as in setup()). A backend
+  /// may use it to go faster; its result must not depend on it beyond round-off. Default: ignored.
+  virtual void set_warm_start(const QpActiveSet& guess) { (void)guess; }
+  /// Forget the guess: the next solve starts cold.
+  virtual void clear_warm_start() {}
+  /// The active set at the optimum of the last successful solve, into `out` (already sized);
+  /// false when the backend does not know it (out untouched).
+  virtual bool active_set(QpActiveSet& out) const {
+    (void)out;
+    return false;
+  }
 };
 
 }  // namespace formation::qp

@@ -2,12 +2,18 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
+#include <limits>
+#include <memory>
 #include <sstream>
 
 #include "model/relative.hpp"
+#include "qp/active_set_solver.hpp"
+#include "qp/nlopt_solver.hpp"
 #include "sim/leader_program.hpp"
 #include "sim/sensors.hpp"
 
@@ -54,6 +60,88 @@ void truncate_record(ClosedLoopRecord& r, int samples, int steps, int num_models
 
 bool finite_pose(const Pose& p) { return p.position_m.allFinite() && std::isfinite(p.heading_rad); }
 
+// ---- Test-only fault injection (not a scenario key; valid input cannot produce these faults) ----
+//   FORMATION_FAULT_QP_INFEASIBLE_STEPS=[CONTROLLER:]K1,K2,...  the QP solve of those steps
+//       reports kInfeasible (the wrapped solver still runs), so SPEC section 3's fallback applies
+//   FORMATION_FAULT_NONFINITE_STEP=[CONTROLLER:]K  the command applied at step K becomes NaN
+// Without CONTROLLER the fault applies to every controller. Read once per run, before the loop.
+struct FaultPlan {
+  std::vector<int> infeasible_steps;  // sorted
+  int nonfinite_step = -1;
+};
+
+/// The steps of "[name:]k1,k2" when it applies to `kind` (empty otherwise or when malformed).
+std::vector<int> fault_steps(const char* env_name, ControllerKind kind) {
+  const char* raw = std::getenv(env_name);
+  if (raw == nullptr) return {};
+  std::string text(raw);
+  const auto colon = text.find(':');
+  if (colon != std::string::npos) {
+    if (text.substr(0, colon) != to_string(kind)) return {};
+    text = text.substr(colon + 1);
+  }
+  std::vector<int> steps;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const long k = std::strtol(item.c_str(), &end, 10);
+    if (end != item.c_str() && *end == '\0' && k >= 0 && k <= std::numeric_limits<int>::max()) {
+      steps.push_back(static_cast<int>(k));
+    }
+  }
+  std::sort(steps.begin(), steps.end());
+  return steps;
+}
+
+FaultPlan fault_plan(ControllerKind kind) {
+  FaultPlan plan;
+  plan.infeasible_steps = fault_steps("FORMATION_FAULT_QP_INFEASIBLE_STEPS", kind);
+  const std::vector<int> nonfinite = fault_steps("FORMATION_FAULT_NONFINITE_STEP", kind);
+  if (!nonfinite.empty()) plan.nonfinite_step = nonfinite.front();
+  return plan;
+}
+
+/// Wraps the configured backend; its solve number k (= control step k, one solve per step)
+/// reports kInfeasible when k is listed. Allocation-free in solve().
+class InfeasibleOnStepsSolver final : public qp::QpSolver {
+ public:
+  InfeasibleOnStepsSolver(std::unique_ptr<qp::QpSolver> inner, std::vector<int> steps)
+      : inner_(std::move(inner)), steps_(std::move(steps)) {}
+  void setup(int num_variables, int num_rows) override { inner_->setup(num_variables, num_rows); }
+  qp::QpStatus solve(const qp::QpProblem& problem, qp::QpSolution& solution) override {
+    const qp::QpStatus status = inner_->solve(problem, solution);
+    const int k = calls_++;
+    if (std::binary_search(steps_.begin(), steps_.end(), k)) return qp::QpStatus::kInfeasible;
+    return status;
+  }
+  const char* name() const override { return inner_->name(); }
+  // Everything else forwards, so the steps without a fault equal an unwrapped run bit for bit.
+  void set_warm_start(const qp::QpActiveSet& guess) override { inner_->set_warm_start(guess); }
+  void clear_warm_start() override { inner_->clear_warm_start(); }
+  bool active_set(qp::QpActiveSet& out) const override { return inner_->active_set(out); }
+
+ private:
+  std::unique_ptr<qp::QpSolver> inner_;
+  std::vector<int> steps_;
+  int calls_ = 0;
+};
+
+std::unique_ptr<MpcController> make_controller(const ControllerConfig& config,
+                                               const FaultPlan& faults) {
+  if (faults.infeasible_steps.empty()) return std::make_unique<MpcController>(config);
+  qp::QpSettings settings;
+  settings.max_iterations = config.mpc.qp_max_iterations;
+  std::unique_ptr<qp::QpSolver> inner;
+  if (config.mpc.solver == SolverKind::kNlopt) {
+    inner = std::make_unique<qp::NloptSlsqpSolver>(settings);
+  } else {
+    inner = std::make_unique<qp::ActiveSetSolver>(settings);
+  }
+  return std::make_unique<MpcController>(
+      config, std::make_unique<InfeasibleOnStepsSolver>(std::move(inner), faults.infeasible_steps));
+}
+
 }  // namespace
 
 InitialConditions initial_conditions(const Scenario& s) {
@@ -83,7 +171,10 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
   ClosedLoopRecord& rec = run.record;
   int samples_recorded = 0;
   try {
-    MpcController controller(controller_config(scenario, kind));
+    const FaultPlan faults = fault_plan(kind);
+    const std::unique_ptr<MpcController> controller_owner =
+        make_controller(controller_config(scenario, kind), faults);
+    MpcController& controller = *controller_owner;
     for (int k = 0; k <= num_steps; ++k) {
       const double t = k * dt;
       const RelativeState truth = relative_state(leader, follower);
@@ -121,7 +212,8 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
       // The follower knows its own pose and the leader's heading exactly (SPEC section 2).
       const RelativeState measured(measured_xy.x(), measured_xy.y(), truth(2));
       const auto step_start = std::chrono::steady_clock::now();
-      const StepResult step = controller.step(k, measured, leader_speed);
+      StepResult step = controller.step(k, measured, leader_speed);
+      if (k == faults.nonfinite_step) step.speed_mps = std::numeric_limits<double>::quiet_NaN();
       const auto step_end = std::chrono::steady_clock::now();
 
       rec.command_speed_mps[k] = step.speed_mps;

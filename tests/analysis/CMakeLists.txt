@@ -1,1 +1,33 @@
-# tests of issue area: analysis
+# tests of issue area: analysis (compare, diff, golden regression)
+formation_add_test(test_analysis
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis_test.cpp
+    LIBS formation::analysis)
+
+add_test(NAME analysis_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis_cli_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(analysis_cli PROPERTIES LABELS "cli" TIMEOUT 300)
+
+# Golden regression (label golden): scripts/bless_golden.sh regenerates the paper scenarios'
+# results with the freshly built CLI (the same recipe that made tests/golden/), then each is
+# diffed against its golden file and the compare verdicts checked against verdicts.txt.
+set(golden_dir ${PROJECT_SOURCE_DIR}/tests/golden)
+set(fresh_dir ${CMAKE_CURRENT_BINARY_DIR}/golden_fresh)
+add_test(NAME golden_generate
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/bless_golden.sh
+                 --exe $<TARGET_FILE:formation-sim> --out ${fresh_dir})
+set_tests_properties(golden_generate PROPERTIES LABELS "golden" TIMEOUT 300
+                     FIXTURES_SETUP golden_fresh)
+file(GLOB golden_files CONFIGURE_DEPENDS ${golden_dir}/*.h5)
+foreach(golden_file ${golden_files})
+  get_filename_component(case ${golden_file} NAME_WE)
+  add_test(NAME golden_diff_${case}
+           COMMAND $<TARGET_FILE:formation-sim> diff ${golden_file} ${fresh_dir}/${case}.h5)
+  set_tests_properties(golden_diff_${case} PROPERTIES LABELS "golden" TIMEOUT 120
+                       FIXTURES_REQUIRED golden_fresh)
+endforeach()
+add_test(NAME golden_verdicts
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_verdicts.sh $<TARGET_FILE:formation-sim>
+                 ${fresh_dir} ${golden_dir})
+set_tests_properties(golden_verdicts PROPERTIES LABELS "golden" TIMEOUT 120
+                     FIXTURES_REQUIRED golden_fresh)

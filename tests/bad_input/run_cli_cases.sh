@@ -4,8 +4,12 @@
 # For each CASE.yaml directly in the corpus folder (helpers in includes/ are not cases), runs
 #   formation-sim run CASE.yaml -o TMP/out.h5
 # in a fresh temporary folder TMP and checks: exit code 2, stderr contains the case's
-# "# expect: ..." text, and no file at all was created in TMP. Prints "N passed, M failed";
-# exits 1 on any failure, 2 on a usage error.
+# "# expect: ..." text, and no file at all was created in TMP. Then, when the corpus folder has
+# set_cases.txt (lines "--set ARGUMENT | EXPECTED MESSAGE TEXT"; '#' lines are comments), runs
+#   formation-sim run includes/set_base.yaml --set ARGUMENT -o TMP/out.h5
+# for each with the same checks. Every run gets TMPDIR=TMP too, so a temporary file written
+# anywhere through TMPDIR would also be caught. Prints "N passed, M failed"; exits 1 on any
+# failure, 2 on a usage error.
 set -u
 
 if [[ $# -ne 2 ]]; then
@@ -43,18 +47,14 @@ if [[ ${#cases[@]} -eq 0 ]]; then
   exit 1
 fi
 
-for case_file in "${cases[@]}"; do
-  name=$(basename -- "$case_file")
-  expect=$(head -n 1 -- "$case_file" | sed -n 's/^# expect: //p')
-  problems=()
-  if [[ -z "$expect" ]]; then
-    problems+=("first line is not '# expect: ...'")
-  fi
-
+# check_case NAME EXPECT ARGS...: runs formation-sim ARGS in a fresh folder and checks it.
+check_case() {
+  local name=$1 expect=$2
+  shift 2
+  local work rc created
+  local stdout_file="$logs/stdout" stderr_file="$logs/stderr"
   work=$(mktemp -d "${TMPDIR:-/tmp}/formation_cli_case.XXXXXX") || exit 2
-  stdout_file="$logs/stdout"
-  stderr_file="$logs/stderr"
-  (cd "$work" && ${timeout_cmd[@]+"${timeout_cmd[@]}"} "$exe" run "$case_file" -o "$work/out.h5") \
+  (cd "$work" && TMPDIR="$work" ${timeout_cmd[@]+"${timeout_cmd[@]}"} "$exe" "$@" -o "$work/out.h5") \
       >"$stdout_file" 2>"$stderr_file" </dev/null
   rc=$?
 
@@ -63,6 +63,13 @@ for case_file in "${cases[@]}"; do
   fi
   if [[ -n "$expect" ]] && ! grep -qF -- "$expect" "$stderr_file"; then
     problems+=("stderr lacks: $expect")
+  fi
+  if [[ $(wc -l <"$stderr_file") -ne 1 ]]; then
+    problems+=("expected one line on stderr, found $(wc -l <"$stderr_file")")
+  fi
+  # A file's message starts FILE:LINE:COLUMN; a --set's names the argument ("--set K=V: ").
+  if ! grep -qE '^formation-sim: (.+:[0-9]+:[0-9]+|--set .+): ' "$stderr_file"; then
+    problems+=("no FILE:LINE:COLUMN (or --set ARGUMENT) location in the message")
   fi
   created=$(cd "$work" && find . -mindepth 1 -print | head -n 5)
   if [[ -n "$created" ]]; then
@@ -80,7 +87,33 @@ for case_file in "${cases[@]}"; do
     done
     echo "  stderr: $(head -c 2000 "$stderr_file")"
   fi
+}
+
+for case_file in "${cases[@]}"; do
+  name=$(basename -- "$case_file")
+  expect=$(head -n 1 -- "$case_file" | sed -n 's/^# expect: //p')
+  problems=()
+  if [[ -z "$expect" ]]; then
+    problems+=("first line is not '# expect: ...'")
+  fi
+  check_case "$name" "$expect" run "$case_file"
 done
+
+if [[ -f "$corpus/set_cases.txt" ]]; then
+  line_number=0
+  while IFS= read -r line || [[ -n "$line" ]]; do
+    line_number=$((line_number + 1))
+    [[ -z "$line" || "$line" == \#* ]] && continue
+    problems=()
+    argument=${line%% | *}
+    expect=${line#* | }
+    if [[ "$argument" == "$line" || -z "$expect" ]]; then
+      problems+=("set_cases.txt:$line_number is not 'ARGUMENT | EXPECTED'")
+    fi
+    check_case "set_cases.txt:$line_number --set $argument" "$expect" \
+        run "$corpus/includes/set_base.yaml" --set "$argument"
+  done <"$corpus/set_cases.txt"
+fi
 
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

@@ -4,4 +4,8 @@ formation_add_test(test_core
   LIBS formation::sim)
 formation_add_test(test_closed_loop SOURCES closed_loop_test.cpp
   LIBS formation::sim formation::scenario_io)
-formation_add_test(test_no_allocation SOURCES no_allocation_test.cpp LIBS formation::mpc)
+# It interposes glibc's malloc family to count allocations, which AddressSanitizer's own
+# allocator owns: not built in the sanitizer build (FORMATION_SANITIZE, issue 5).
+if(NOT FORMATION_SANITIZE)
+  formation_add_test(test_no_allocation SOURCES no_allocation_test.cpp LIBS formation::mpc)
+endif()

@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "mpc/controller.hpp"
+#include "qp/active_set_solver.hpp"
 
 extern "C" {
 void* __libc_malloc(size_t);
@@ -65,7 +66,10 @@ TEST_P(NoAllocation, ControlStepAfterStart) {
   config.mpc.horizon = std::get<1>(GetParam());
   config.num_steps = 500;
   config.target_m = {-50.0, -50.0};
-  MpcController controller(config);
+  // The default backend, held here too so the test can see which path each solve took.
+  auto backend = std::make_unique<qp::ActiveSetSolver>();
+  const qp::ActiveSetSolver* solver = backend.get();
+  MpcController controller(config, std::move(backend));
   controller.start({-100.0, -100.0}, 40.0, 0.0);
   RelativeState s(-100.0, -100.0, 0.0);
   // The counter works: a deliberate allocation is seen.
@@ -76,17 +80,20 @@ TEST_P(NoAllocation, ControlStepAfterStart) {
   ASSERT_EQ(g_allocations.load(), 1);
   g_allocations = 0;
 
+  int warm_steps = 0;  // steps solved on the warm-start path (mpc.warm_start, on by default)
   for (int k = 0; k < 200; ++k) {
     g_counting = true;
     const StepResult step = controller.step(k, s, 40.0);
     g_counting = false;
     ASSERT_EQ(g_allocations.load(), 0) << "step " << k;
     ASSERT_EQ(step.status, qp::QpStatus::kOptimal) << "step " << k;
+    warm_steps += solver->last_solve_was_warm() ? 1 : 0;
     // Crude plant: move the state with the model's own kinematics to keep the QPs realistic.
     s(0) += 0.2 * (step.speed_mps - 40.0 + step.turn_rate_rps * s(1));
     s(1) += 0.2 * (40.0 * std::sin(s(2)) - step.turn_rate_rps * s(0));
     s(2) += 0.2 * step.turn_rate_rps;
   }
+  EXPECT_GT(warm_steps, 0) << "the warm-start path was never exercised";
 }
 
 INSTANTIATE_TEST_SUITE_P(

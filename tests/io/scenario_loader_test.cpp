@@ -68,6 +68,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.mpc.solver, b.mpc.solver);
   EXPECT_EQ(a.mpc.max_models, b.mpc.max_models);
   EXPECT_EQ(a.mpc.qp_max_iterations, b.mpc.qp_max_iterations);
+  EXPECT_EQ(a.mpc.warm_start, b.mpc.warm_start);
   EXPECT_EQ(a.sensors.leader_position_noise_m, b.sensors.leader_position_noise_m);
   EXPECT_EQ(a.metrics.settle_tolerance_m, b.metrics.settle_tolerance_m);
   EXPECT_EQ(a.metrics.steady_window_s, b.metrics.steady_window_s);
@@ -155,6 +156,7 @@ mpc:
   solver: nlopt
   max_models: 16
   qp_max_iterations: 77
+  warm_start: false
 sensors:
   leader_position_noise: 0.3
 metrics:
@@ -213,6 +215,7 @@ TEST(ScenarioLoader, ParsesEveryField) {
   EXPECT_EQ(s.mpc.solver, SolverKind::kNlopt);
   EXPECT_EQ(s.mpc.max_models, 16);
   EXPECT_EQ(s.mpc.qp_max_iterations, 77);
+  EXPECT_FALSE(s.mpc.warm_start);
   EXPECT_EQ(s.sensors.leader_position_noise_m, 0.3);
   EXPECT_EQ(s.metrics.settle_tolerance_m, 1.5);
   EXPECT_EQ(s.metrics.steady_window_s, 10.0);
@@ -248,6 +251,7 @@ TEST(ScenarioLoader, FillsDefaults) {
   EXPECT_EQ(s.mpc.solver, SolverKind::kActiveSet);
   EXPECT_EQ(s.mpc.max_models, 64);
   EXPECT_EQ(s.mpc.qp_max_iterations, 1000);
+  EXPECT_TRUE(s.mpc.warm_start);
   EXPECT_EQ(s.sensors.leader_position_noise_m, 0.5);
   EXPECT_EQ(s.metrics.settle_tolerance_m, 2.0);
   EXPECT_EQ(s.metrics.steady_window_s, 20.0);
@@ -551,6 +555,7 @@ mpc:
   solver: active_set
   max_models: 64
   qp_max_iterations: 1000
+  warm_start: true
 sensors:
   leader_position_noise: 0.5
 metrics:

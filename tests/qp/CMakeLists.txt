@@ -16,3 +16,11 @@ target_include_directories(test_qp_no_malloc PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(test_qp_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(test_qp_no_malloc PRIVATE -UNDEBUG)
 target_compile_features(test_qp_no_malloc PRIVATE cxx_std_17)
+
+# Warm start against the cold solve (recorded closed-loop QPs, random guesses, whole closed loops)
+# and the structured condensing against the dense product. The instance recorder is shared with
+# the benchmark (apps/formation-bench/qp_instances.hpp).
+formation_add_test(test_qp_warm_start
+  SOURCES warm_start_test.cpp condensing_structure_test.cpp
+  LIBS formation::sim formation::scenario_io)
+target_include_directories(test_qp_warm_start PRIVATE ${PROJECT_SOURCE_DIR}/apps/formation-bench)

@@ -1,1 +1,13 @@
-# tests of issue area: reliability
+# tests of issue area: reliability (issue 5) and the run progress bar (issue 3).
+# End-to-end through the executable; results read back with h5py (/usr/bin/python3).
+add_test(NAME reliability_faults
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME reliability_determinism
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME run_progress_bar
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.py
+                 $<TARGET_FILE:formation-sim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(reliability_faults reliability_determinism run_progress_bar
+                     PROPERTIES LABELS "reliability" TIMEOUT 600)

@@ -1,1 +1,18 @@
-# tests of issue area: scripts
+# tests of issue area: scripts (scripts/plot.py, sweep.sh, sweep.slurm, plot_sweep.py), run
+# end to end with the formation-sim just built; Python under /usr/bin/python3 (Debian's h5py and
+# matplotlib). Each makes and removes its own temporary folder.
+set(scripts_test_dir ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME scripts_plot
+         COMMAND bash ${scripts_test_dir}/plot_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME scripts_plot_yaml
+         COMMAND /usr/bin/python3 ${scripts_test_dir}/test_plot_yaml.py
+                 ${PROJECT_SOURCE_DIR}/scripts/plot.py)
+add_test(NAME scripts_sweep
+         COMMAND bash ${scripts_test_dir}/sweep_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME scripts_sweep_slurm
+         COMMAND bash ${scripts_test_dir}/slurm_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts_plot scripts_plot_yaml scripts_sweep scripts_sweep_slurm
+                     PROPERTIES LABELS scripts TIMEOUT 120)

@@ -1,0 +1,305 @@
+// formation-bench: the QP and the control step against the targets of issue 4 (Google
+// Benchmark). Every QP figure is setup + solve (the Hessian changes every step), per instance,
+// on QPs recorded along the paper scenarios' closed loops (both controllers, leader-position
+// noise 0.5 m, seeds 1..3; seed 1 only at N = 40), solved in trajectory order.
+//
+//   QpCold/N       active set, no guess
+//   QpWarm/N       active set, guess = previous optimum's active set shifted one sample
+//   Nlopt/N        the same instances through NloptSlsqpSolver (every k-th instance, see below)
+//   Cholesky/N     Eigen LLT of H and a solve for g: the in-run yardstick
+//   Condense/...   structured O(N^2) condensing against the dense Gamma'Gamma product
+//   ControlStep/kind/N  MpcController::step (blending + condensing + solve), paper turn, seed 1
+//   QpReplay/kind/N     the QPs of that same run alone, warm, for the step/QP ratio
+//   PaperTurnRun   formation-sim run scenarios/paper_turn.yaml: both controllers, metrics, HDF5
+//
+// The counter us_per_item is the time per instance (per step for ControlStep) in microseconds.
+// scripts/bench.sh runs this with repetitions and prints the table of docs/performance.md.
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Cholesky>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <unistd.h>
+
+#include "io/result_file.hpp"
+#include "io/scenario_loader.hpp"
+#include "mpc/condensed_qp.hpp"
+#include "qp/active_set_solver.hpp"
+#include "qp/nlopt_solver.hpp"
+#include "qp_instances.hpp"
+#include "sim/metrics.hpp"
+#include "sim/result_export.hpp"
+
+namespace formation::bench {
+namespace {
+
+Scenario paper(const char* file) {
+  return load_scenario(std::string(FORMATION_SOURCE_DIR) + "/scenarios/" + file).scenario;
+}
+
+const std::vector<Scenario>& paper_scenarios() {
+  static const std::vector<Scenario> s = {paper("paper_turn.yaml"), paper("paper_straight.yaml")};
+  return s;
+}
+
+const std::vector<qp::QpProblem>& instances(int horizon) {
+  static std::map<int, std::vector<qp::QpProblem>> cache;
+  auto it = cache.find(horizon);
+  if (it == cache.end()) {
+    const std::vector<std::uint64_t> seeds =
+        horizon >= 40 ? std::vector<std::uint64_t>{1} : std::vector<std::uint64_t>{1, 2, 3};
+    it = cache.emplace(horizon, record_instances(paper_scenarios(), horizon, 0.5, seeds)).first;
+  }
+  return it->second;
+}
+
+const RecordedRun& turn_run(ControllerKind kind, int horizon) {
+  static std::map<std::pair<int, int>, RecordedRun> cache;
+  const auto key = std::make_pair(static_cast<int>(kind), horizon);
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    it = cache.emplace(key, record_run(with(paper_scenarios()[0], horizon, 0.5, 1), kind)).first;
+  }
+  return it->second;
+}
+
+void per_item(benchmark::State& state, std::size_t items_per_pass) {
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * items_per_pass));
+  // Time per item in microseconds: inverted rate of (items * 1e-6) per second.
+  state.counters["us_per_item"] = benchmark::Counter(
+      static_cast<double>(items_per_pass) * 1e-6,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["instances"] = static_cast<double>(items_per_pass);
+}
+
+void BM_QpCold(benchmark::State& state) {
+  const int horizon = static_cast<int>(state.range(0));
+  const auto& qps = instances(horizon);
+  qp::ActiveSetSolver solver;
+  solver.setup(2 * horizon, horizon - 1);
+  qp::QpSolution sol;
+  sol.resize(2 * horizon, horizon - 1);
+  long iterations = 0;
+  for (auto _ : state) {
+    iterations = 0;
+    for (const auto& qp : qps) {
+      solver.solve(qp, sol);
+      iterations += sol.iterations;
+      benchmark::DoNotOptimize(sol.x.data());
+    }
+  }
+  per_item(state, qps.size());
+  state.counters["mean_iterations"] = static_cast<double>(iterations) / qps.size();
+}
+
+void BM_QpWarm(benchmark::State& state) {
+  const int horizon = static_cast<int>(state.range(0));
+  const auto& qps = instances(horizon);
+  qp::ActiveSetSolver solver;
+  solver.setup(2 * horizon, horizon - 1);
+  qp::QpSolution sol;
+  sol.resize(2 * horizon, horizon - 1);
+  qp::QpActiveSet found, guess;
+  found.resize(2 * horizon, horizon - 1);
+  guess.resize(2 * horizon, horizon - 1);
+  long hits = 0;
+  for (auto _ : state) {
+    hits = 0;
+    solver.clear_warm_start();
+    for (const auto& qp : qps) {
+      const qp::QpStatus status = solver.solve(qp, sol);
+      hits += solver.last_solve_was_warm() ? 1 : 0;
+      // What the controller does after a solve: shift the active set into the next guess.
+      if (qp::is_optimal(status) && solver.active_set(found)) {
+        shift_active_set(found, guess);
+        solver.set_warm_start(guess);
+      } else {
+        solver.clear_warm_start();
+      }
+      benchmark::DoNotOptimize(sol.x.data());
+    }
+  }
+  per_item(state, qps.size());
+  state.counters["warm_fraction"] = static_cast<double>(hits) / qps.size();
+}
+
+// SLSQP is slow: every k-th instance (k chosen so a pass takes about a second).
+std::size_t nlopt_stride(int horizon) { return horizon <= 5 ? 1 : horizon <= 10 ? 4 : 20; }
+
+void BM_Nlopt(benchmark::State& state) {
+  const int horizon = static_cast<int>(state.range(0));
+  const auto& qps = instances(horizon);
+  const std::size_t stride = nlopt_stride(horizon);
+  qp::NloptSlsqpSolver solver;
+  solver.setup(2 * horizon, horizon - 1);
+  qp::QpSolution sol;
+  sol.resize(2 * horizon, horizon - 1);
+  std::size_t count = 0, roundoff = 0, optimal = 0;
+  for (auto _ : state) {
+    count = roundoff = optimal = 0;
+    for (std::size_t i = 0; i < qps.size(); i += stride) {
+      const qp::QpStatus status = solver.solve(qps[i], sol);
+      ++count;
+      roundoff += status == qp::QpStatus::kRoundoffLimited ? 1 : 0;
+      optimal += status == qp::QpStatus::kOptimal ? 1 : 0;
+      benchmark::DoNotOptimize(sol.x.data());
+    }
+  }
+  per_item(state, count);
+  state.counters["roundoff_fraction"] = static_cast<double>(roundoff) / count;
+  state.counters["optimal_fraction"] = static_cast<double>(optimal) / count;
+}
+
+void BM_Cholesky(benchmark::State& state) {
+  const int horizon = static_cast<int>(state.range(0));
+  const auto& qps = instances(horizon);
+  Eigen::LLT<Eigen::MatrixXd> llt(2 * horizon);
+  Eigen::VectorXd x(2 * horizon);
+  for (auto _ : state) {
+    for (const auto& qp : qps) {
+      llt.compute(qp.H);
+      x = qp.g;
+      llt.solveInPlace(x);
+      benchmark::DoNotOptimize(x.data());
+    }
+  }
+  per_item(state, qps.size());
+}
+
+PredictionProblem synthetic_prediction(int horizon) {
+  std::mt19937_64 rng(3);
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * std::ldexp(double(rng() >> 11), -53); };
+  PredictionProblem p;
+  p.initial_state = RelativeState(-100, -100, 0.01);
+  p.correction_m = Eigen::Vector2d(0.3, -0.2);
+  p.leader_speed_mps = 40.0;
+  p.dt_s = 0.2;
+  p.previous_speed_mps = 40.0;
+  p.linearization_points_m.resize(2, horizon);
+  p.reference_m.resize(2, horizon);
+  for (int m = 0; m < horizon; ++m) {
+    p.linearization_points_m.col(m) = Eigen::Vector2d(u(-100, -50), u(-100, -50));
+    p.reference_m.col(m) = Eigen::Vector2d(u(-100, -50), u(-100, -50));
+  }
+  return p;
+}
+
+void BM_Condense(benchmark::State& state, bool dense) {
+  const int horizon = static_cast<int>(state.range(0));
+  const PredictionProblem p = synthetic_prediction(horizon);
+  const MpcSettings mpc;
+  const LimitsSettings limits;
+  CondensedQp condensed;
+  condensed.setup(horizon);
+  qp::QpProblem qp;
+  qp.resize(2 * horizon, horizon - 1);
+  for (auto _ : state) {
+    if (dense) {
+      condensed.build_dense(p, mpc, limits, qp);
+    } else {
+      condensed.build(p, mpc, limits, qp);
+    }
+    benchmark::DoNotOptimize(qp.H.data());
+  }
+  per_item(state, 1);
+}
+
+void BM_ControlStep(benchmark::State& state, ControllerKind kind) {
+  const int horizon = static_cast<int>(state.range(0));
+  const RecordedRun& run = turn_run(kind, horizon);
+  const Scenario s = with(paper_scenarios()[0], horizon, 0.5, 1);
+  MpcController controller(config_of(s, kind));
+  const std::size_t steps = run.inputs.measured.size();
+  double max_diff = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    controller.start(run.inputs.initial_measured_m, run.inputs.initial_speed_mps, 0.0);
+    state.ResumeTiming();
+    for (std::size_t k = 0; k < steps; ++k) {
+      const StepResult r =
+          controller.step(static_cast<int>(k), run.inputs.measured[k], run.inputs.leader_speed_mps[k]);
+      max_diff = std::max(max_diff, std::abs(r.speed_mps - run.speed_mps[k]));
+      benchmark::DoNotOptimize(r.turn_rate_rps);
+    }
+  }
+  per_item(state, steps);
+  state.counters["replay_max_speed_diff"] = max_diff;  // 0: the replay is the recorded run
+}
+
+void BM_QpReplay(benchmark::State& state, ControllerKind kind) {
+  const int horizon = static_cast<int>(state.range(0));
+  const RecordedRun& run = turn_run(kind, horizon);
+  qp::ActiveSetSolver solver;
+  solver.setup(2 * horizon, horizon - 1);
+  qp::QpSolution sol;
+  sol.resize(2 * horizon, horizon - 1);
+  qp::QpActiveSet found, guess;
+  found.resize(2 * horizon, horizon - 1);
+  guess.resize(2 * horizon, horizon - 1);
+  for (auto _ : state) {
+    solver.clear_warm_start();
+    for (const auto& qp : run.qps) {
+      const qp::QpStatus status = solver.solve(qp, sol);
+      if (qp::is_optimal(status) && solver.active_set(found)) {
+        shift_active_set(found, guess);
+        solver.set_warm_start(guess);
+      } else {
+        solver.clear_warm_start();
+      }
+      benchmark::DoNotOptimize(sol.x.data());
+    }
+  }
+  per_item(state, run.qps.size());
+}
+
+void BM_PaperTurnRun(benchmark::State& state) {
+  const std::string path = std::string(FORMATION_SOURCE_DIR) + "/scenarios/paper_turn.yaml";
+  const LoadedScenario loaded = load_scenario(path);
+  const std::string out = (std::filesystem::temp_directory_path() /
+                           ("formation-bench-" + std::to_string(::getpid()) + ".h5"))
+                              .string();
+  RunMetadata metadata;
+  metadata.scenario_name = loaded.scenario.name;
+  metadata.scenario_yaml = loaded.scenario_yaml;
+  metadata.resolved_yaml = loaded.resolved_yaml;
+  metadata.version = "formation-bench";
+  metadata.seed = loaded.scenario.seed;
+  metadata.dt_s = loaded.scenario.dt_s;
+  for (auto _ : state) {
+    std::vector<ControllerResult> results;
+    for (const ControllerKind kind : {ControllerKind::kSmpc, ControllerKind::kMmpc}) {
+      const ClosedLoopRun run = run_closed_loop(loaded.scenario, kind);
+      results.push_back(to_controller_result(loaded.scenario, run, compute_metrics(loaded.scenario, run)));
+    }
+    write_result_file(out, metadata, results);
+  }
+  std::filesystem::remove(out);
+}
+
+void horizons(benchmark::internal::Benchmark* b) {
+  for (int n : {5, 10, 20, 40}) b->Arg(n);
+}
+
+BENCHMARK(BM_QpCold)->Apply(horizons)->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK(BM_QpWarm)->Apply(horizons)->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK(BM_Nlopt)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK(BM_Cholesky)->Apply(horizons)->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK_CAPTURE(BM_Condense, structured, false)->Apply(horizons)->ArgName("N");
+BENCHMARK_CAPTURE(BM_Condense, dense, true)->Apply(horizons)->ArgName("N");
+BENCHMARK_CAPTURE(BM_ControlStep, smpc, ControllerKind::kSmpc)->Arg(5)->Arg(20)
+    ->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK_CAPTURE(BM_ControlStep, mmpc, ControllerKind::kMmpc)->Arg(5)->Arg(20)
+    ->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK_CAPTURE(BM_QpReplay, smpc, ControllerKind::kSmpc)->Arg(5)->Arg(20)
+    ->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK_CAPTURE(BM_QpReplay, mmpc, ControllerKind::kMmpc)->Arg(5)->Arg(20)
+    ->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK(BM_PaperTurnRun)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace formation::bench
+
+BENCHMARK_MAIN();

@@ -1,0 +1,52 @@
+// formation-qp-count MODE: solves the QPs of the paper scenarios' noise-free closed loops at
+// N = 5 (both controllers, both scenarios, in trajectory order) with the active-set solver, cold
+// (MODE = cold) or warm (MODE = warm: the previous optimum's active set shifted, as the
+// controller does), and prints the number of solves. Callgrind's instrumentation is on only
+// around the solve loop, so `valgrind --tool=callgrind --instr-atstart=no` counts the
+// instructions of the solves alone (setup + solve of each instance: the Hessian changes).
+
+#include <valgrind/callgrind.h>
+
+#include <cstdio>
+#include <cstring>
+
+#include "io/scenario_loader.hpp"
+#include "mpc/condensed_qp.hpp"
+#include "qp_instances.hpp"
+
+int main(int argc, char** argv) {
+  using namespace formation;
+  if (argc != 2 || (std::strcmp(argv[1], "cold") != 0 && std::strcmp(argv[1], "warm") != 0)) {
+    std::fprintf(stderr, "usage: formation-qp-count cold|warm\n");
+    return 2;
+  }
+  const bool warm = std::strcmp(argv[1], "warm") == 0;
+  const std::string dir = std::string(FORMATION_SOURCE_DIR) + "/scenarios/";
+  const std::vector<Scenario> scenarios = {load_scenario(dir + "paper_turn.yaml").scenario,
+                                           load_scenario(dir + "paper_straight.yaml").scenario};
+  constexpr int kHorizon = 5;
+  const std::vector<qp::QpProblem> qps = bench::record_instances(scenarios, kHorizon, 0.0, {1});
+  const int n = 2 * kHorizon, m = kHorizon - 1;
+  qp::ActiveSetSolver solver;
+  solver.setup(n, m);
+  qp::QpSolution sol;
+  sol.resize(n, m);
+  qp::QpActiveSet found, guess;
+  found.resize(n, m);
+  guess.resize(n, m);
+  long warm_hits = 0, optimal = 0;
+  CALLGRIND_START_INSTRUMENTATION;
+  for (const qp::QpProblem& qp : qps) {
+    const qp::QpStatus status = solver.solve(qp, sol);
+    if (warm && qp::is_optimal(status) && solver.active_set(found)) {
+      shift_active_set(found, guess);
+      solver.set_warm_start(guess);
+    }
+    warm_hits += solver.last_solve_was_warm() ? 1 : 0;
+    optimal += qp::is_optimal(status) ? 1 : 0;
+  }
+  CALLGRIND_STOP_INSTRUMENTATION;
+  std::printf("mode %s solves %zu optimal %ld warm_path %ld\n", argv[1], qps.size(), optimal,
+              warm_hits);
+  return 0;
+}

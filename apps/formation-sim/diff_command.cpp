@@ -1,0 +1,118 @@
+#include "diff_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+namespace formation {
+namespace {
+
+std::string num(double v) {
+  if (std::isnan(v)) return "NaN";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+std::string short_num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+/// "relative/x[450]" or, for 2-D datasets, "model_set/weights[12,3]".
+std::string where(const ValueDifference& d) {
+  if (d.cols > 1) {
+    const auto cols = static_cast<std::size_t>(d.cols);
+    return d.name + "[" + std::to_string(d.index / cols) + "," + std::to_string(d.index % cols) +
+           "]";
+  }
+  return d.name + "[" + std::to_string(d.index) + "]";
+}
+
+std::string values_text(const ValueDifference& d, const DiffOptions& o) {
+  const bool finite = std::isfinite(d.baseline) && std::isfinite(d.candidate);
+  std::string s = "baseline " + num(d.baseline) + ", candidate " + num(d.candidate);
+  if (finite) {
+    s += ", difference " + short_num(d.candidate - d.baseline) + " (allowed " +
+         short_num(o.atol + o.rtol * std::abs(d.baseline)) + ")";
+  }
+  return s;
+}
+
+}  // namespace
+
+int diff_command(const DiffCommandOptions& options) {
+  const DiffOptions& o = options.tolerances;
+  if (!(std::isfinite(o.rtol) && o.rtol >= 0) || !(std::isfinite(o.atol) && o.atol >= 0)) {
+    std::cerr << "diff: --rtol and --atol: expected finite numbers >= 0, found " << num(o.rtol)
+              << " and " << num(o.atol) << '\n';
+    return 2;
+  }
+  ResultFile baseline, candidate;
+  try {
+    baseline = read_result_file(options.baseline_path);
+    candidate = read_result_file(options.candidate_path);
+  } catch (const InputError& e) {
+    std::cerr << "diff: " << e.what() << '\n';
+    return 2;
+  }
+  const DiffReport report = diff_results(baseline, candidate, o);
+
+  for (const std::string& note : report.notes) std::cout << "note: " << note << '\n';
+  for (const std::string& c : report.only_in_baseline) {
+    std::cout << c << ": only in the baseline " << options.baseline_path << '\n';
+  }
+  for (const std::string& c : report.only_in_candidate) {
+    std::cout << c << ": only in the candidate " << options.candidate_path << '\n';
+  }
+  std::size_t datasets = 0, metrics = 0;
+  std::string failing;
+  for (const ControllerDiff& d : report.controllers) {
+    datasets += d.datasets_compared;
+    metrics += d.metrics_compared;
+    if (d.equal()) {
+      std::cout << d.controller << ": equal (" << d.metrics_compared << " metrics"
+                << (o.metrics_only ? "" : ", " + std::to_string(d.datasets_compared) + " datasets")
+                << ")\n";
+      continue;
+    }
+    failing += (failing.empty() ? "" : ", ") + d.controller;
+    for (const std::string& p : d.layout_problems) std::cout << d.controller << ": " << p << '\n';
+    if (!d.datasets.empty()) {
+      const ValueDifference& first = d.datasets.front();
+      std::cout << d.controller << ": " << d.datasets.size() << " of " << d.datasets_compared
+                << " datasets differ; first: " << where(first) << ": " << values_text(first, o)
+                << "; " << first.differing_values
+                << (first.differing_values == 1 ? " value differs" : " values differ")
+                << " in it\n";
+      if (d.datasets.size() > 1) {
+        std::cout << d.controller << ": also differ:";
+        const std::size_t shown = std::min<std::size_t>(d.datasets.size(), 9);
+        for (std::size_t i = 1; i < shown; ++i) std::cout << ' ' << d.datasets[i].name;
+        if (shown < d.datasets.size()) std::cout << " ...";
+        std::cout << '\n';
+      }
+    }
+    for (const ValueDifference& m : d.metrics) {
+      std::cout << d.controller << ": metric " << m.name << ": " << values_text(m, o) << '\n';
+    }
+  }
+  const std::string tol = "rtol " + short_num(o.rtol) + ", atol " + short_num(o.atol) +
+                          (o.metrics_only ? ", metrics only" : "") + "; solve times excluded";
+  if (report.regression()) {
+    std::cout << "diff: REGRESSION: " << options.candidate_path << " differs from "
+              << options.baseline_path;
+    if (!failing.empty()) std::cout << " in " << failing;
+    std::cout << " (" << tol << ")\n";
+    return 1;
+  }
+  std::cout << "diff: equal within tolerance: " << report.controllers.size() << " controllers, "
+            << metrics << " metrics"
+            << (o.metrics_only ? "" : ", " + std::to_string(datasets) + " datasets") << " ("
+            << tol << ")\n";
+  return 0;
+}
+
+}  // namespace formation

@@ -1,0 +1,365 @@
+#!/usr/bin/env bash
+# Parameter sweep over formation-sim: the full cross product of --grid values, run in parallel
+# on this machine (or sliced over a Slurm job array, see scripts/sweep.slurm), one result file
+# and one summary CSV per point, merged into DIR/sweep.csv with a row per (point, controller).
+#
+#   scripts/sweep.sh SCENARIO.yaml --grid KEY=V1,V2,... [--grid ...] [--set KEY=VALUE]...
+#                    [--jobs N] [-o DIR] [--exe PATH] [--slice I/N] [--list-points]
+#   scripts/sweep.sh --merge DIR
+#
+# Values: a --grid list is split on ';' when it contains one, otherwise on the commas outside
+# brackets and quotes, so 'limits.speed=[30,50],[35,45]' and 'limits.speed=[30,50];[35,45]'
+# both give the two values [30,50] and [35,45]. Each value is passed to `formation-sim run
+# --set KEY=VALUE` unchanged (a YAML value).
+#
+# Point order: the cross product with the first --grid varying slowest (nested loops in the
+# order given). That order is the row order of sweep.csv, whatever order the points finish in.
+# Point id: the key=value set made file-name safe, plus 8 hex digits of the 32-bit FNV-1a hash
+# of the exact "k1=v1,k2=v2" text (so ids that sanitize alike still differ), e.g.
+#   mpc.e_max-1_mpc.horizon-5-1a2b3c4d
+# Resume: a point whose DIR/points/<id>.h5 and <id>.csv both exist is skipped. A point is run
+# into temporary names and moved into place only after formation-sim succeeded, so an
+# interrupted sweep (Ctrl-C, a killed job) resumes where it stopped when rerun with the same -o.
+# --slice I/N: run only the points with index i (0-based, in point order) where i % N == I
+# (round robin: neighbouring points often cost alike, so this balances the tasks) and write
+# DIR/tasks/task-I-of-N.csv; no sweep.csv. --merge DIR then builds DIR/sweep.csv from the point
+# list stored in DIR/points.list, with the same code the local sweep uses.
+# Exit codes: 0 done; 2 usage or input error (the first pending point is checked with
+# `formation-sim check` before anything runs; a point whose values formation-sim rejects fails
+# alone and the sweep ends with 2); 3 a point failed to run (the others still run; rerun to
+# retry it); 130 interrupted.
+set -euo pipefail
+
+usage() {   # usage EXIT_CODE: the header comment, to stderr on a usage error
+  if (($1)); then sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//' >&2
+  else sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; fi
+  exit "$1"
+}
+die() { echo "sweep.sh: $*" >&2; exit 2; }
+
+repo_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+scenario=""
+exe="$repo_dir/build/apps/formation-sim/formation-sim"
+jobs=""
+out_dir=""
+slice=""
+list_only=0
+merge_dir=""
+grid_specs=()
+fixed_sets=()
+
+while (($#)); do
+  case "$1" in
+    --grid) (($# >= 2)) || die "--grid needs KEY=V1,V2,..."; grid_specs+=("$2"); shift 2 ;;
+    --grid=*) grid_specs+=("${1#--grid=}"); shift ;;
+    --set) (($# >= 2)) || die "--set needs KEY=VALUE"; fixed_sets+=("$2"); shift 2 ;;
+    --set=*) fixed_sets+=("${1#--set=}"); shift ;;
+    --jobs|-j) (($# >= 2)) || die "--jobs needs a number"; jobs=$2; shift 2 ;;
+    -o|--output) (($# >= 2)) || die "-o needs a folder"; out_dir=$2; shift 2 ;;
+    --exe) (($# >= 2)) || die "--exe needs a path"; exe=$2; shift 2 ;;
+    --slice) (($# >= 2)) || die "--slice needs I/N"; slice=$2; shift 2 ;;
+    --list-points) list_only=1; shift ;;
+    --merge) (($# >= 2)) || die "--merge needs the sweep folder"; merge_dir=$2; shift 2 ;;
+    -h|--help) usage 0 ;;
+    -*) die "unknown option '$1' (see --help)" ;;
+    *) [[ -z $scenario ]] || die "more than one scenario given: '$scenario' and '$1'"
+       scenario=$1; shift ;;
+  esac
+done
+
+# ---- merge: DIR/points.list (one id per line, point order) -> DIR/sweep.csv ------------------
+# Concatenates the per-point CSVs with one header; every point must be complete and every
+# header identical. Written atomically (temporary file, then rename).
+merge_points() {
+  local dir=$1 list="$1/points.list" header="" id first=1 missing=0
+  [[ -f $list ]] || die "$list: no point list (not a sweep folder?)"
+  local tmp="$dir/.sweep.csv.tmp.$$"
+  : >"$tmp"
+  while IFS= read -r id; do
+    [[ -n $id ]] || continue
+    local csv="$dir/points/$id.csv"
+    if [[ ! -f $csv || ! -f "$dir/points/$id.h5" ]]; then
+      echo "sweep.sh: point $id is not complete ($csv missing)" >&2
+      missing=$((missing + 1)); continue
+    fi
+    local h
+    h=$(head -n 1 "$csv")
+    if ((first)); then
+      header=$h; echo "$h" >>"$tmp"; first=0
+    elif [[ $h != "$header" ]]; then
+      rm -f "$tmp"; die "$csv: header differs from the first point's: '$h' vs '$header'"
+    fi
+    tail -n +2 "$csv" >>"$tmp"
+  done <"$list"
+  if ((missing)); then
+    rm -f "$tmp"
+    echo "sweep.sh: $missing point(s) incomplete; rerun the sweep to finish them" >&2
+    exit 3
+  fi
+  mv -f "$tmp" "$dir/sweep.csv"
+  echo "$dir/sweep.csv"
+}
+
+if [[ -n $merge_dir ]]; then
+  [[ -z $scenario && ${#grid_specs[@]} -eq 0 ]] || die "--merge DIR takes no other arguments"
+  merge_points "${merge_dir%/}"
+  exit 0
+fi
+
+[[ -n $scenario ]] || die "no scenario given (see --help)"
+[[ -f $scenario ]] || die "$scenario: no such scenario file"
+((${#grid_specs[@]})) || die "no --grid given"
+
+# ---- the point list -------------------------------------------------------------------------
+# split_values LIST: one value per line, split as described at the top.
+split_values() {
+  local s=$1
+  if [[ $s == *";"* ]]; then
+    local IFS=';'; local part
+    # shellcheck disable=SC2086
+    for part in $s; do printf '%s\n' "$part"; done
+    return
+  fi
+  local depth=0 quote="" cur="" c i
+  for ((i = 0; i < ${#s}; i++)); do
+    c=${s:i:1}
+    if [[ -n $quote ]]; then
+      [[ $c == "$quote" ]] && quote=""
+    elif [[ $c == '"' || $c == "'" ]]; then quote=$c
+    elif [[ $c == '[' || $c == '{' ]]; then depth=$((depth + 1))
+    elif [[ $c == ']' || $c == '}' ]]; then depth=$((depth - 1))
+    elif [[ $c == ',' && $depth -eq 0 ]]; then printf '%s\n' "$cur"; cur=""; continue
+    fi
+    cur+=$c
+  done
+  printf '%s\n' "$cur"
+}
+
+grid_keys=()
+grid_values=()   # grid_values[g] = the values of key g, newline-separated
+declare -A seen_keys=()
+for spec in "${grid_specs[@]}"; do
+  [[ $spec == *=* ]] || die "--grid '$spec': expected KEY=V1,V2,..."
+  key=${spec%%=*}
+  vals=${spec#*=}
+  [[ $key =~ ^[A-Za-z_][A-Za-z0-9_.]*(\[[0-9]+\][A-Za-z0-9_.]*)*$ ]] ||
+    die "--grid '$spec': '$key' is not a dotted key"
+  [[ -z ${seen_keys[$key]:-} ]] || die "--grid: key '$key' given twice"
+  seen_keys[$key]=1
+  values=$(split_values "$vals")
+  while IFS= read -r v; do
+    [[ -n $v ]] || die "--grid '$spec': empty value"
+  done <<<"$values"
+  grid_keys+=("$key")
+  grid_values+=("$values")
+done
+for s in "${fixed_sets[@]}"; do
+  [[ $s == *=* ]] || die "--set '$s': expected KEY=VALUE"
+  [[ -z ${seen_keys[${s%%=*}]:-} ]] || die "--set '$s': key '${s%%=*}' is also a --grid key"
+done
+
+# Cross product, first key slowest: each point is "k1=v1<TAB>k2=v2..." on one line.
+points=("")
+for g in "${!grid_keys[@]}"; do
+  next=()
+  for p in "${points[@]}"; do
+    while IFS= read -r v; do
+      if [[ -z $p ]]; then next+=("${grid_keys[g]}=$v"); else next+=("$p"$'\t'"${grid_keys[g]}=$v"); fi
+    done <<<"${grid_values[g]}"
+  done
+  points=("${next[@]}")
+done
+
+# The stable id of a point (tab-separated key=value set), in pure bash (no fork per point):
+# readable part plus the 32-bit FNV-1a hash of the bytes of "k1=v1,k2=v2", 8 hex digits.
+point_id() {   # point_id POINT -> $REPLY
+  local text=${1//$'\t'/,} hash=2166136261 i code
+  local LC_ALL=C
+  for ((i = 0; i < ${#text}; i++)); do
+    printf -v code '%d' "'${text:i:1}"
+    hash=$(( ((hash ^ (code & 255)) * 16777619) & 0xffffffff ))
+  done
+  local readable=${text//=/-}
+  readable=${readable//,/_}
+  readable=${readable//[^A-Za-z0-9._-]/_}
+  printf -v REPLY '%s-%08x' "${readable:0:96}" "$hash"
+}
+ids=()
+for p in "${points[@]}"; do point_id "$p"; ids+=("$REPLY"); done
+
+if ((list_only)); then
+  for i in "${!points[@]}"; do printf '%s\t%s\n' "${ids[i]}" "${points[i]}"; done
+  exit 0
+fi
+
+# ---- slice ----------------------------------------------------------------------------------
+slice_index=0 slice_count=1
+if [[ -n $slice ]]; then
+  [[ $slice =~ ^([0-9]+)/([0-9]+)$ ]] || die "--slice '$slice': expected I/N with 0 <= I < N"
+  slice_index=$((10#${BASH_REMATCH[1]})); slice_count=$((10#${BASH_REMATCH[2]}))
+  ((slice_count >= 1 && slice_index < slice_count)) ||
+    die "--slice '$slice': expected I/N with 0 <= I < N"
+fi
+
+[[ -x $exe ]] || die "$exe: formation-sim not found or not executable (build it, or pass --exe)"
+if [[ -z $jobs ]]; then jobs=$(nproc 2>/dev/null || echo 1); fi
+[[ $jobs =~ ^[1-9][0-9]*$ ]] || die "--jobs '$jobs': expected a positive integer"
+
+# Configuration text: what the rows of one sweep folder must share. A rerun (or another Slurm
+# task) into the same folder with a different scenario, --set or --grid is refused.
+scenario_abs=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
+config=$(printf 'scenario=%s\n' "$scenario_abs"
+         for s in "${fixed_sets[@]}"; do printf 'set=%s\n' "$s"; done
+         for spec in "${grid_specs[@]}"; do printf 'grid=%s\n' "$spec"; done)
+if [[ -z $out_dir ]]; then
+  base=$(basename "$scenario"); base=${base%.*}
+  out_dir="$repo_dir/sweeps/$base-$(printf '%s' "$config" | sha1sum | cut -c1-8)"
+fi
+out_dir=${out_dir%/}
+mkdir -p "$out_dir/points"
+write_atomic() {   # write_atomic FILE TEXT
+  local tmp="$1.tmp.$$"
+  printf '%s\n' "$2" >"$tmp" && mv -f "$tmp" "$1"
+}
+if [[ -f $out_dir/sweep.conf ]]; then
+  [[ $(cat "$out_dir/sweep.conf") == "$config" ]] ||
+    die "$out_dir was made by a different sweep (see $out_dir/sweep.conf); use another -o"
+else
+  write_atomic "$out_dir/sweep.conf" "$config"
+fi
+write_atomic "$out_dir/points.list" "$(printf '%s\n' "${ids[@]}")"
+
+# ---- this run's points: the slice, minus those complete ---------------------------------------
+todo=()
+selected=()
+for i in "${!points[@]}"; do
+  ((i % slice_count == slice_index)) || continue
+  selected+=("$i")
+  id=${ids[i]}
+  if [[ -f $out_dir/points/$id.h5 && -f $out_dir/points/$id.csv ]]; then
+    echo "sweep.sh: skip $id (complete)" >&2
+  else
+    todo+=("$i")
+  fi
+done
+
+set_args() {   # the --set arguments of point i, one per line pair
+  local p=${points[$1]} kv
+  for kv in "${fixed_sets[@]}"; do printf -- '--set\n%s\n' "$kv"; done
+  local IFS=$'\t'
+  for kv in $p; do printf -- '--set\n%s\n' "$kv"; done
+}
+
+# Validate the first pending point before running any: a misspelt key or a bad fixed --set
+# fails at once. (A value bad at one point only fails that point, with exit 2 at the end.)
+if ((${#todo[@]})); then
+  mapfile -t args < <(set_args "${todo[0]}")
+  if ! msg=$("$exe" check "$scenario" "${args[@]}" 2>&1 >/dev/null); then
+    die "point ${points[todo[0]]//$'\t'/,}: $msg"
+  fi
+fi
+
+# ---- run, at most $jobs at a time -------------------------------------------------------------
+run_point() {   # run_point I: run into temporary names, move into place on success
+  local i=$1 id=${ids[$1]} dir="$out_dir/points"
+  local tmp_h5="$dir/.$id.tmp.h5" tmp_csv="$dir/.$id.tmp.csv"
+  rm -f "$tmp_h5" "$tmp_csv"
+  local args
+  mapfile -t args < <(set_args "$i")
+  # formation-sim runs as a child of this subshell; on TERM (the sweep interrupted) pass the
+  # signal on, wait for it and leave nothing in place.
+  "$exe" run "$scenario" "${args[@]}" -o "$tmp_h5" --quiet --summary-csv "$tmp_csv" \
+      >"$dir/$id.log" 2>&1 &
+  local child=$! rc=0
+  trap 'kill -TERM "$child" 2>/dev/null; wait "$child"; rm -f "$tmp_h5" "$tmp_csv"; exit 143' TERM
+  wait "$child" || rc=$?
+  trap - TERM
+  if ((rc == 0)); then
+    mv -f "$tmp_h5" "$dir/$id.h5" && mv -f "$tmp_csv" "$dir/$id.csv"
+  else
+    rm -f "$tmp_h5" "$tmp_csv"
+    return "$rc"
+  fi
+}
+
+fmt_time() { local s=$1; if ((s >= 3600)); then printf '%dh%02dm' $((s / 3600)) $((s % 3600 / 60));
+             elif ((s >= 60)); then printf '%dm%02ds' $((s / 60)) $((s % 60)); else printf '%ds' "$s"; fi; }
+
+total=${#selected[@]}
+skipped=$((total - ${#todo[@]}))
+done_count=$skipped
+failed=0
+input_errors=0
+now_ms() { local t=${EPOCHREALTIME//[.,]/}; echo $((10#$t / 1000)); }
+start_ms=$(now_ms)
+declare -A running=()   # pid -> point index
+tty=0; [[ -t 2 ]] && tty=1
+
+progress() {   # done/total and the time left, from this invocation's throughput
+  local ran=$((done_count - skipped)) left=$((total - done_count)) eta="?"
+  if ((ran > 0)); then eta=$(fmt_time $(( ($(now_ms) - start_ms) * left / ran / 1000 ))); fi
+  local line="sweep: $done_count/$total done, ${#running[@]} running, $failed failed, ~$eta left"
+  if ((tty)); then printf '\r\033[K%s' "$line" >&2; else printf '%s%s\n' "$line" "${1:+ ($1)}" >&2; fi
+}
+
+stop() {
+  trap '' INT TERM
+  for pid in "${!running[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+  for pid in "${!running[@]}"; do wait "$pid" 2>/dev/null || true; done
+  ((tty)) && echo >&2
+  echo "sweep.sh: interrupted; rerun the same command to resume" >&2
+  exit 130
+}
+trap stop INT TERM
+
+reap() {   # wait for one point to finish
+  local pid rc=0
+  wait -n -p pid "${!running[@]}" || rc=$?
+  local i=${running[$pid]}
+  unset "running[$pid]"
+  done_count=$((done_count + 1))
+  if ((rc == 0)); then
+    progress "ran ${ids[i]}"
+  else
+    failed=$((failed + 1))
+    ((rc == 2)) && input_errors=$((input_errors + 1))
+    ((tty)) && echo >&2
+    echo "sweep.sh: point ${points[i]//$'\t'/,} failed (exit $rc):" \
+         "$(tail -n 3 "$out_dir/points/${ids[i]}.log")" >&2
+    progress
+  fi
+}
+
+((total)) && progress
+for i in "${todo[@]}"; do
+  while ((${#running[@]} >= jobs)); do reap; done
+  run_point "$i" &
+  running[$!]=$i
+done
+while ((${#running[@]})); do reap; done
+trap - INT TERM
+((tty && total)) && echo >&2
+
+if ((failed)); then
+  echo "sweep.sh: $failed point(s) failed; see $out_dir/points/*.log, rerun to retry them" >&2
+  ((input_errors)) && exit 2
+  exit 3
+fi
+
+if [[ -n $slice ]]; then
+  # Per-task table: this slice's points in point order.
+  mkdir -p "$out_dir/tasks"
+  task_csv="$out_dir/tasks/task-$slice_index-of-$slice_count.csv"
+  tmp="$task_csv.tmp.$$"
+  first=1
+  : >"$tmp"
+  for i in "${selected[@]}"; do
+    csv="$out_dir/points/${ids[i]}.csv"
+    if ((first)); then head -n 1 "$csv" >>"$tmp"; first=0; fi
+    tail -n +2 "$csv" >>"$tmp"
+  done
+  mv -f "$tmp" "$task_csv"
+  echo "$task_csv"
+else
+  merge_points "$out_dir"
+fi

@@ -1,0 +1,10 @@
+# expect: duration: expected a multiple of dt = 2e+01, found 10 (0.5 steps)
+# at: 3:11
+duration: 10
+leader:
+  speed: 40
+follower:
+  relative: [-100, -100]
+formation:
+  target: [-50, -50]
+dt: 20
