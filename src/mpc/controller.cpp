@@ -31,17 +31,15 @@ int choose_model_axis(ModelAxis setting, const Eigen::Vector2d& initial_m,
   return span.y() > 1.05 * span.x() ? 1 : 0;
 }
 
-namespace {
-std::unique_ptr<qp::QpSolver> make_solver(const MpcSettings& mpc) {
+std::unique_ptr<qp::QpSolver> make_qp_solver(const MpcSettings& mpc) {
   qp::QpSettings settings;
   settings.max_iterations = mpc.qp_max_iterations;
   if (mpc.solver == SolverKind::kNlopt) return std::make_unique<qp::NloptSlsqpSolver>(settings);
   return std::make_unique<qp::ActiveSetSolver>(settings);
 }
-}  // namespace
 
 MpcController::MpcController(const ControllerConfig& config)
-    : MpcController(config, make_solver(config.mpc)) {}
+    : MpcController(config, make_qp_solver(config.mpc)) {}
 
 MpcController::MpcController(const ControllerConfig& config, std::unique_ptr<qp::QpSolver> solver)
     : config_(config), solver_(std::move(solver)) {

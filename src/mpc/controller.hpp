@@ -27,6 +27,9 @@ std::optional<ControllerKind> controller_kind_from_name(const std::string& name)
 int choose_model_axis(ModelAxis setting, const Eigen::Vector2d& initial_m,
                       const Eigen::Vector2d& target_m);
 
+/// The QP backend `mpc.solver` names, with `mpc.qp_max_iterations` as its cap.
+std::unique_ptr<qp::QpSolver> make_qp_solver(const MpcSettings& mpc);
+
 struct ControllerConfig {
   ControllerKind kind = ControllerKind::kMmpc;
   MpcSettings mpc;

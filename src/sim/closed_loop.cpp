@@ -12,8 +12,6 @@
 #include <sstream>
 
 #include "model/relative.hpp"
-#include "qp/active_set_solver.hpp"
-#include "qp/nlopt_solver.hpp"
 #include "sim/leader_program.hpp"
 #include "sim/sensors.hpp"
 
@@ -130,16 +128,9 @@ class InfeasibleOnStepsSolver final : public qp::QpSolver {
 std::unique_ptr<MpcController> make_controller(const ControllerConfig& config,
                                                const FaultPlan& faults) {
   if (faults.infeasible_steps.empty()) return std::make_unique<MpcController>(config);
-  qp::QpSettings settings;
-  settings.max_iterations = config.mpc.qp_max_iterations;
-  std::unique_ptr<qp::QpSolver> inner;
-  if (config.mpc.solver == SolverKind::kNlopt) {
-    inner = std::make_unique<qp::NloptSlsqpSolver>(settings);
-  } else {
-    inner = std::make_unique<qp::ActiveSetSolver>(settings);
-  }
   return std::make_unique<MpcController>(
-      config, std::make_unique<InfeasibleOnStepsSolver>(std::move(inner), faults.infeasible_steps));
+      config, std::make_unique<InfeasibleOnStepsSolver>(make_qp_solver(config.mpc),
+                                                        faults.infeasible_steps));
 }
 
 }  // namespace
