@@ -3,6 +3,7 @@ project(formation_sim VERSION 0.1.0 LANGUAGES C CXX)
 
 option(FORMATION_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FORMATION_WERROR "Treat compiler warnings as errors" OFF)
+option(FORMATION_BUILD_BENCH "Build apps/formation-bench (needs Google Benchmark)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -33,7 +34,7 @@ endif()
 
 include(cmake/sanitize.cmake)  # FORMATION_SANITIZE, FORMATION_FUZZ
 
-# Layering (lower never includes higher): model < reference < qp < mpc < sim < io < apps.
+# Layering (lower never includes higher): model < reference < qp < mpc < sim < io < analysis < apps.
 add_subdirectory(src/model)
 add_subdirectory(src/reference)
 add_subdirectory(src/qp)
@@ -44,7 +45,7 @@ add_subdirectory(src/analysis)
 add_subdirectory(apps/formation-sim)
 # The benchmark of issue 4 (Debian's libbenchmark-dev); skipped when it is not installed.
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND FORMATION_BUILD_BENCH)
   add_subdirectory(apps/formation-bench)
 endif()
 

@@ -149,16 +149,21 @@ only_files ow result.h5
 "$exe" run "$turn" -o missing/out.h5 --quiet 2>err
 expect_rc "missing output folder" 3 $?
 if grep -q "missing" err; then ok "missing folder: message names it: $(head -1 err)"; else bad "missing folder: $(cat err)"; fi
-if [[ $(id -u) -eq 0 ]] && command -v setpriv >/dev/null; then
+nobody=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+if [[ $(id -u) -eq 0 ]] && command -v setpriv >/dev/null && "${nobody[@]}" test -x "$exe"; then
   mkdir locked && chmod 755 locked
   chmod 755 "$work"
-  setpriv --reuid=65534 --regid=65534 --clear-groups "$exe" run "$turn" -o "$work/locked/out.h5" \
-      --quiet >/dev/null 2>err
+  # The other user may not be able to read the checkout (a clone in a private temp folder):
+  # give it the resolved scenario, which is self-contained, in the work folder.
+  "$exe" check "$turn" >"$work/turn_resolved.yaml"
+  chmod 644 "$work/turn_resolved.yaml"
+  "${nobody[@]}" "$exe" run "$work/turn_resolved.yaml" \
+      -o "$work/locked/out.h5" --quiet >/dev/null 2>err
   expect_rc "unwritable folder (as uid 65534)" 3 $?
   if grep -q "locked" err; then ok "unwritable: message: $(head -1 err)"; else bad "unwritable: $(cat err)"; fi
   only_files locked
 else
-  echo "skip unwritable folder: needs root and setpriv to drop to another user"
+  echo "skip unwritable folder: needs root, setpriv, and an executable another user can run"
 fi
 
 # 7. A full disk (a 64 KiB tmpfs; the result is larger): exit 3 after the simulation, nothing left.
