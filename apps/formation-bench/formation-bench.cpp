@@ -211,7 +211,7 @@ void BM_ControlStep(benchmark::State& state, ControllerKind kind) {
   const int horizon = static_cast<int>(state.range(0));
   const RecordedRun& run = turn_run(kind, horizon);
   const Scenario s = with(paper_scenarios()[0], horizon, 0.5, 1);
-  MpcController controller(config_of(s, kind));
+  MpcController controller(controller_config(s, kind));
   const std::size_t steps = run.inputs.measured.size();
   double max_diff = 0.0;
   for (auto _ : state) {

@@ -58,24 +58,13 @@ struct RecordedRun {
   StepInputs inputs;
 };
 
-inline ControllerConfig config_of(const Scenario& s, ControllerKind kind) {
-  ControllerConfig c;
-  c.kind = kind;
-  c.mpc = s.mpc;
-  c.limits = s.limits;
-  c.reference = s.reference;
-  c.dt_s = s.dt_s;
-  c.num_steps = s.num_steps();
-  c.target_m = s.target_m;
-  return c;
-}
 
 /// Flies `scenario` with `kind` through a recording active-set backend.
 inline RecordedRun record_run(const Scenario& scenario, ControllerKind kind) {
   RecordedRun out;
   qp::QpSettings settings;
   settings.max_iterations = scenario.mpc.qp_max_iterations;
-  MpcController controller(config_of(scenario, kind),
+  MpcController controller(controller_config(scenario, kind),
                            std::make_unique<RecordingSolver>(
                                std::make_unique<qp::ActiveSetSolver>(settings), &out.qps));
   const int num_steps = scenario.num_steps();

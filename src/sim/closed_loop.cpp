@@ -16,7 +16,6 @@
 #include "sim/sensors.hpp"
 
 namespace formation {
-namespace {
 
 ControllerConfig controller_config(const Scenario& scenario, ControllerKind kind) {
   ControllerConfig config;
@@ -29,6 +28,8 @@ ControllerConfig controller_config(const Scenario& scenario, ControllerKind kind
   config.target_m = scenario.target_m;
   return config;
 }
+
+namespace {
 
 // The per-sample (K+1) and per-step (K) series of a record, listed once.
 std::vector<std::vector<double>*> sample_series(ClosedLoopRecord& r) {

@@ -40,6 +40,9 @@ struct ClosedLoopRun {
   ClosedLoopRecord record;
 };
 
+/// The controller settings a scenario gives one controller.
+ControllerConfig controller_config(const Scenario& scenario, ControllerKind kind);
+
 struct InitialConditions {
   Pose leader;
   Pose follower;
