@@ -6,6 +6,20 @@ formation_add_test(test_closed_loop SOURCES closed_loop_test.cpp
   LIBS formation::sim formation::scenario_io)
 # It interposes glibc's malloc family to count allocations, which AddressSanitizer's own
 # allocator owns: not built in the sanitizer build (FORMATION_SANITIZE, issue 5).
+# It also compiles the controller's sources itself with EIGEN_RUNTIME_NO_MALLOC and assertions on
+# (-UNDEBUG: Eigen's guard is an eigen_assert), so every Eigen function in the binary carries the
+# guard (no ODR mix with the library build).
 if(NOT FORMATION_SANITIZE)
-  formation_add_test(test_no_allocation SOURCES no_allocation_test.cpp LIBS formation::mpc)
+  set(src ${PROJECT_SOURCE_DIR}/src)
+  formation_add_test(test_no_allocation
+    SOURCES no_allocation_test.cpp
+            ${src}/model/relative.cpp ${src}/model/unicycle.cpp
+            ${src}/reference/reference.cpp ${src}/reference/model_set.cpp
+            ${src}/qp/qp_problem.cpp ${src}/qp/active_set_solver.cpp ${src}/qp/nlopt_solver.cpp
+            ${src}/mpc/condensed_qp.cpp ${src}/mpc/controller.cpp
+    LIBS Eigen3::Eigen NLopt::nlopt)
+  target_include_directories(test_no_allocation PRIVATE ${src})
+  target_compile_definitions(test_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+  target_compile_options(test_no_allocation PRIVATE -UNDEBUG)
+  target_compile_features(test_no_allocation PRIVATE cxx_std_17)
 endif()

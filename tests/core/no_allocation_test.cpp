@@ -1,10 +1,13 @@
-// "The step never allocates": counts every malloc in the process (this executable interposes
-// glibc's malloc family, so Eigen's aligned_malloc and operator new inside the libraries are
-// counted too) around MpcController::step, after start().
+// "The step never allocates", checked two ways around MpcController::step, after start():
+// every malloc in the process is counted (this executable interposes glibc's malloc family, so
+// Eigen's aligned_malloc and operator new are counted too), and Eigen's own guard is armed
+// (Eigen::internal::set_is_malloc_allowed(false)): this binary compiles the controller's sources
+// itself with EIGEN_RUNTIME_NO_MALLOC and assertions on (tests/core/CMakeLists.txt).
 
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 
 #include "mpc/controller.hpp"
@@ -58,6 +61,18 @@ void free(void* p) { __libc_free(p); }
 namespace formation {
 namespace {
 
+// The guard is live in this binary: a dynamic Eigen allocation under it aborts.
+TEST(NoAllocationGuard, EigenGuardFiresOnAHeapAllocation) {
+  EXPECT_DEATH(
+      {
+        Eigen::internal::set_is_malloc_allowed(false);
+        Eigen::VectorXd v(64);
+        v.setOnes();
+        std::printf("%g\n", v.sum());
+      },
+      "");
+}
+
 class NoAllocation : public ::testing::TestWithParam<std::tuple<ControllerKind, int>> {};
 
 TEST_P(NoAllocation, ControlStepAfterStart) {
@@ -83,7 +98,9 @@ TEST_P(NoAllocation, ControlStepAfterStart) {
   int warm_steps = 0;  // steps solved on the warm-start path (mpc.warm_start, on by default)
   for (int k = 0; k < 200; ++k) {
     g_counting = true;
+    Eigen::internal::set_is_malloc_allowed(false);  // Eigen's own guard: asserts on a heap alloc
     const StepResult step = controller.step(k, s, 40.0);
+    Eigen::internal::set_is_malloc_allowed(true);
     g_counting = false;
     ASSERT_EQ(g_allocations.load(), 0) << "step " << k;
     ASSERT_EQ(step.status, qp::QpStatus::kOptimal) << "step " << k;
