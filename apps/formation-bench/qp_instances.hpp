@@ -16,6 +16,7 @@
 #include "model/unicycle.hpp"
 #include "mpc/controller.hpp"
 #include "qp/active_set_solver.hpp"
+#include "qp/forwarding_solver.hpp"
 #include "qp/qp_problem.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/leader_program.hpp"
@@ -24,22 +25,16 @@
 
 namespace formation::bench {
 
-class RecordingSolver final : public qp::QpSolver {
+class RecordingSolver final : public qp::ForwardingSolver {
  public:
   RecordingSolver(std::unique_ptr<qp::QpSolver> inner, std::vector<qp::QpProblem>* out)
-      : inner_(std::move(inner)), out_(out) {}
-  void setup(int n, int m) override { inner_->setup(n, m); }
+      : ForwardingSolver(std::move(inner)), out_(out) {}
   qp::QpStatus solve(const qp::QpProblem& problem, qp::QpSolution& solution) override {
     out_->push_back(problem);
-    return inner_->solve(problem, solution);
+    return inner().solve(problem, solution);
   }
-  const char* name() const override { return inner_->name(); }
-  void set_warm_start(const qp::QpActiveSet& guess) override { inner_->set_warm_start(guess); }
-  void clear_warm_start() override { inner_->clear_warm_start(); }
-  bool active_set(qp::QpActiveSet& out) const override { return inner_->active_set(out); }
 
  private:
-  std::unique_ptr<qp::QpSolver> inner_;
   std::vector<qp::QpProblem>* out_;
 };
 

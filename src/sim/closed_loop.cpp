@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "model/relative.hpp"
+#include "qp/forwarding_solver.hpp"
 #include "sim/leader_program.hpp"
 #include "sim/sensors.hpp"
 
@@ -103,25 +104,18 @@ FaultPlan fault_plan(ControllerKind kind) {
 
 /// Wraps the configured backend; its solve number k (= control step k, one solve per step)
 /// reports kInfeasible when k is listed. Allocation-free in solve().
-class InfeasibleOnStepsSolver final : public qp::QpSolver {
+class InfeasibleOnStepsSolver final : public qp::ForwardingSolver {
  public:
   InfeasibleOnStepsSolver(std::unique_ptr<qp::QpSolver> inner, std::vector<int> steps)
-      : inner_(std::move(inner)), steps_(std::move(steps)) {}
-  void setup(int num_variables, int num_rows) override { inner_->setup(num_variables, num_rows); }
+      : ForwardingSolver(std::move(inner)), steps_(std::move(steps)) {}
   qp::QpStatus solve(const qp::QpProblem& problem, qp::QpSolution& solution) override {
-    const qp::QpStatus status = inner_->solve(problem, solution);
+    const qp::QpStatus status = inner().solve(problem, solution);
     const int k = calls_++;
     if (std::binary_search(steps_.begin(), steps_.end(), k)) return qp::QpStatus::kInfeasible;
     return status;
   }
-  const char* name() const override { return inner_->name(); }
-  // Everything else forwards, so the steps without a fault equal an unwrapped run bit for bit.
-  void set_warm_start(const qp::QpActiveSet& guess) override { inner_->set_warm_start(guess); }
-  void clear_warm_start() override { inner_->clear_warm_start(); }
-  bool active_set(qp::QpActiveSet& out) const override { return inner_->active_set(out); }
 
  private:
-  std::unique_ptr<qp::QpSolver> inner_;
   std::vector<int> steps_;
   int calls_ = 0;
 };
