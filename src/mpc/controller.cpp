@@ -11,12 +11,20 @@
 namespace formation {
 
 const char* to_string(ControllerKind kind) {
-  return kind == ControllerKind::kSmpc ? "smpc" : "mmpc";
+  switch (kind) {
+    case ControllerKind::kSmpc: return "smpc";
+    case ControllerKind::kMmpc: return "mmpc";
+    case ControllerKind::kAmpc: return "ampc";
+    case ControllerKind::kNmpc: return "nmpc";
+  }
+  return "unknown";
 }
 
 std::optional<ControllerKind> controller_kind_from_name(const std::string& name) {
-  if (name == "smpc") return ControllerKind::kSmpc;
-  if (name == "mmpc") return ControllerKind::kMmpc;
+  for (const ControllerKind kind : {ControllerKind::kSmpc, ControllerKind::kMmpc,
+                                    ControllerKind::kAmpc, ControllerKind::kNmpc}) {
+    if (name == to_string(kind)) return kind;
+  }
   return std::nullopt;
 }
 
@@ -80,6 +88,27 @@ void MpcController::start(const Eigen::Vector2d& measured_position_m, double ini
   steps_since_plan_ = 0;
   previous_speed_mps_ = initial_speed_mps;
   previous_turn_rate_rps_ = initial_turn_rate_rps;
+}
+
+void MpcController::retarget(int k, const Eigen::Vector2d& measured_position_m,
+                             const Eigen::Vector2d& target_m) {
+  config_.target_m = target_m;
+  const double t_s = k * config_.dt_s;
+  reference_ = ExponentialReference(measured_position_m, target_m, config_.reference.xi, t_s);
+  if (config_.kind == ControllerKind::kMmpc) {
+    const int axis = choose_model_axis(config_.mpc.model_axis, measured_position_m, target_m);
+    model_set_ = ModelSet(reference_, axis, config_.dt_s, k, config_.num_steps + config_.mpc.horizon,
+                          config_.mpc.e_max_m, config_.mpc.max_models);
+    weights_scratch_.setZero(model_set_.size());
+    first_weights_.setZero(model_set_.size());
+  } else if (config_.kind == ControllerKind::kSmpc) {
+    smpc_point_m_ = config_.mpc.smpc_point == SmpcPoint::kInitial ? measured_position_m : target_m;
+  }
+}
+
+const std::vector<CharacteristicPoint>& MpcController::model_points() const {
+  static const std::vector<CharacteristicPoint> none;
+  return config_.kind == ControllerKind::kMmpc ? model_set_.points() : none;
 }
 
 Eigen::Vector2d MpcController::linearization_point(int grid_index,

@@ -10,17 +10,13 @@
 
 #include "model/relative.hpp"
 #include "mpc/condensed_qp.hpp"
+#include "mpc/formation_controller.hpp"
 #include "mpc/mpc_settings.hpp"
 #include "qp/qp_problem.hpp"
 #include "reference/model_set.hpp"
 #include "reference/reference.hpp"
 
 namespace formation {
-
-enum class ControllerKind { kSmpc, kMmpc };
-
-const char* to_string(ControllerKind kind);
-std::optional<ControllerKind> controller_kind_from_name(const std::string& name);
 
 /// Reference axis used for the characteristic points: 0 = x, 1 = y. `auto` takes y only when
 /// |q0_y - q_c_y| > 1.05 |q0_x - q_c_x| (the margin keeps noise from deciding a near tie).
@@ -30,28 +26,7 @@ int choose_model_axis(ModelAxis setting, const Eigen::Vector2d& initial_m,
 /// The QP backend `mpc.solver` names, with `mpc.qp_max_iterations` as its cap.
 std::unique_ptr<qp::QpSolver> make_qp_solver(const MpcSettings& mpc);
 
-struct ControllerConfig {
-  ControllerKind kind = ControllerKind::kMmpc;
-  MpcSettings mpc;
-  LimitsSettings limits;
-  ReferenceSettings reference;
-  double dt_s = 0.2;
-  int num_steps = 0;  // K: characteristic points are scanned up to grid index K + N
-  Eigen::Vector2d target_m = Eigen::Vector2d::Zero();
-};
-
-/// What one control step did.
-struct StepResult {
-  double speed_mps = 0.0;      // the applied command
-  double turn_rate_rps = 0.0;
-  qp::QpStatus status = qp::QpStatus::kOptimal;
-  int iterations = 0;
-  double objective = 0.0;      // J of (39) with constants; NaN on a failed solve
-  double qp_time_us = 0.0;     // the QP solve alone
-  Eigen::Vector2d correction_m = Eigen::Vector2d::Zero();  // e(k)
-};
-
-class MpcController {
+class MpcController final : public FormationController {
  public:
   /// Allocates every workspace (QP, condensing, solver).
   explicit MpcController(const ControllerConfig& config);
@@ -64,17 +39,21 @@ class MpcController {
   /// At t = 0, with the first measured relative position: builds the reference (16) and, for
   /// MMPC, the characteristic points. May allocate. `initial_speed_mps` is v_prev at k = 0.
   void start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
-             double initial_turn_rate_rps);
+             double initial_turn_rate_rps) override;
+  void retarget(int k, const Eigen::Vector2d& measured_position_m,
+                const Eigen::Vector2d& target_m) override;
 
   /// Control step k at t_k = k dt with the measured (x, y, psi). Allocation-free.
-  StepResult step(int k, const RelativeState& measured, double leader_speed_mps);
+  StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
 
-  ControllerKind kind() const { return config_.kind; }
+  ControllerKind kind() const override { return config_.kind; }
+  Eigen::Vector2d reference_position(double t_s) const override { return reference_.position(t_s); }
+  const std::vector<CharacteristicPoint>& model_points() const override;
   const ExponentialReference& reference() const { return reference_; }
   const ModelSet& model_set() const { return model_set_; }  // MMPC only
   int num_models() const { return config_.kind == ControllerKind::kMmpc ? model_set_.size() : 1; }
   /// Normalized weights of the first transition of the last step (MMPC; size num_models()).
-  const Eigen::VectorXd& first_transition_weights() const { return first_weights_; }
+  const Eigen::VectorXd& first_transition_weights() const override { return first_weights_; }
   /// The whole plan of the last successful solve, u = (v_0, omega_0, ...).
   const Eigen::VectorXd& plan() const { return plan_; }
 

@@ -12,6 +12,10 @@ enum class ModelAxis { kAuto, kX, kY };
 enum class SmpcPoint { kTarget, kInitial };
 /// QP backend.
 enum class SolverKind { kActiveSet, kNlopt };
+/// What MMPC's fuzzy weights are computed from (issue 6): `time`, the paper's tangent error of
+/// the reference at tau_i = t_k + i dt (32); `state`, the distance of the predicted relative
+/// position from each characteristic point.
+enum class Schedule { kTime, kState };
 
 struct ReferenceSettings {
   double xi = 0.88;  // (16), in (0, 1); per second
@@ -36,6 +40,11 @@ struct MpcSettings {
   int max_models = 64;
   int qp_max_iterations = 1000;  // iteration cap of either backend (not in SPEC; a safety net)
   bool warm_start = true;  // mpc.warm_start: start each QP from the previous step's active set
+  Schedule schedule = Schedule::kTime;  // mpc.schedule (MMPC only)
+  // NMPC (issue 6): NLopt SLSQP on the nonlinear prediction, bounded by evaluations and time.
+  int nmpc_max_iterations = 200;   // mpc.nmpc_max_iterations: cost evaluations per step
+  double nmpc_max_time_s = 0.05;   // mpc.nmpc_max_time_s: wall-clock cap per step (0 = none)
+  double nmpc_tolerance = 1e-10;   // mpc.nmpc_tolerance: relative tolerance on u (xtol_rel)
 };
 
 inline const char* to_string(ModelAxis axis) {
@@ -47,6 +56,9 @@ inline const char* to_string(ModelAxis axis) {
 }
 inline const char* to_string(SmpcPoint point) {
   return point == SmpcPoint::kInitial ? "initial" : "target";
+}
+inline const char* to_string(Schedule schedule) {
+  return schedule == Schedule::kState ? "state" : "time";
 }
 inline const char* to_string(SolverKind solver) {
   return solver == SolverKind::kNlopt ? "nlopt" : "active_set";

@@ -12,6 +12,7 @@ const char* to_string(QpStatus status) {
     case QpStatus::kNumericalError: return "numerical_error";
     case QpStatus::kRoundoffLimited: return "roundoff_limited";
     case QpStatus::kSolverFailure: return "solver_failure";
+    case QpStatus::kTimeLimit: return "time_limit";
   }
   return "unknown";
 }

@@ -21,9 +21,10 @@ enum class QpStatus : int {
   kNumericalError = 3,    // a factorization broke down, the Hessian is not positive definite, NaN
   kRoundoffLimited = 4,   // NLopt's NLOPT_ROUNDOFF_LIMITED
   kSolverFailure = 5,     // any other failure reported by a backend
+  kTimeLimit = 6,         // stopped at a wall-clock cap (NMPC's mpc.nmpc_max_time_s)
 };
 
-inline constexpr int kNumQpStatuses = 6;
+inline constexpr int kNumQpStatuses = 7;
 
 /// Short lowercase name ("optimal", "infeasible", ...), stable: stored in result files.
 const char* to_string(QpStatus status);

@@ -17,7 +17,7 @@ LinearModel local_model(const Eigen::Vector2d& point_m, double leader_speed_mps,
 }
 
 ModelSet::ModelSet(const ExponentialReference& reference, int axis, double dt_s,
-                   int last_grid_index, double e_max_m, int max_models)
+                   int first_grid_index, int last_grid_index, double e_max_m, int max_models)
     : reference_(reference), axis_(axis), dt_s_(dt_s), e_max_m_(e_max_m) {
   auto make_point = [&](int grid_index) {
     CharacteristicPoint p;
@@ -28,7 +28,7 @@ ModelSet::ModelSet(const ExponentialReference& reference, int axis, double dt_s,
     p.axis_rate_mps = reference.rate(p.time_s)(axis);
     return p;
   };
-  points_.push_back(make_point(0));  // t_1 = 0 (21)
+  points_.push_back(make_point(first_grid_index));  // t_1 = 0 (21), or the event's time
   while (size() < max_models) {
     int next = -1;
     for (int n = points_.back().grid_index + 1; n <= last_grid_index; ++n) {

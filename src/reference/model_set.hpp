@@ -5,20 +5,14 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "model/linear_model.hpp"
 #include "reference/reference.hpp"
 
 namespace formation {
 
-/// Linear model s_{i+1} = A s_i + B u_i + c on s = (x, y, psi), u = (v_w, omega_w), linearized at
-/// the characteristic point (x^j, y^j), psi = 0, v_w = v_l, omega_w = 0 (20). This is (30)-(31) in
-/// the follower-relative-to-leader convention of SPEC section 1 (signs of B(1,1) and A(2,3)
-/// flipped against the paper).
-struct LinearModel {
-  Eigen::Matrix3d A;
-  Eigen::Matrix<double, 3, 2> B;
-  Eigen::Vector3d c;
-};
-
+/// The local model (27)-(31): the linearization at the characteristic point (x^j, y^j), psi = 0,
+/// v_w = v_l, omega_w = 0 (20). This is (30)-(31) in the follower-relative-to-leader convention of
+/// SPEC section 1 (signs of B(1,1) and A(2,3) flipped against the paper):
 /// A = [[1,0,0],[0,1,v_l dt],[0,0,1]], B = dt [[1, y^j],[0, -x^j],[0, 1]], c = [-v_l dt, 0, 0].
 LinearModel local_model(const Eigen::Vector2d& point_m, double leader_speed_mps, double dt_s);
 
@@ -36,7 +30,12 @@ class ModelSet {
   /// Scans grid times t_j + m dt (m = 1, 2, ...) up to grid index last_grid_index (the grid time
   /// duration + N dt) for the first with |E_j| > e_max; at most max_models points.
   ModelSet(const ExponentialReference& reference, int axis, double dt_s, int last_grid_index,
-           double e_max_m, int max_models);
+           double e_max_m, int max_models)
+      : ModelSet(reference, axis, dt_s, 0, last_grid_index, e_max_m, max_models) {}
+  /// The same with t_1 = first_grid_index dt: the set recomputed at a retargeting event (issue 6),
+  /// whose reference restarts there.
+  ModelSet(const ExponentialReference& reference, int axis, double dt_s, int first_grid_index,
+           int last_grid_index, double e_max_m, int max_models);
 
   int size() const { return static_cast<int>(points_.size()); }
   int axis() const { return axis_; }
