@@ -111,14 +111,20 @@ int run_command(const RunOptions& options) {
     // sample only, completed = 0), so every file lists every controller of its scenario.
     const bool started = !stop_requested.load();
     bar.begin_controller(i, name);
-    ClosedLoopRun run = run_closed_loop(scenario, kind, control);
-    if (!started) run.status_text = "not run: interrupted before it started";
-    results.push_back(to_controller_result(scenario, run, compute_metrics(scenario, run)));
-    if (!run.completed) {
+    FormationRun run = run_formation(scenario, kind, control);
+    if (!started) {
+      for (ClosedLoopRun& f : run.followers) f.status_text = "not run: interrupted before it started";
+    }
+    for (ControllerResult& entry : to_controller_results(scenario, run)) {
+      results.push_back(std::move(entry));
+    }
+    for (std::size_t f = 0; f < run.followers.size(); ++f) {
+      if (run.followers[f].completed) continue;
       all_completed = false;
       bar.clear();
-      std::cerr << "formation-sim: controller " << name << " stopped early: " << run.status_text
-                << "\n";
+      std::cerr << "formation-sim: controller " << name
+                << (scenario.has_follower_list ? " (follower " + run.follower_names[f] + ")" : "")
+                << " stopped early: " << run.followers[f].status_text << "\n";
     }
   }
   bar.clear();
@@ -143,7 +149,13 @@ int run_command(const RunOptions& options) {
     if (!options.summary_csv_path.empty() && stop_signal == 0) {
       std::vector<std::pair<std::string, std::string>> sets;
       for (const std::string& o : options.overrides) sets.push_back(split_override(o));
-      append_summary_csv(options.summary_csv_path, scenario.name, sets, results);
+      // One row per follower run; the formation groups hold no metrics of their own but the
+      // pairwise separation (in the file and the summary table).
+      std::vector<ControllerResult> rows;
+      for (const ControllerResult& r : results) {
+        if (!scenario.has_follower_list || r.controller.find('/') != std::string::npos) rows.push_back(r);
+      }
+      append_summary_csv(options.summary_csv_path, scenario.name, sets, rows);
     }
   } catch (const InputError& e) {
     std::cerr << "formation-sim: " << e.what() << "\n";

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "summary_table.hpp"
 
 #include <cstdio>
@@ -20,14 +21,24 @@ void print_summary_table(std::ostream& out, const Scenario& s,
                 s.name.c_str(), s.duration_s, s.dt_s, s.num_steps(), s.mpc.horizon,
                 s.sensors.leader_position_noise_m, static_cast<unsigned long long>(s.seed));
   out << line;
-  std::snprintf(line, sizeof line, "%-10s %9s %10s %9s %9s %9s %10s %6s %10s %10s %7s\n",
-                "controller", "settle_s", "iae_m_s", "final_m", "over_x_m", "over_y_m", "min_sep_m",
+  int width = 10;  // the controller column: as wide as its longest name ("mmpc/wing_left")
+  for (const ControllerResult& r : results) width = std::max(width, static_cast<int>(r.controller.size()));
+  std::snprintf(line, sizeof line, "%-*s %9s %10s %9s %9s %9s %10s %6s %10s %10s %7s\n",
+                width, "controller", "settle_s", "iae_m_s", "final_m", "over_x_m", "over_y_m", "min_sep_m",
                 "models", "solve_us", "solve_p99", "qp_fail");
   out << line;
   for (const ControllerResult& r : results) {
+    if (s.has_follower_list && r.controller.find('/') == std::string::npos) {
+      // A formation group: the smallest distance between any two aircraft.
+      std::snprintf(line, sizeof line, "%-*s %s %.2f m%s\n", width, r.controller.c_str(),
+                    "formation: min separation of any two aircraft", metric(r, "min_separation_m"),
+                    r.completed ? "" : ("  [stopped: " + r.status_text + "]").c_str());
+      out << line;
+      continue;
+    }
     std::snprintf(line, sizeof line,
-                  "%-10s %9.2f %10.2f %9.3f %9.3f %9.3f %10.2f %6.0f %10.2f %10.2f %7.0f%s\n",
-                  r.controller.c_str(), metric(r, "settle_time_s"), metric(r, "iae_m_s"),
+                  "%-*s %9.2f %10.2f %9.3f %9.3f %9.3f %10.2f %6.0f %10.2f %10.2f %7.0f%s\n",
+                  width, r.controller.c_str(), metric(r, "settle_time_s"), metric(r, "iae_m_s"),
                   metric(r, "final_error_m"), metric(r, "overshoot_x_m"), metric(r, "overshoot_y_m"),
                   metric(r, "min_separation_m"), metric(r, "num_models"),
                   metric(r, "solve_time_mean_us"), metric(r, "solve_time_p99_us"),

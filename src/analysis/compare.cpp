@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace formation {
 namespace {
@@ -33,6 +35,213 @@ std::optional<double> find_metric(const ControllerResult& c, const std::string& 
   return std::nullopt;
 }
 
+/// "smpc/f1" -> {"smpc", "f1"}; "smpc" -> {"smpc", ""}.
+std::pair<std::string, std::string> split_entry(const std::string& name) {
+  const std::size_t slash = name.find('/');
+  if (slash == std::string::npos) return {name, ""};
+  return {name.substr(0, slash), name.substr(slash + 1)};
+}
+
+void add_unique(std::vector<std::string>& names, const std::string& name) {
+  if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+}
+
+/// The rows of one table whose columns are `entries` (nullptr: that controller has no such
+/// entry, every value "-"): the union of their metric names in order of first appearance, then
+/// "completed". `smpc`/`mmpc` are the column indices of those controllers, or -1.
+std::vector<ComparisonRow> table_rows(const std::vector<const ControllerResult*>& entries,
+                                      int smpc, int mmpc) {
+  std::vector<std::string> names;
+  for (const ControllerResult* c : entries) {
+    if (c == nullptr) continue;
+    for (const Attribute& a : c->metrics) add_unique(names, a.first);
+  }
+  names.push_back("completed");
+  std::vector<ComparisonRow> rows;
+  for (const std::string& name : names) {
+    ComparisonRow row;
+    row.metric = name;
+    for (const ControllerResult* c : entries) {
+      row.values.push_back(c != nullptr ? find_metric(*c, name) : std::nullopt);
+    }
+    if (smpc >= 0 && mmpc >= 0) {
+      const auto& s = row.values[static_cast<std::size_t>(smpc)];
+      const auto& m = row.values[static_cast<std::size_t>(mmpc)];
+      if (s && m) row.ratio_mmpc_smpc = *m / *s;
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+/// The verdict inputs of one (present) run, or why it cannot give any: not completed, a missing
+/// metric, a non-finite IAE. `label` names the run in the reason ("smpc", "smpc/f1").
+std::optional<std::string> run_inputs(const ControllerResult* c, const std::string& label,
+                                      VerdictInputs& out) {
+  if (!c->completed) return label + " did not complete (" + c->status_text + ")";
+  const auto iae = find_metric(*c, "iae_m_s");
+  const auto settle = find_metric(*c, "settle_time_s");
+  if (!iae || !settle) {
+    return label + " has no " + (iae ? "settle_time_s" : "iae_m_s") + " metric";
+  }
+  if (!std::isfinite(*iae)) return label + "'s iae_m_s is not finite";
+  out = {*iae, *settle};
+  return std::nullopt;
+}
+
+VerdictResult verdict_of(const ControllerResult* smpc, const std::string& smpc_label,
+                         const ControllerResult* mmpc, const std::string& mmpc_label,
+                         double tol) {
+  VerdictResult r;
+  VerdictInputs in[2];
+  const ControllerResult* cs[2] = {smpc, mmpc};
+  const std::string* labels[2] = {&smpc_label, &mmpc_label};
+  for (int i = 0; i < 2; ++i) {  // both present before anything else
+    if (cs[i] == nullptr) {
+      r.no_verdict_reason = "the file has no " + *labels[i] + " group";
+      return r;
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (auto problem = run_inputs(cs[i], *labels[i], in[i])) {
+      r.no_verdict_reason = *problem;
+      return r;
+    }
+  }
+  r.smpc = in[0];
+  r.mmpc = in[1];
+  r.verdict = decide_verdict(in[0], in[1], tol);
+  return r;
+}
+
+/// The entries of a followers-layout file, by controller column and follower.
+struct FormationEntries {
+  std::vector<const ControllerResult*> roots;                // one per controller column
+  std::vector<std::string> followers;                        // file order (union)
+  std::vector<std::vector<const ControllerResult*>> by_follower;  // [follower][column]
+};
+
+FormationEntries formation_entries(const std::vector<ControllerResult>& cs,
+                                   const std::vector<std::string>& columns) {
+  FormationEntries e;
+  e.roots.assign(columns.size(), nullptr);
+  const auto column_of = [&](const std::string& controller) {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), controller) -
+                                    columns.begin());
+  };
+  for (const ControllerResult& c : cs) {
+    const auto [controller, follower] = split_entry(c.controller);
+    const std::size_t col = column_of(controller);
+    if (follower.empty()) {
+      if (e.roots[col] == nullptr) e.roots[col] = &c;
+      continue;
+    }
+    auto it = std::find(e.followers.begin(), e.followers.end(), follower);
+    if (it == e.followers.end()) {
+      e.followers.push_back(follower);
+      e.by_follower.emplace_back(columns.size(), nullptr);
+      it = e.followers.end() - 1;
+    }
+    auto& slot = e.by_follower[static_cast<std::size_t>(it - e.followers.begin())][col];
+    if (slot == nullptr) slot = &c;
+  }
+  return e;
+}
+
+/// Formation totals of one controller column: the sum of its followers' IAEs and the latest
+/// settle time (NaN when one never settles); nullopt when a follower lacks the entry or metric.
+void add_totals(const FormationEntries& e, std::size_t columns, int smpc, int mmpc,
+                std::vector<ComparisonRow>& out) {
+  ComparisonRow iae{kTotalIaeRow, {}, std::nullopt};
+  ComparisonRow settle{kLatestSettleRow, {}, std::nullopt};
+  for (std::size_t col = 0; col < columns; ++col) {
+    std::optional<double> sum = e.followers.empty() ? std::nullopt : std::optional<double>(0.0);
+    std::optional<double> latest = sum;
+    for (const auto& entries : e.by_follower) {
+      const ControllerResult* c = entries[col];
+      const auto i = c != nullptr ? find_metric(*c, "iae_m_s") : std::nullopt;
+      const auto s = c != nullptr ? find_metric(*c, "settle_time_s") : std::nullopt;
+      sum = sum && i ? std::optional<double>(*sum + *i) : std::nullopt;
+      if (latest && s) {
+        latest = std::isnan(*latest) || std::isnan(*s) ? NAN : std::max(*latest, *s);
+      } else {
+        latest = std::nullopt;
+      }
+    }
+    iae.values.push_back(sum);
+    settle.values.push_back(latest);
+  }
+  for (ComparisonRow* row : {&iae, &settle}) {
+    if (smpc >= 0 && mmpc >= 0) {
+      const auto& s = row->values[static_cast<std::size_t>(smpc)];
+      const auto& m = row->values[static_cast<std::size_t>(mmpc)];
+      if (s && m) row->ratio_mmpc_smpc = *m / *s;
+    }
+    out.push_back(std::move(*row));
+  }
+}
+
+/// The overall verdict of a followers-layout file, from the formation totals.
+VerdictResult formation_verdict(const FormationEntries& e, int smpc, int mmpc, double tol) {
+  VerdictResult r;
+  const char* names[2] = {"smpc", "mmpc"};
+  const int cols[2] = {smpc, mmpc};
+  for (int i = 0; i < 2; ++i) {
+    if (cols[i] < 0 || e.roots[static_cast<std::size_t>(cols[i])] == nullptr) {
+      r.no_verdict_reason = std::string("the file has no ") + names[i] + " group";
+      return r;
+    }
+  }
+  if (e.followers.empty()) {
+    r.no_verdict_reason = "the file has no follower entries";
+    return r;
+  }
+  VerdictInputs totals[2];
+  for (int i = 0; i < 2; ++i) {
+    const auto col = static_cast<std::size_t>(cols[i]);
+    const ControllerResult* root = e.roots[col];
+    if (!root->completed) {
+      r.no_verdict_reason = std::string(names[i]) + " did not complete (" + root->status_text +
+                            ")";
+      return r;
+    }
+    double iae_sum = 0.0;
+    double latest = 0.0;
+    for (std::size_t f = 0; f < e.followers.size(); ++f) {
+      const std::string label = std::string(names[i]) + "/" + e.followers[f];
+      const ControllerResult* c = e.by_follower[f][col];
+      if (c == nullptr) {
+        r.no_verdict_reason = std::string(names[i]) + " has no entry for follower " +
+                              e.followers[f];
+        return r;
+      }
+      VerdictInputs in;
+      if (auto problem = run_inputs(c, label, in)) {
+        r.no_verdict_reason = *problem;
+        return r;
+      }
+      iae_sum += in.iae_m_s;
+      latest = std::isnan(latest) || std::isnan(in.settle_time_s)
+                   ? NAN
+                   : std::max(latest, in.settle_time_s);
+    }
+    if (!std::isfinite(iae_sum)) {
+      r.no_verdict_reason = std::string(names[i]) + "'s total iae_m_s is not finite";
+      return r;
+    }
+    totals[i] = {iae_sum, latest};
+  }
+  r.smpc = totals[0];
+  r.mmpc = totals[1];
+  r.verdict = decide_verdict(totals[0], totals[1], tol);
+  return r;
+}
+
+int index_of(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
 }  // namespace
 
 const char* to_string(Verdict verdict) {
@@ -59,56 +268,56 @@ Comparison compare_controllers(const std::vector<ControllerResult>& controllers,
   }
   Comparison out;
   out.tolerance = relative_tolerance;
-  std::vector<std::string> names;  // union of the metric names, first appearance first
+  bool followers_layout = false;
   for (const ControllerResult& c : controllers) {
-    out.controllers.push_back(c.controller);
-    for (const Attribute& a : c.metrics) {
-      if (std::find(names.begin(), names.end(), a.first) == names.end()) names.push_back(a.first);
+    const auto [controller, follower] = split_entry(c.controller);
+    add_unique(out.controllers, controller);
+    if (!follower.empty() || find_metric(c, "num_followers")) {
+      followers_layout = true;
     }
   }
-  names.push_back("completed");
-
-  const ControllerResult* smpc = find_controller(controllers, "smpc");
-  const ControllerResult* mmpc = find_controller(controllers, "mmpc");
-  out.has_ratio = smpc != nullptr && mmpc != nullptr;
-  for (const std::string& name : names) {
-    ComparisonRow row;
-    row.metric = name;
-    for (const ControllerResult& c : controllers) row.values.push_back(find_metric(c, name));
-    if (out.has_ratio) {
-      const auto s = find_metric(*smpc, name);
-      const auto m = find_metric(*mmpc, name);
-      if (s && m) row.ratio_mmpc_smpc = *m / *s;
-    }
-    out.rows.push_back(std::move(row));
+  if (!followers_layout) {  // SPEC 7's layout: one column per entry
+    out.controllers.clear();
+    for (const ControllerResult& c : controllers) out.controllers.push_back(c.controller);
   }
+  const int smpc = index_of(out.controllers, "smpc");
+  const int mmpc = index_of(out.controllers, "mmpc");
+  out.has_ratio = smpc >= 0 && mmpc >= 0;
 
-  // The verdict needs both controllers, complete, with finite IAEs and settle-time attributes.
-  if (smpc == nullptr || mmpc == nullptr) {
-    out.no_verdict_reason = std::string("the file has no ") + (smpc ? "mmpc" : "smpc") + " group";
+  if (!followers_layout) {
+    std::vector<const ControllerResult*> columns;
+    for (const ControllerResult& c : controllers) columns.push_back(&c);
+    out.rows = table_rows(columns, smpc, mmpc);
+    const VerdictResult v =
+        verdict_of(find_controller(controllers, "smpc"), "smpc",
+                   find_controller(controllers, "mmpc"), "mmpc", relative_tolerance);
+    out.verdict = v.verdict;
+    out.no_verdict_reason = v.no_verdict_reason;
+    out.verdict_smpc = v.smpc;
+    out.verdict_mmpc = v.mmpc;
     return out;
   }
-  VerdictInputs in[2];
-  const ControllerResult* cs[2] = {smpc, mmpc};
-  for (int i = 0; i < 2; ++i) {
-    const std::string& name = cs[i]->controller;
-    if (!cs[i]->completed) {
-      out.no_verdict_reason = name + " did not complete (" + cs[i]->status_text + ")";
-      return out;
-    }
-    const auto iae = find_metric(*cs[i], "iae_m_s");
-    const auto settle = find_metric(*cs[i], "settle_time_s");
-    if (!iae || !settle) {
-      out.no_verdict_reason = name + " has no " + (iae ? "settle_time_s" : "iae_m_s") + " metric";
-      return out;
-    }
-    if (!std::isfinite(*iae)) {
-      out.no_verdict_reason = name + "'s iae_m_s is not finite";
-      return out;
-    }
-    in[i] = {*iae, *settle};
+
+  const FormationEntries e = formation_entries(controllers, out.controllers);
+  out.rows = table_rows(e.roots, smpc, mmpc);
+  for (std::size_t f = 0; f < e.followers.size(); ++f) {
+    FollowerComparison fc;
+    fc.follower = e.followers[f];
+    fc.rows = table_rows(e.by_follower[f], smpc, mmpc);
+    const auto entry = [&](int col) {
+      return col < 0 ? nullptr : e.by_follower[f][static_cast<std::size_t>(col)];
+    };
+    fc.verdict = verdict_of(entry(smpc), "smpc/" + fc.follower, entry(mmpc),
+                            "mmpc/" + fc.follower, relative_tolerance);
+    out.followers.push_back(std::move(fc));
   }
-  out.verdict = decide_verdict(in[0], in[1], relative_tolerance);
+  add_totals(e, out.controllers.size(), smpc, mmpc, out.totals);
+  const VerdictResult v = formation_verdict(e, smpc, mmpc, relative_tolerance);
+  out.verdict = v.verdict;
+  out.no_verdict_reason = v.no_verdict_reason;
+  out.verdict_smpc = v.smpc;
+  out.verdict_mmpc = v.mmpc;
+  out.from_formation_totals = true;
   return out;
 }
 

@@ -36,16 +36,52 @@ struct ComparisonRow {
   std::optional<double> ratio_mmpc_smpc;      // NaN when 0/0, inf when x/0
 };
 
+/// The verdict of one pair of runs (the whole file, or one follower), or why there is none.
+struct VerdictResult {
+  std::optional<Verdict> verdict;  // nullopt: see no_verdict_reason
+  std::string no_verdict_reason;   // e.g. "the file has no mmpc group"
+  VerdictInputs smpc;              // what the verdict was made of (set when verdict is)
+  VerdictInputs mmpc;
+};
+
+/// One follower of a `followers:` scenario (issue 6): its entries "<controller>/<follower>".
+struct FollowerComparison {
+  std::string follower;
+  std::vector<ComparisonRow> rows;  // its metrics in file order (union), then "completed"
+  VerdictResult verdict;            // this follower alone: information only
+};
+
+/// Formation totals of a `followers:` file, the inputs of its overall verdict.
+inline constexpr const char* kTotalIaeRow = "total_iae_m_s";          // sum of the followers'
+inline constexpr const char* kLatestSettleRow = "latest_settle_time_s";  // NaN if one never settles
+
 struct Comparison {
-  std::vector<std::string> controllers;  // in file order
-  std::vector<ComparisonRow> rows;       // metrics in file order (union), then "completed"
+  std::vector<std::string> controllers;  // in file order (root entries only)
+  /// Single-follower file: every metric in file order (union), then "completed". With
+  /// followers: the formation groups' metrics (min_separation_m, num_followers), then
+  /// "completed" (1 when every follower's run completed).
+  std::vector<ComparisonRow> rows;
   bool has_ratio = false;                // the file has both smpc and mmpc
+  /// Empty for a single-follower file; else one per follower, in file order (union).
+  std::vector<FollowerComparison> followers;
+  /// With followers: kTotalIaeRow and kLatestSettleRow per controller (nullopt where a follower
+  /// lacks the metric or entry). Empty for a single-follower file.
+  std::vector<ComparisonRow> totals;
+  /// The SPEC 6 verdict (MMPC vs SMPC). With followers it is made from the formation totals:
+  /// IAE = the sum of the followers' iae_m_s, settle time = the latest follower's (NaN when one
+  /// never settles); from_formation_totals tells which.
   std::optional<Verdict> verdict;        // nullopt: see no_verdict_reason
   std::string no_verdict_reason;         // e.g. "the file has no mmpc group"
+  VerdictInputs verdict_smpc;            // the verdict's inputs (set when verdict is)
+  VerdictInputs verdict_mmpc;
+  bool from_formation_totals = false;
   double tolerance = 0.0;
 };
 
-/// Builds the table and the verdict. Throws std::invalid_argument on a tolerance outside [0, 1).
+/// Builds the tables and the verdict from the entries of a result file (ResultFile::controllers:
+/// root entries "smpc", follower entries "smpc/f1" after them). A file is in the followers
+/// layout when an entry name has a '/' or a root entry has the metric num_followers. Throws
+/// std::invalid_argument on a tolerance outside [0, 1).
 Comparison compare_controllers(const std::vector<ControllerResult>& controllers,
                                double relative_tolerance);
 

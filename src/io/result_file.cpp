@@ -8,6 +8,10 @@
 //                          status_text (string)
 //   /<controller>/<path>   float64, 1-D (or rows x cols when cols > 1), attribute units
 //   /<controller>/solver   attribute status_names: 1-D array of strings, index = status code
+//                          (only for an entry whose status_names is non-empty)
+// An entry named "<controller>/<follower>" (issue 6, `followers:` scenarios) is the group
+// /<controller>/<follower> with the same layout, inside the formation entry's group written
+// before it; the reader tells it from a dataset group by its `completed` attribute.
 // Groups track link and attribute creation order, so a reader sees the write order. Object
 // modification times are not stored, so equal inputs give byte-identical files.
 
@@ -292,17 +296,51 @@ void write_dataset(hid_t controller_group, const std::string& controller, const 
   dset.close(what);
 }
 
+bool invalid_entry_part(const std::string& part) {
+  return part.empty() || part == "." || part == "..";
+}
+
+/// Creates the group of one entry: "a" at the root, or "a/b" (a follower of a formation entry)
+/// inside the group a written before.
+Hid create_entry_group(hid_t file, const std::string& name, const WriteContext& ctx) {
+  const std::size_t slash = name.find('/');
+  if (slash == std::string::npos) {
+    if (invalid_entry_part(name)) {
+      throw Failure("invalid controller name " + squote(name) +
+                    " (must be non-empty, not '.' or '..', and at most one '/')");
+    }
+    if (link_exists(file, name, name)) {
+      throw Failure("controller " + squote(name) + " is given twice");
+    }
+    return checked(H5Gcreate2(file, name.c_str(), H5P_DEFAULT, ctx.gcpl.get(), H5P_DEFAULT),
+                   H5Gclose, "cannot create group " + squote(name));
+  }
+  const std::string parent = name.substr(0, slash);
+  const std::string child = name.substr(slash + 1);
+  if (invalid_entry_part(parent) || invalid_entry_part(child) ||
+      child.find('/') != std::string::npos) {
+    throw Failure("invalid controller name " + squote(name) +
+                  " (expected 'controller' or 'controller/follower', each part non-empty, "
+                  "not '.' or '..')");
+  }
+  if (!link_exists(file, parent, parent)) {
+    throw Failure("entry " + squote(name) + ": its formation entry " + squote(parent) +
+                  " must be written before it");
+  }
+  Hid group = checked(H5Gopen2(file, parent.c_str(), H5P_DEFAULT), H5Gclose,
+                      "cannot open group " + squote(parent));
+  if (link_exists(group.get(), child, name)) {
+    throw Failure("entry " + squote(name) + ": " + squote(parent) + " already has a member " +
+                  squote(child) + " (a dataset group or a follower given twice)");
+  }
+  return checked(H5Gcreate2(group.get(), child.c_str(), H5P_DEFAULT, ctx.gcpl.get(),
+                            H5P_DEFAULT),
+                 H5Gclose, "cannot create group " + squote(name));
+}
+
 void write_controller(hid_t file, const ControllerResult& result, const WriteContext& ctx) {
   const std::string& name = result.controller;
-  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") {
-    throw Failure("invalid controller name " + squote(name) +
-                  " (must be non-empty, without '/')");
-  }
-  if (link_exists(file, name, name)) {
-    throw Failure("controller " + squote(name) + " is given twice");
-  }
-  Hid group = checked(H5Gcreate2(file, name.c_str(), H5P_DEFAULT, ctx.gcpl.get(), H5P_DEFAULT),
-                      H5Gclose, "cannot create group " + squote(name));
+  Hid group = create_entry_group(file, name, ctx);
 
   for (const Attribute& metric : result.metrics) {
     if (metric.first == kCompleted || metric.first == kStatusText) {
@@ -326,11 +364,13 @@ void write_controller(hid_t file, const ControllerResult& result, const WriteCon
 
   for (const Dataset& ds : result.datasets) write_dataset(group.get(), name, ds, ctx);
 
-  const std::string solver_where = name + "/" + kSolverGroup;
-  Hid solver = open_or_create_group(group.get(), kSolverGroup, ctx, solver_where);
-  write_string_array_attribute(solver.get(), kStatusNames, result.status_names, ctx,
-                               solver_where);
-  solver.close("cannot close group " + squote(solver_where));
+  if (!result.status_names.empty()) {  // formation entries have none, and no solver group
+    const std::string solver_where = name + "/" + kSolverGroup;
+    Hid solver = open_or_create_group(group.get(), kSolverGroup, ctx, solver_where);
+    write_string_array_attribute(solver.get(), kStatusNames, result.status_names, ctx,
+                                 solver_where);
+    solver.close("cannot close group " + squote(solver_where));
+  }
   group.close("cannot close group " + squote(name));
 }
 
@@ -553,10 +593,18 @@ Dataset read_dataset(hid_t dset, const std::string& path, const std::string& whe
   return ds;
 }
 
+/// Whether `group` is an entry of its own (it carries a `completed` attribute): a follower
+/// group inside a formation group.
+bool is_entry_group(hid_t group, const std::string& where) {
+  return check(H5Aexists(group, kCompleted), "cannot read " + squote(where)) > 0;
+}
+
 /// Appends every dataset below `group` (depth first, members in link order) to `out`, with
-/// paths relative to the controller group.
+/// paths relative to the controller group. With `entries` given, child groups of the top level
+/// (rel_prefix empty) that are entries of their own (is_entry_group) are skipped and their names
+/// appended to `entries`.
 void collect_datasets(hid_t group, const std::string& rel_prefix, const std::string& where,
-                      std::vector<Dataset>& out) {
+                      std::vector<Dataset>& out, std::vector<std::string>* entries = nullptr) {
   for (const std::string& name : link_names(group, where)) {
     const std::string child_where = where + "/" + name;
     const std::string rel = rel_prefix.empty() ? name : rel_prefix + "/" + name;
@@ -564,6 +612,10 @@ void collect_datasets(hid_t group, const std::string& rel_prefix, const std::str
                       "cannot open " + squote(child_where));
     const H5I_type_t type = H5Iget_type(obj.get());
     if (type == H5I_GROUP) {
+      if (entries != nullptr && rel_prefix.empty() && is_entry_group(obj.get(), child_where)) {
+        entries->push_back(name);
+        continue;
+      }
       collect_datasets(obj.get(), rel, child_where, out);
     } else if (type == H5I_DATASET) {
       out.push_back(read_dataset(obj.get(), rel, child_where));
@@ -571,7 +623,11 @@ void collect_datasets(hid_t group, const std::string& rel_prefix, const std::str
   }
 }
 
-ControllerResult read_controller(hid_t group, const std::string& name) {
+/// Reads the entry in `group`, named `name` ("smpc" or "smpc/f1"). With `followers` given (a
+/// root group), the names of its follower entries (child groups with a `completed` attribute,
+/// link order) go there and their datasets are not the entry's.
+ControllerResult read_controller(hid_t group, const std::string& name,
+                                 std::vector<std::string>* followers = nullptr) {
   ControllerResult c;
   c.controller = name;
   for (const std::string& attr_name : attribute_names(group, name)) {
@@ -593,7 +649,7 @@ ControllerResult read_controller(hid_t group, const std::string& name) {
       }
     }
   }
-  collect_datasets(group, "", name, c.datasets);
+  collect_datasets(group, "", name, c.datasets, followers);
   if (link_exists(group, kSolverGroup, name + "/" + kSolverGroup)) {
     const std::string solver_where = name + "/" + kSolverGroup;
     Hid solver = checked(H5Oopen(group, kSolverGroup, H5P_DEFAULT), H5Oclose,
@@ -666,8 +722,14 @@ ResultFile read_result_file(const std::string& path) {
     for (const std::string& name : link_names(r, "/")) {
       Hid obj = checked(H5Oopen(r, name.c_str(), H5P_DEFAULT), H5Oclose,
                         "cannot open " + squote(name));
-      if (H5Iget_type(obj.get()) == H5I_GROUP) {
-        out.controllers.push_back(read_controller(obj.get(), name));
+      if (H5Iget_type(obj.get()) != H5I_GROUP) continue;
+      std::vector<std::string> followers;
+      out.controllers.push_back(read_controller(obj.get(), name, &followers));
+      for (const std::string& follower : followers) {  // right after their formation entry
+        const std::string entry = name + "/" + follower;
+        Hid child = checked(H5Gopen2(obj.get(), follower.c_str(), H5P_DEFAULT), H5Gclose,
+                            "cannot open " + squote(entry));
+        out.controllers.push_back(read_controller(child.get(), entry));
       }
     }
     return out;

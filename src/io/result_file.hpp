@@ -10,6 +10,13 @@
 
 namespace formation {
 
+/// Writes one group per entry of `controllers`, in order. An entry's `controller` is either a
+/// group name "smpc" (a root group: SPEC section 7's per-controller layout, or the formation group
+/// of a `followers:` scenario) or "smpc/f1": a follower entry, the group f1 inside the entry
+/// "smpc", which must have been written before it (IoError otherwise, or when "smpc" already has
+/// a member "f1"). Each part is non-empty and neither "." nor ".."; at most one '/'. The `solver`
+/// subgroup with the attribute `status_names` is written only when status_names is non-empty
+/// (formation entries have none).
 void write_result_file(const std::string& path, const RunMetadata& metadata,
                        const std::vector<ControllerResult>& controllers);
 
@@ -18,11 +25,14 @@ void write_result_file(const std::string& path, const RunMetadata& metadata,
 /// Creates and removes a probe file; lets the CLI fail before a long simulation.
 void check_output_writable(const std::string& path);
 
-/// Reads back what write_result_file wrote (for tests, and later compare/diff). Controllers come
-/// in the order they were written, their metrics too, and datasets in depth-first order of their
+/// Reads back what write_result_file wrote (for tests, and compare/diff). Controllers come in the
+/// order they were written, their metrics too, and datasets in depth-first order of their
 /// groups, each group's members in creation order: the write order whenever the datasets of one
-/// group are given together (files without creation-order tracking: sorted by name). Throws
-/// InputError when the file is missing, not HDF5, or not a formation-sim result file.
+/// group are given together (files without creation-order tracking: sorted by name). Every root
+/// group is an entry; a child group of it carrying a `completed` attribute is a follower entry,
+/// read as "<root group>/<child>" right after its root group's entry (children in link order),
+/// and its datasets are not among the root entry's. Throws InputError when the file is missing,
+/// not HDF5, or not a formation-sim result file.
 struct ResultFile {
   RunMetadata metadata;
   std::string format;  // "formation-sim/1"

@@ -70,14 +70,40 @@ std::string to_yaml(const Scenario& s) {
     }
   }
 
-  out << "follower:\n";
-  if (s.follower.relative_m) out << "  relative: " << pair(*s.follower.relative_m) << "\n";
-  if (s.follower.position_m) out << "  position: " << pair(*s.follower.position_m) << "\n";
-  out << "  heading: " << number(s.follower.heading_rad) << "\n";
-  out << "  speed: " << number(s.follower.speed_mps) << "\n";
+  if (!s.has_follower_list) {
+    out << "follower:\n";
+    if (s.follower.relative_m) out << "  relative: " << pair(*s.follower.relative_m) << "\n";
+    if (s.follower.position_m) out << "  position: " << pair(*s.follower.position_m) << "\n";
+    out << "  heading: " << number(s.follower.heading_rad) << "\n";
+    out << "  speed: " << number(s.follower.speed_mps) << "\n";
+  } else {
+    out << "followers:\n";
+    for (const FollowerSpec& f : s.followers) {
+      out << "  - name: " << text(f.name) << "\n";
+      if (f.initial.relative_m) out << "    relative: " << pair(*f.initial.relative_m) << "\n";
+      if (f.initial.position_m) out << "    position: " << pair(*f.initial.position_m) << "\n";
+      out << "    heading: " << number(f.initial.heading_rad) << "\n";
+      out << "    speed: " << number(f.initial.speed_mps) << "\n";
+      out << "    target: " << pair(f.target_m) << "\n";
+      if (f.own_limits) {
+        out << "    limits: {speed: " << pair(f.limits.speed_min_mps, f.limits.speed_max_mps)
+            << ", turn_rate: " << pair(f.limits.turn_rate_min_rps, f.limits.turn_rate_max_rps)
+            << ", speed_step: " << number(f.limits.speed_step_mps) << "}\n";
+      }
+    }
+  }
 
-  out << "formation:\n";
-  out << "  target: " << pair(s.target_m) << "\n";
+  if (!s.has_follower_list || s.has_formation_target) {
+    out << "formation:\n";
+    out << "  target: " << pair(s.target_m) << "\n";
+  }
+  if (!s.events.empty()) {
+    out << "events:\n";
+    for (const FormationEvent& e : s.events) {
+      out << "  - {time: " << number(e.time_s) << ", follower: " << text(e.follower)
+          << ", target: " << pair(e.target_m) << "}\n";
+    }
+  }
 
   out << "reference:\n";
   out << "  xi: " << number(s.reference.xi) << "\n";
@@ -98,6 +124,15 @@ std::string to_yaml(const Scenario& s) {
   out << "  max_models: " << s.mpc.max_models << "\n";
   out << "  qp_max_iterations: " << s.mpc.qp_max_iterations << "\n";
   out << "  warm_start: " << (s.mpc.warm_start ? "true" : "false") << "\n";
+  out << "  schedule: " << to_string(s.mpc.schedule) << "\n";
+  out << "  nmpc_max_iterations: " << s.mpc.nmpc_max_iterations << "\n";
+  out << "  nmpc_max_time: " << number(s.mpc.nmpc_max_time_s) << "\n";
+  out << "  nmpc_tolerance: " << number(s.mpc.nmpc_tolerance) << "\n";
+
+  out << "plant:\n";
+  out << "  speed_time_constant: " << number(s.plant.speed_time_constant_s) << "\n";
+  out << "  turn_rate_time_constant: " << number(s.plant.turn_rate_time_constant_s) << "\n";
+  out << "  wind: " << pair(s.plant.wind_mps) << "\n";
 
   out << "sensors:\n";
   out << "  leader_position_noise: " << number(s.sensors.leader_position_noise_m) << "\n";

@@ -48,6 +48,22 @@ const SchemaMap& follower_schema() {
       {value_key("relative"), value_key("position"), angle_key("heading"), value_key("speed")}};
   return map;
 }
+const SchemaMap& limits_schema();
+const SchemaMap& followers_item_schema() {
+  static const SchemaMap map{{value_key("name"), value_key("relative"), value_key("position"),
+                              angle_key("heading"), value_key("speed"), value_key("target"),
+                              section_key("limits", limits_schema())}};
+  return map;
+}
+const SchemaMap& event_schema() {
+  static const SchemaMap map{{value_key("time"), value_key("follower"), value_key("target")}};
+  return map;
+}
+const SchemaMap& plant_schema() {
+  static const SchemaMap map{{value_key("speed_time_constant"),
+                              value_key("turn_rate_time_constant"), value_key("wind")}};
+  return map;
+}
 const SchemaMap& formation_schema() {
   static const SchemaMap map{{value_key("target")}};
   return map;
@@ -66,7 +82,9 @@ const SchemaMap& mpc_schema() {
                               value_key("lambda_turn"), value_key("e_max"),
                               value_key("model_axis"), value_key("smpc_point"),
                               value_key("solver"), value_key("max_models"),
-                              value_key("qp_max_iterations"), value_key("warm_start")}};
+                              value_key("qp_max_iterations"), value_key("warm_start"),
+                              value_key("schedule"), value_key("nmpc_max_iterations"),
+                              value_key("nmpc_max_time"), value_key("nmpc_tolerance")}};
   return map;
 }
 const SchemaMap& sensors_schema() {
@@ -338,6 +356,163 @@ void read_leader(const Section& s, LeaderSettings& leader) {
   }
 }
 
+
+/// The keys of a limits map over `limits` (the scenario's, or a follower's own on top of them).
+void read_limits(const Section& s, LimitsSettings& limits) {
+  if (const Node* n = s.get("speed")) {
+    const Eigen::Vector2d range = read_range(*n, s.path("speed"));
+    limits.speed_min_mps = range[0];
+    limits.speed_max_mps = range[1];
+  }
+  if (auto a = s.angle("turn_rate")) {
+    const Eigen::Vector2d range = read_range(*a->node, a->path, a->scale);
+    limits.turn_rate_min_rps = range[0];
+    limits.turn_rate_max_rps = range[1];
+  }
+  if (const Node* n = s.get("speed_step")) {
+    limits.speed_step_mps = read_number(*n, s.path("speed_step"), Bound::kPositive);
+  }
+}
+
+/// relative | position (exactly one), heading and speed (the leader's by default), the speed
+/// within `limits`. `leader` is the leader's section, where a defaulted speed came from.
+void read_follower(const Section& s, const LeaderSettings& leader_settings, const Section& leader,
+                   const LimitsSettings& limits, const std::string& limits_path,
+                   FollowerSettings& follower) {
+  const Node* relative = s.get("relative");
+  const Node* position = s.get("position");
+  if (relative != nullptr && position != nullptr) {
+    fail(position->where, s.path("position"),
+         "exactly one of " + s.path("relative") + " and " + s.path("position"), "both");
+  }
+  if (relative == nullptr && position == nullptr) {
+    fail(s.where(), s.path("relative"), "[x, y] (or " + s.path("position") + ": [x, y])", kMissing);
+  }
+  if (relative != nullptr) follower.relative_m = read_vec2(*relative, s.path("relative"));
+  if (position != nullptr) follower.position_m = read_vec2(*position, s.path("position"));
+  follower.heading_rad = leader_settings.heading_rad;
+  if (auto a = s.angle("heading")) {
+    follower.heading_rad = read_number(*a->node, a->path, Bound::kAny, a->scale);
+  }
+  follower.speed_mps = leader_settings.speed_mps;
+  const Node* speed = s.get("speed");
+  if (speed != nullptr) follower.speed_mps = read_number(*speed, s.path("speed"), Bound::kPositive);
+  const double v0 = follower.speed_mps;
+  if (v0 < limits.speed_min_mps || v0 > limits.speed_max_mps) {
+    const std::string expected = "a speed within " + limits_path + " [" +
+                                 format_number(limits.speed_min_mps) + ", " +
+                                 format_number(limits.speed_max_mps) + "]";
+    if (speed != nullptr) fail(speed->where, s.path("speed"), expected, yaml::describe(*speed));
+    const Node& from = leader.require("speed", "a number > 0");
+    fail(from.where, s.path("speed"), expected, yaml::describe(from) + " (the default, leader.speed)");
+  }
+}
+
+bool is_follower_name(const std::string& name) {
+  if (name.empty()) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+/// `followers:`: a non-empty list of maps, names unique. Targets default to formation.target.
+void read_followers(const Node& list, const Scenario& scenario, const Section& leader,
+                    std::vector<FollowerSpec>& out) {
+  if (!list.is_sequence() || list.items.empty()) {
+    fail(list.where, "followers", "a non-empty list of follower maps {name, relative, target, ...}",
+         yaml::describe(list));
+  }
+  for (std::size_t i = 0; i < list.items.size(); ++i) {
+    const Node& item = list.items[i];
+    const std::string item_path = "followers[" + std::to_string(i) + "]";
+    if (!item.is_map()) {
+      fail(item.where, item_path, "a follower map {name, relative, target, ...}", yaml::describe(item));
+    }
+    const Section f(&item, followers_item_schema(), item_path, item.where);
+    FollowerSpec spec;
+    const Node& name = f.require("name", "a name of letters, digits and _");
+    spec.name = read_string(name, f.path("name"));
+    if (!is_follower_name(spec.name) || spec.name == "leader") {
+      fail(name.where, f.path("name"), "a name of letters, digits and _ (not 'leader')",
+           yaml::describe(name));
+    }
+    for (const FollowerSpec& other : out) {
+      if (other.name == spec.name) {
+        fail(name.where, f.path("name"), "a name no other follower has", yaml::describe(name) + " again");
+      }
+    }
+    spec.limits = scenario.limits;
+    std::string limits_path = "limits.speed";
+    if (const Node* n = f.get("limits")) {
+      const Section own(n, limits_schema(), f.path("limits"), item.where);
+      read_limits(own, spec.limits);
+      spec.own_limits = true;
+      limits_path = f.path("limits") + ".speed";
+    }
+    read_follower(f, scenario.leader, leader, spec.limits, limits_path, spec.initial);
+    if (const Node* n = f.get("target")) {
+      spec.target_m = read_vec2(*n, f.path("target"));
+    } else if (scenario.has_formation_target) {
+      spec.target_m = scenario.target_m;
+    } else {
+      fail(f.where(), f.path("target"), "[x, y] (or formation.target for every follower)", kMissing);
+    }
+    out.push_back(std::move(spec));
+  }
+}
+
+/// `events:`: each {time, follower, target}; time in [0, duration), taking effect at the first
+/// sample at or after it. In the single-follower form `follower` may be left out.
+void read_events(const Node& list, const Scenario& scenario, std::vector<FormationEvent>& out) {
+  if (list.is_null()) return;
+  if (!list.is_sequence()) {
+    fail(list.where, "events", "a list of events {time, follower, target}", yaml::describe(list));
+  }
+  for (std::size_t i = 0; i < list.items.size(); ++i) {
+    const Node& item = list.items[i];
+    const std::string item_path = "events[" + std::to_string(i) + "]";
+    if (!item.is_map()) {
+      fail(item.where, item_path, "an event map {time, follower, target}", yaml::describe(item));
+    }
+    const Section e(&item, event_schema(), item_path, item.where);
+    FormationEvent event;
+    const Node& time = e.require("time", "a time in [0, duration) s");
+    event.time_s = read_number(time, e.path("time"), Bound::kNonNegative);
+    if (!(event.time_s < scenario.duration_s)) {
+      fail(time.where, e.path("time"), "a time in [0, duration = " +
+           format_number(scenario.duration_s) + ") s", yaml::describe(time));
+    }
+    event.step = static_cast<int>(std::ceil(event.time_s / scenario.dt_s - kStepTolerance));
+    if (event.step < 0) event.step = 0;
+    std::string names;
+    for (const FollowerSpec& f : scenario.followers) names += (names.empty() ? "" : ", ") + f.name;
+    if (const Node* n = e.get("follower")) {
+      event.follower = read_string(*n, e.path("follower"));
+      bool known = false;
+      for (const FollowerSpec& f : scenario.followers) known = known || f.name == event.follower;
+      if (!known) fail(n->where, e.path("follower"), "a follower name (" + names + ")", yaml::describe(*n));
+    } else if (!scenario.has_follower_list) {
+      event.follower = scenario.followers.front().name;
+    } else {
+      fail(e.where(), e.path("follower"), "a follower name (" + names + ")", kMissing);
+    }
+    event.target_m = read_vec2(e.require("target", "[x, y]"), e.path("target"));
+    for (const FormationEvent& other : out) {
+      if (other.follower == event.follower && other.step == event.step) {
+        fail(time.where, e.path("time"), "one event per follower and sample",
+             "a second event for " + event.follower + " at sample " + std::to_string(event.step));
+      }
+    }
+    out.push_back(event);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const FormationEvent& a, const FormationEvent& b) {
+    return a.step < b.step;
+  });
+}
+
 }  // namespace
 
 const SchemaMap& scenario_schema() {
@@ -345,10 +520,13 @@ const SchemaMap& scenario_schema() {
                               value_key("duration"), value_key("dt"), value_key("seed"),
                               section_key("leader", leader_schema()),
                               section_key("follower", follower_schema()),
+                              list_key("followers", followers_item_schema()),
                               section_key("formation", formation_schema()),
+                              list_key("events", event_schema()),
                               section_key("reference", reference_schema()),
                               section_key("limits", limits_schema()),
                               section_key("mpc", mpc_schema()),
+                              section_key("plant", plant_schema()),
                               section_key("sensors", sensors_schema()),
                               section_key("metrics", metrics_schema()),
                               value_key("controllers")}};
@@ -425,55 +603,37 @@ Scenario read_scenario(const Node& root, const std::string& default_name) {
   const Section leader(top.get("leader"), leader_schema(), "leader", top.where());
   read_leader(leader, scenario.leader);
 
-  // Limits before the follower: its initial speed must lie within them.
+  // Limits before the followers: their initial speeds must lie within them.
   const Section limits(top.get("limits"), limits_schema(), "limits", top.where());
-  if (const Node* n = limits.get("speed")) {
-    const Eigen::Vector2d range = read_range(*n, limits.path("speed"));
-    scenario.limits.speed_min_mps = range[0];
-    scenario.limits.speed_max_mps = range[1];
-  }
-  if (auto a = limits.angle("turn_rate")) {
-    const Eigen::Vector2d range = read_range(*a->node, a->path, a->scale);
-    scenario.limits.turn_rate_min_rps = range[0];
-    scenario.limits.turn_rate_max_rps = range[1];
-  }
-  if (const Node* n = limits.get("speed_step")) {
-    scenario.limits.speed_step_mps = read_number(*n, limits.path("speed_step"), Bound::kPositive);
-  }
-
-  const Section follower(top.get("follower"), follower_schema(), "follower", top.where());
-  const Node* relative = follower.get("relative");
-  const Node* position = follower.get("position");
-  if (relative != nullptr && position != nullptr) {
-    fail(position->where, "follower.position",
-         "exactly one of follower.relative and follower.position", "both");
-  }
-  if (relative == nullptr && position == nullptr) {
-    fail(follower.where(), "follower.relative", "[x, y] (or follower.position: [x, y])", kMissing);
-  }
-  if (relative != nullptr) scenario.follower.relative_m = read_vec2(*relative, "follower.relative");
-  if (position != nullptr) scenario.follower.position_m = read_vec2(*position, "follower.position");
-  scenario.follower.heading_rad = scenario.leader.heading_rad;
-  if (auto a = follower.angle("heading")) {
-    scenario.follower.heading_rad = read_number(*a->node, a->path, Bound::kAny, a->scale);
-  }
-  scenario.follower.speed_mps = scenario.leader.speed_mps;
-  const Node* follower_speed = follower.get("speed");
-  if (follower_speed != nullptr) {
-    scenario.follower.speed_mps = read_number(*follower_speed, "follower.speed", Bound::kPositive);
-  }
-  const double v0 = scenario.follower.speed_mps;
-  if (v0 < scenario.limits.speed_min_mps || v0 > scenario.limits.speed_max_mps) {
-    const std::string expected = "a speed within limits.speed [" +
-                                 format_number(scenario.limits.speed_min_mps) + ", " +
-                                 format_number(scenario.limits.speed_max_mps) + "]";
-    if (follower_speed != nullptr) fail(follower_speed->where, "follower.speed", expected, yaml::describe(*follower_speed));
-    const Node& from = leader.require("speed", "a number > 0");
-    fail(from.where, "follower.speed", expected, yaml::describe(from) + " (the default, leader.speed)");
-  }
+  read_limits(limits, scenario.limits);
 
   const Section formation(top.get("formation"), formation_schema(), "formation", top.where());
-  scenario.target_m = read_vec2(formation.require("target", "[x, y]"), "formation.target");
+  const Node* follower_node = top.get("follower");
+  const Node* followers_node = top.get("followers");
+  if (follower_node != nullptr && followers_node != nullptr) {
+    fail(followers_node->where, "followers", "exactly one of follower and followers", "both");
+  }
+  scenario.has_follower_list = followers_node != nullptr;
+  if (!scenario.has_follower_list) {
+    const Section follower(follower_node, follower_schema(), "follower", top.where());
+    read_follower(follower, scenario.leader, leader, scenario.limits, "limits.speed",
+                  scenario.follower);
+    scenario.target_m = read_vec2(formation.require("target", "[x, y]"), "formation.target");
+    FollowerSpec only;
+    only.name = "follower";
+    only.initial = scenario.follower;
+    only.target_m = scenario.target_m;
+    only.limits = scenario.limits;
+    scenario.followers.push_back(only);
+  } else {
+    const Node* target = formation.get("target");
+    scenario.has_formation_target = target != nullptr;
+    if (target != nullptr) scenario.target_m = read_vec2(*target, "formation.target");
+    read_followers(*followers_node, scenario, leader, scenario.followers);
+    scenario.follower = scenario.followers.front().initial;
+    if (!scenario.has_formation_target) scenario.target_m = scenario.followers.front().target_m;
+  }
+  if (const Node* n = top.get("events")) read_events(*n, scenario, scenario.events);
 
   const Section reference(top.get("reference"), reference_schema(), "reference", top.where());
   if (const Node* n = reference.get("xi")) {
@@ -504,6 +664,30 @@ Scenario read_scenario(const Node& root, const std::string& default_name) {
     m.qp_max_iterations = read_int(*n, "mpc.qp_max_iterations", 1, kIntMax);
   }
   if (const Node* n = mpc.get("warm_start")) m.warm_start = read_bool(*n, "mpc.warm_start");
+  if (const Node* n = mpc.get("schedule")) {
+    m.schedule = read_enum<Schedule>(*n, "mpc.schedule",
+                                     {{"time", Schedule::kTime}, {"state", Schedule::kState}});
+  }
+  if (const Node* n = mpc.get("nmpc_max_iterations")) {
+    m.nmpc_max_iterations = read_int(*n, "mpc.nmpc_max_iterations", 1, kIntMax);
+  }
+  if (const Node* n = mpc.get("nmpc_max_time")) {
+    m.nmpc_max_time_s = read_number(*n, "mpc.nmpc_max_time", Bound::kNonNegative);
+  }
+  if (const Node* n = mpc.get("nmpc_tolerance")) {
+    m.nmpc_tolerance = read_number(*n, "mpc.nmpc_tolerance", Bound::kPositive);
+  }
+
+  const Section plant(top.get("plant"), plant_schema(), "plant", top.where());
+  if (const Node* n = plant.get("speed_time_constant")) {
+    scenario.plant.speed_time_constant_s =
+        read_number(*n, "plant.speed_time_constant", Bound::kNonNegative);
+  }
+  if (const Node* n = plant.get("turn_rate_time_constant")) {
+    scenario.plant.turn_rate_time_constant_s =
+        read_number(*n, "plant.turn_rate_time_constant", Bound::kNonNegative);
+  }
+  if (const Node* n = plant.get("wind")) scenario.plant.wind_mps = read_vec2(*n, "plant.wind");
 
   const Section sensors(top.get("sensors"), sensors_schema(), "sensors", top.where());
   if (const Node* n = sensors.get("leader_position_noise")) {

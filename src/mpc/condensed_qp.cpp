@@ -36,19 +36,26 @@ void CondensedQp::fill_free_response(const PredictionProblem& p) {
 
 void CondensedQp::fill_bounds_rows_constant(const PredictionProblem& p, const MpcSettings& mpc,
                                             const LimitsSettings& limits, qp::QpProblem& qp) {
-  const int n = horizon_;
+  const double input_constant = fill_input_terms(horizon_, p.previous_speed_mps, mpc, limits, qp);
+  constant_ = free_.squaredNorm() + input_constant;
+}
+
+double fill_input_terms(int horizon, double previous_speed_mps, const MpcSettings& mpc,
+                        const LimitsSettings& limits, qp::QpProblem& qp) {
+  const int n = horizon;
+  const double v_prev = previous_speed_mps;
   for (int m = 0; m < n; ++m) {
     qp.H(2 * m, 2 * m) += 2.0 * mpc.lambda_speed;
     qp.H(2 * m + 1, 2 * m + 1) += 2.0 * mpc.lambda_turn;
-    qp.g(2 * m) -= 2.0 * mpc.lambda_speed * p.previous_speed_mps;
+    qp.g(2 * m) -= 2.0 * mpc.lambda_speed * v_prev;
     qp.lb(2 * m) = limits.speed_min_mps;
     qp.ub(2 * m) = limits.speed_max_mps;
     qp.lb(2 * m + 1) = limits.turn_rate_min_rps;
     qp.ub(2 * m + 1) = limits.turn_rate_max_rps;
   }
   // (40) for i = 0: |v_0 - v_prev| <= dv is a bound.
-  qp.lb(0) = std::max(qp.lb(0), p.previous_speed_mps - limits.speed_step_mps);
-  qp.ub(0) = std::min(qp.ub(0), p.previous_speed_mps + limits.speed_step_mps);
+  qp.lb(0) = std::max(qp.lb(0), v_prev - limits.speed_step_mps);
+  qp.ub(0) = std::min(qp.ub(0), v_prev + limits.speed_step_mps);
   // (40) for i >= 1: -dv <= v_i - v_{i-1} <= dv. C's sparsity never changes; set it fully anyway.
   qp.C.setZero();
   for (int r = 0; r + 1 < n; ++r) {
@@ -57,8 +64,7 @@ void CondensedQp::fill_bounds_rows_constant(const PredictionProblem& p, const Mp
     qp.cl(r) = -limits.speed_step_mps;
     qp.cu(r) = limits.speed_step_mps;
   }
-  constant_ = free_.squaredNorm() +
-              mpc.lambda_speed * n * p.previous_speed_mps * p.previous_speed_mps;
+  return mpc.lambda_speed * n * v_prev * v_prev;  // sum_m lambda_speed v_prev^2 of (39)
 }
 
 // Structure. A = I + a E_23 with a = v_l dt, so A^q = I + q a E_23, and A^q c = c (c has no psi

@@ -66,6 +66,14 @@ class CondensedQp {
   double constant_ = 0.0;
 };
 
+/// The input part of the QP of (39)-(40), shared by CondensedQp and AffineCondensedQp: adds
+/// 2 lambda_speed, 2 lambda_turn to H's diagonal and -2 lambda_speed v_prev to g's speeds (H and g
+/// already hold the output part), sets the bounds (v_0 also within v_prev +- dv) and the rows
+/// -dv <= v_m - v_{m-1} <= dv (C fully), and returns the constant sum_m lambda_speed v_prev^2.
+/// qp sized for 2 horizon variables and horizon - 1 rows. Allocation-free.
+double fill_input_terms(int horizon, double previous_speed_mps, const MpcSettings& mpc,
+                        const LimitsSettings& limits, qp::QpProblem& qp);
+
 /// Warm-start guess for the next step from this step's optimal active set, shifted one sample
 /// (the receding horizon): transition m+1's bounds and row m+1 become transition m's, the last
 /// ones repeat, and v_0's bound (v_prev +- dv next step) takes the side of this step's row

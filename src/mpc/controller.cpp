@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "model/linearization.hpp"
+#include "model/relative_step.hpp"
 #include "qp/active_set_solver.hpp"
 #include "qp/nlopt_solver.hpp"
 
@@ -63,6 +65,13 @@ MpcController::MpcController(const ControllerConfig& config, std::unique_ptr<qp:
   prediction_.reference_m.setZero(2, n);
   plan_.setZero(2 * n);
   first_weights_.setOnes(1);
+  if (config.kind == ControllerKind::kAmpc) {
+    affine_condensed_.setup(n);
+    affine_prediction_.resize(n, 1);
+    affine_prediction_.dt_s = config.dt_s;
+    first_weights_.resize(0);
+  }
+  scheduled_positions_m_.setZero(2, n);
 }
 
 MpcController::~MpcController() = default;
@@ -76,7 +85,7 @@ void MpcController::start(const Eigen::Vector2d& measured_position_m, double ini
                           config_.mpc.e_max_m, config_.mpc.max_models);
     weights_scratch_.setZero(model_set_.size());
     first_weights_.setZero(model_set_.size());
-  } else {
+  } else if (config_.kind == ControllerKind::kSmpc) {
     smpc_point_m_ = config_.mpc.smpc_point == SmpcPoint::kInitial ? measured_position_m
                                                                    : config_.target_m;
     weights_scratch_.setOnes(1);
@@ -138,6 +147,39 @@ void MpcController::project_onto_limits(double speed_mps, double turn_rate_rps,
   result.turn_rate_rps = std::clamp(turn_rate_rps, lim.turn_rate_min_rps, lim.turn_rate_max_rps);
 }
 
+void MpcController::predict_positions_for_schedule(const RelativeState& measured,
+                                                   double leader_speed_mps) {
+  const int n = config_.mpc.horizon;
+  RelativeState s = measured;
+  for (int m = 0; m < n; ++m) {
+    // Move m of this step is move m+1 of the last plan (the last one repeated).
+    double v = previous_speed_mps_;
+    double w = previous_turn_rate_rps_;
+    if (has_plan_) {
+      const int move = std::min(m + 1 + steps_since_plan_, n - 1);
+      v = plan_(2 * move);
+      w = plan_(2 * move + 1);
+    }
+    s = relative_step(s, v, w, leader_speed_mps, config_.dt_s);
+    scheduled_positions_m_.col(m) = s.head<2>();
+  }
+}
+
+void MpcController::build_ampc(int k, const RelativeState& measured, double leader_speed_mps) {
+  const int n = config_.mpc.horizon;
+  const double dt = config_.dt_s;
+  // One model for the whole horizon, at the measured state and the input applied last (the
+  // operating point MATLAB's Adaptive MPC is given each step).
+  affine_prediction_.models[0] = linearize_relative_kinematics(
+      measured, previous_speed_mps_, previous_turn_rate_rps_, leader_speed_mps, dt);
+  affine_prediction_.initial_state = measured;
+  affine_prediction_.previous_speed_mps = previous_speed_mps_;
+  for (int m = 0; m < n; ++m) {
+    affine_prediction_.reference_m.col(m) = reference_.position((k + m + 1) * dt);
+  }
+  affine_condensed_.build(affine_prediction_, config_.mpc, config_.limits, qp_);
+}
+
 StepResult MpcController::step(int k, const RelativeState& measured, double leader_speed_mps) {
   StepResult result;
   const double dt = config_.dt_s;
@@ -145,7 +187,11 @@ StepResult MpcController::step(int k, const RelativeState& measured, double lead
 
   // (37): e(k) = measured output - the previous step's one-step open-loop prediction with the
   // input actually applied; e(0) = 0.
-  if (has_previous_) {
+  if (has_previous_ && config_.kind == ControllerKind::kAmpc) {
+    const Eigen::Vector2d u(previous_speed_mps_, previous_turn_rate_rps_);
+    result.correction_m = measured.head<2>() - (previous_model_.A * previous_state_ +
+                                                previous_model_.B * u + previous_model_.c).head<2>();
+  } else if (has_previous_) {
     const double a = previous_leader_speed_mps_ * dt;
     const Eigen::Vector2d predicted(
         previous_state_(0) + dt * (previous_speed_mps_ +
@@ -155,20 +201,28 @@ StepResult MpcController::step(int k, const RelativeState& measured, double lead
     result.correction_m = measured.head<2>() - predicted;
   }
 
-  prediction_.initial_state = measured;
-  prediction_.correction_m = result.correction_m;
-  prediction_.leader_speed_mps = leader_speed_mps;
-  prediction_.previous_speed_mps = previous_speed_mps_;
-  for (int m = 0; m < n; ++m) {
-    const int grid_index = k + m + 1;  // transition m produces prediction m+1, at t_k + (m+1) dt
-    if (m == 0) {
-      prediction_.linearization_points_m.col(0) = linearization_point(grid_index, first_weights_);
-    } else {
-      prediction_.linearization_points_m.col(m) = linearization_point(grid_index, weights_scratch_);
+  if (config_.kind == ControllerKind::kAmpc) {
+    affine_prediction_.correction_m = result.correction_m;
+    build_ampc(k, measured, leader_speed_mps);
+  } else {
+    prediction_.initial_state = measured;
+    prediction_.correction_m = result.correction_m;
+    prediction_.leader_speed_mps = leader_speed_mps;
+    prediction_.previous_speed_mps = previous_speed_mps_;
+    const bool by_state =
+        config_.kind == ControllerKind::kMmpc && config_.mpc.schedule == Schedule::kState;
+    if (by_state) predict_positions_for_schedule(measured, leader_speed_mps);
+    for (int m = 0; m < n; ++m) {
+      const int grid_index = k + m + 1;  // transition m produces prediction m+1, at t_k + (m+1) dt
+      Eigen::Ref<Eigen::VectorXd> weights = m == 0 ? Eigen::Ref<Eigen::VectorXd>(first_weights_)
+                                                   : Eigen::Ref<Eigen::VectorXd>(weights_scratch_);
+      prediction_.linearization_points_m.col(m) =
+          by_state ? Eigen::Vector2d(model_set_.blend_by_position(scheduled_positions_m_.col(m), weights))
+                   : linearization_point(grid_index, weights);
+      prediction_.reference_m.col(m) = reference_.position(grid_index * dt);
     }
-    prediction_.reference_m.col(m) = reference_.position(grid_index * dt);
+    condensed_.build(prediction_, config_.mpc, config_.limits, qp_);
   }
-  condensed_.build(prediction_, config_.mpc, config_.limits, qp_);
 
   const auto qp_start = std::chrono::steady_clock::now();
   result.status = solver_->solve(qp_, solution_);
@@ -182,7 +236,9 @@ StepResult MpcController::step(int k, const RelativeState& measured, double lead
     steps_since_plan_ = 0;
     // The solver's bounds hold to round-off; the aircraft gets a command inside (40) exactly.
     project_onto_limits(plan_(0), plan_(1), result);
-    result.objective = solution_.objective + condensed_.constant_term();
+    result.objective = solution_.objective + (config_.kind == ControllerKind::kAmpc
+                                                  ? affine_condensed_.constant_term()
+                                                  : condensed_.constant_term());
     // Warm start: this optimum's active set, shifted one sample, guesses the next one.
     if (config_.mpc.warm_start && solver_->active_set(active_set_)) {
       shift_active_set(active_set_, warm_guess_);
@@ -201,6 +257,7 @@ StepResult MpcController::step(int k, const RelativeState& measured, double lead
   has_previous_ = true;
   previous_state_ = measured;
   previous_point_m_ = prediction_.linearization_points_m.col(0);
+  if (config_.kind == ControllerKind::kAmpc) previous_model_ = affine_prediction_.models[0];
   previous_leader_speed_mps_ = leader_speed_mps;
   previous_speed_mps_ = result.speed_mps;
   previous_turn_rate_rps_ = result.turn_rate_rps;

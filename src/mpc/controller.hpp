@@ -1,7 +1,8 @@
 #pragma once
 // The receding-horizon controllers of SPEC section 3: SMPC (one linear model) and MMPC (models
-// blended with Takagi-Sugeno weights). Both solve the same QP; they differ only in the
-// linearization point of each transition.
+// blended with Takagi-Sugeno weights, scheduled by time or, issue 6, by the predicted state), and
+// AMPC (issue 6: every step one model linearized at the measured state and the previous input).
+// All solve the same QP; they differ only in the linear models of the prediction.
 
 #include <Eigen/Core>
 #include <memory>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "model/relative.hpp"
+#include "mpc/affine_condensed_qp.hpp"
 #include "mpc/condensed_qp.hpp"
 #include "mpc/formation_controller.hpp"
 #include "mpc/mpc_settings.hpp"
@@ -59,6 +61,12 @@ class MpcController final : public FormationController {
 
  private:
   Eigen::Vector2d linearization_point(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const;
+  /// mpc.schedule = state: the relative positions the step predicts, column m at the end of
+  /// transition m, from the measured state with the previous plan shifted one sample (the
+  /// previous input held where there is none), by the exact one-sample map.
+  void predict_positions_for_schedule(const RelativeState& measured, double leader_speed_mps);
+  /// AMPC: the QP of one step from the model linearized at the measured state.
+  void build_ampc(int k, const RelativeState& measured, double leader_speed_mps);
   void fallback_command(StepResult& result) const;
   /// The first move clamped onto the box of (40) at this step (v_prev +- dv within the limits).
   void project_onto_limits(double speed_mps, double turn_rate_rps, StepResult& result) const;
@@ -74,6 +82,11 @@ class MpcController final : public FormationController {
   qp::QpActiveSet active_set_;  // of the last optimal solve
   qp::QpActiveSet warm_guess_;  // shifted one sample: the next solve's warm start
   PredictionProblem prediction_;
+  AffineCondensedQp affine_condensed_;   // AMPC
+  AffinePrediction affine_prediction_;   // AMPC: one model for every transition
+  LinearModel previous_model_{};         // AMPC: the model of the last step, for (37)
+  Eigen::Matrix2Xd scheduled_positions_m_;
+  double current_time_s_ = 0.0;          // t_k of the step in progress  // state schedule: 2 x N predicted positions
   Eigen::VectorXd weights_scratch_;
   Eigen::VectorXd first_weights_;
 

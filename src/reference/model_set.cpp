@@ -1,6 +1,7 @@
 #include "reference/model_set.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace formation {
 
@@ -69,6 +70,32 @@ Eigen::Vector2d ModelSet::blend(int grid_index, Eigen::Ref<Eigen::VectorXd> weig
     }
     weights.setZero();
     weights(region) = 1.0;
+  }
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  for (int j = 0; j < size(); ++j) point += weights(j) * points_[j].position_m;
+  return point;
+}
+
+Eigen::Vector2d ModelSet::blend_by_position(const Eigen::Vector2d& position_m,
+                                            Eigen::Ref<Eigen::VectorXd> weights) const {
+  double total = 0.0;
+  int nearest = 0;
+  double nearest_distance = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < size(); ++j) {
+    const double d = (position_m - points_[j].position_m).norm();
+    const double ratio = d / e_max_m_;
+    weights(j) = d <= e_max_m_ ? std::exp(-ratio * ratio) : 0.0;
+    total += weights(j);
+    if (d < nearest_distance) {
+      nearest_distance = d;
+      nearest = j;
+    }
+  }
+  if (total > 0.0) {
+    weights /= total;
+  } else {
+    weights.setZero();
+    weights(nearest) = 1.0;
   }
   Eigen::Vector2d point = Eigen::Vector2d::Zero();
   for (int j = 0; j < size(); ++j) point += weights(j) * points_[j].position_m;

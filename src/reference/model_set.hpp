@@ -49,6 +49,13 @@ class ModelSet {
   /// time region (largest t_j <= tau) gets weight 1. Allocation-free.
   Eigen::Vector2d blend(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const;
 
+  /// State scheduling (mpc.schedule: state, issue 6): the same exp form on the distance
+  /// d_j = ||position - (x^j, y^j)|| of a predicted relative position from each point,
+  /// w_j = exp(-(d_j/e_max)^2) when d_j <= e_max, else 0, normalized. Where every weight is zero,
+  /// the nearest point gets weight 1. Returns the blended point. Allocation-free.
+  Eigen::Vector2d blend_by_position(const Eigen::Vector2d& position_m,
+                                    Eigen::Ref<Eigen::VectorXd> weights) const;
+
  private:
   ExponentialReference reference_;
   std::vector<CharacteristicPoint> points_;

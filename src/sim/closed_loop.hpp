@@ -1,9 +1,13 @@
 #pragma once
-// One controller flying the scenario's closed loop (SPEC section 2): exact plant, noisy leader
-// position, one control step per sample. Everything recorded at the sample times.
+// One controller flying the scenario's closed loop (SPEC section 2): exact plant (with the
+// optional autopilot lags and wind of issue 6), noisy leader position, one control step per
+// sample. Everything recorded at the sample times. A formation of several followers is one such
+// loop per follower: the followers do not interact, and all of them receive the same broadcast
+// of the leader's (noisy) position, so each follower's run equals the single-follower run of it.
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,10 +29,12 @@ struct ClosedLoopRecord {
   std::vector<double> relative_x_m, relative_y_m, heading_error_rad;
   std::vector<double> measured_x_m, measured_y_m;
   std::vector<double> reference_x_m, reference_y_m;
+  std::vector<double> target_x_m, target_y_m;  // the target in force (events change it)
+  std::vector<double> follower_speed_mps, follower_turn_rate_rps;  // actual airspeed and yaw rate
   std::vector<double> command_speed_mps, command_turn_rate_rps;
   std::vector<double> solve_time_us, qp_time_us, iterations, status, objective;
   std::vector<double> correction_x_m, correction_y_m;
-  std::vector<double> weights;  // K x S row-major (MMPC)
+  std::vector<double> weights;  // K x S row-major (MMPC), S = every model set's points
 };
 
 struct ClosedLoopRun {
@@ -36,9 +42,23 @@ struct ClosedLoopRun {
   bool completed = false;
   std::string status_text;
   int num_models = 1;
-  std::vector<CharacteristicPoint> model_points;  // MMPC only
+  /// MMPC: the characteristic points of the run, every set in order (one more set per event).
+  std::vector<CharacteristicPoint> model_points;
   ClosedLoopRecord record;
 };
+
+/// Every follower of a formation under one controller, in the scenario's order.
+struct FormationRun {
+  ControllerKind kind = ControllerKind::kMmpc;
+  std::vector<std::string> follower_names;
+  std::vector<ClosedLoopRun> followers;
+  bool completed() const;
+};
+
+/// The scenario as one follower sees it: `follower`, `target_m`, `limits` and `events` are those
+/// of followers[index]; `followers` holds that entry alone. The single `follower:` form is
+/// returned as it is (its top-level fields are the follower's).
+Scenario follower_scenario(const Scenario& scenario, int index);
 
 /// The controller settings a scenario gives one controller.
 ControllerConfig controller_config(const Scenario& scenario, ControllerKind kind);
@@ -59,10 +79,19 @@ struct RunControl {
   const std::atomic<bool>* stop_requested = nullptr;
 };
 
-/// Flies the whole run. Never throws for a failing controller: a non-finite state or command,
-/// or an exception inside the controller, ends the run with completed = false and a status text.
+/// Flies the whole run of scenario.follower (to scenario.target_m, within scenario.limits, with
+/// scenario.events). Never throws for a failing controller: a non-finite state or command, or an
+/// exception inside the controller, ends the run with completed = false and a status text.
 ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
                               const RunControl& control = {});
+
+/// Every follower of scenario.followers (scenario.follower alone when the list is empty), one
+/// after the other; progress counts the steps of all of them.
+FormationRun run_formation(const Scenario& scenario, ControllerKind kind,
+                           const RunControl& control = {});
+
+/// The controller `kind` for one follower (MpcController or NmpcController).
+std::unique_ptr<FormationController> make_controller(const ControllerConfig& config);
 
 /// With a zero lambda the QP may stop being strictly convex. Checks the condensed Hessian at
 /// every linearization point the run can use (characteristic points, the SMPC point) and every

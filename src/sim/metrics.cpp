@@ -12,11 +12,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Largest excursion past the target on one axis, in the direction of travel from the true
 /// initial value; 0 when the initial value equals the target.
-double overshoot(const std::vector<double>& values, double target) {
-  if (values.empty() || values.front() == target) return 0.0;
-  const double direction = target > values.front() ? 1.0 : -1.0;
+/// With retargeting events (issue 6) only the last leg counts: from the sample `first` where the
+/// last target took effect, with the true value there as the initial one.
+double overshoot(const std::vector<double>& values, std::size_t first, double target) {
+  if (values.size() <= first || values[first] == target) return 0.0;
+  const double direction = target > values[first] ? 1.0 : -1.0;
   double worst = 0.0;
-  for (const double v : values) worst = std::max(worst, direction * (v - target));
+  for (std::size_t k = first; k < values.size(); ++k) {
+    worst = std::max(worst, direction * (values[k] - target));
+  }
   return worst;
 }
 }  // namespace
@@ -43,10 +47,10 @@ TimingStats timing_stats(std::vector<double> values) {
   return s;
 }
 
-std::vector<double> formation_error(const ClosedLoopRecord& r, const Eigen::Vector2d& target_m) {
+std::vector<double> formation_error(const ClosedLoopRecord& r) {
   std::vector<double> e(r.relative_x_m.size());
   for (std::size_t k = 0; k < e.size(); ++k) {
-    e[k] = std::hypot(r.relative_x_m[k] - target_m.x(), r.relative_y_m[k] - target_m.y());
+    e[k] = std::hypot(r.relative_x_m[k] - r.target_x_m[k], r.relative_y_m[k] - r.target_y_m[k]);
   }
   return e;
 }
@@ -56,7 +60,7 @@ Metrics compute_metrics(const Scenario& scenario, const ClosedLoopRun& run) {
   const double dt = scenario.dt_s;
   Metrics m;
   m.num_models = run.num_models;
-  const std::vector<double> e = formation_error(r, scenario.target_m);
+  const std::vector<double> e = formation_error(r);
   if (e.empty()) {
     m.settle_time_s = m.iae_m_s = m.final_error_m = m.rms_steady_m = kNaN;
     m.overshoot_x_m = m.overshoot_y_m = m.min_separation_m = kNaN;
@@ -84,8 +88,14 @@ Metrics compute_metrics(const Scenario& scenario, const ClosedLoopRun& run) {
       }
     }
     m.rms_steady_m = count > 0 ? std::sqrt(sum_sq / count) : kNaN;
-    m.overshoot_x_m = overshoot(r.relative_x_m, scenario.target_m.x());
-    m.overshoot_y_m = overshoot(r.relative_y_m, scenario.target_m.y());
+    // The last leg: from the last sample whose target differs from the one before.
+    std::size_t leg = last;
+    while (leg > 0 && r.target_x_m[leg - 1] == r.target_x_m[last] &&
+           r.target_y_m[leg - 1] == r.target_y_m[last]) {
+      --leg;
+    }
+    m.overshoot_x_m = overshoot(r.relative_x_m, leg, r.target_x_m[last]);
+    m.overshoot_y_m = overshoot(r.relative_y_m, leg, r.target_y_m[last]);
     m.min_separation_m = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k <= last; ++k) {
       m.min_separation_m = std::min(m.min_separation_m,

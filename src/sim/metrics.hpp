@@ -34,8 +34,9 @@ struct Metrics {
   int num_models = 1;
 };
 
-/// Formation error e_k = ||(x_k - x_c, y_k - y_c)|| at every recorded sample.
-std::vector<double> formation_error(const ClosedLoopRecord& record, const Eigen::Vector2d& target_m);
+/// Formation error e_k = ||(x_k - x_c, y_k - y_c)|| at every recorded sample, against the target
+/// in force at that sample (it changes at retargeting events, issue 6).
+std::vector<double> formation_error(const ClosedLoopRecord& record);
 
 Metrics compute_metrics(const Scenario& scenario, const ClosedLoopRun& run);
 

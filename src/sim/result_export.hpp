@@ -10,6 +10,15 @@ namespace formation {
 ControllerResult to_controller_result(const Scenario& scenario, const ClosedLoopRun& run,
                                       const Metrics& metrics);
 
+/// Every entry of one controller's formation run, in file order. Single `follower:` form: the one
+/// group /<controller> of SPEC section 7. `followers:` form (issue 6): the formation group
+/// /<controller> (completed, status_text, min_separation_m over every pair of aircraft,
+/// num_followers; datasets time and separation/<a>-<b>), then /<controller>/<follower> per
+/// follower with the single-follower layout. Either adds target/{x,y} when the scenario has
+/// events, follower/{speed,turn_rate} (the actual airspeed and yaw rate) when the plant has lags.
+std::vector<ControllerResult> to_controller_results(const Scenario& scenario,
+                                                    const FormationRun& run);
+
 /// Names of the QP status codes, index = code.
 std::vector<std::string> qp_status_names();
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "model/plant.hpp"
 #include "mpc/mpc_settings.hpp"
 
 namespace formation {
@@ -36,6 +37,26 @@ struct FollowerSettings {
   double speed_mps = 0.0;    // the loader fills in the leader's when absent
 };
 
+/// One aircraft flying in formation with the leader (issue 6): an entry of `followers:`, or the
+/// single `follower:` of SPEC section 5 (then named "follower", with formation.target and limits).
+struct FollowerSpec {
+  std::string name;                 // [A-Za-z0-9_]+, unique, not "leader"
+  FollowerSettings initial;
+  Eigen::Vector2d target_m = Eigen::Vector2d::Zero();  // its own target, or formation.target
+  LimitsSettings limits;            // the scenario's limits with the entry's own keys over them
+  bool own_limits = false;          // the entry has a `limits` map (the printer keeps it)
+};
+
+/// `events:` (issue 6): from the first sample t_k >= time_s (within 1e-9 s), `follower` flies to a
+/// new target; its reference (16) restarts there from the measured state and an MMPC recomputes
+/// its characteristic points.
+struct FormationEvent {
+  double time_s = 0.0;
+  std::string follower;
+  Eigen::Vector2d target_m = Eigen::Vector2d::Zero();
+  int step = 0;  // the sample index k it takes effect at
+};
+
 struct SensorSettings {
   double leader_position_noise_m = 0.5;  // uniform in [-a, a] on each world axis
 };
@@ -52,8 +73,16 @@ struct Scenario {
   double dt_s = 0.2;
   std::uint64_t seed = 1;
   LeaderSettings leader;
+  // The single `follower:` form (SPEC section 5). With `followers:` these mirror the first entry.
   FollowerSettings follower;
-  Eigen::Vector2d target_m = Eigen::Vector2d::Zero();  // formation.target (x_c, y_c), required
+  Eigen::Vector2d target_m = Eigen::Vector2d::Zero();  // formation.target (x_c, y_c)
+  // Every follower, in file order: one entry for the single form. has_follower_list: the file
+  // uses `followers:` (results nest as /<controller>/<follower>/, issue 6).
+  std::vector<FollowerSpec> followers;
+  bool has_follower_list = false;
+  bool has_formation_target = true;  // formation.target given (required in the single form)
+  std::vector<FormationEvent> events;  // sorted by step, then file order
+  PlantSettings plant;
   ReferenceSettings reference;
   LimitsSettings limits;
   MpcSettings mpc;

@@ -2,12 +2,17 @@
 // whose expected outcomes follow from the definitions of SPEC section 6 by hand.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "analysis/compare.hpp"
 #include "analysis/diff.hpp"
+#include "io/result_file.hpp"
 
 namespace formation {
 namespace {
@@ -102,6 +107,193 @@ TEST(Compare, NoVerdictWithoutBothControllersOrWithAnIncompleteRun) {
   EXPECT_FALSE(c.verdict.has_value());
   EXPECT_EQ(c.no_verdict_reason, "smpc did not complete (stopped at step 10)");
   EXPECT_EQ(*c.rows.back().values[0], 0.0);
+}
+
+TEST(Compare, FourControllersAreColumnsInFileOrderAndTheVerdictStaysMmpcVsSmpc) {
+  // File order ampc, smpc, nmpc, mmpc: the columns follow it; the ratio is mmpc/smpc wherever
+  // they stand, and ampc's and nmpc's (better) IAEs do not enter the verdict.
+  ControllerResult a = controller("ampc", 50, 20);
+  ControllerResult n = controller("nmpc", 40, 10);
+  ControllerResult s = controller("smpc", 100, 30);
+  ControllerResult m = controller("mmpc", 99, 30);
+  m.metrics.push_back({"num_models", 6});
+  const Comparison c = compare_controllers({a, s, n, m}, 0.02);
+  ASSERT_EQ(c.controllers, (std::vector<std::string>{"ampc", "smpc", "nmpc", "mmpc"}));
+  EXPECT_TRUE(c.has_ratio);
+  EXPECT_FALSE(c.from_formation_totals);
+  EXPECT_TRUE(c.followers.empty());
+  EXPECT_TRUE(c.totals.empty());
+  ASSERT_EQ(c.rows.size(), 5u);  // settle, iae, qp_failures, num_models, completed
+  const ComparisonRow& iae = c.rows[1];
+  ASSERT_EQ(iae.metric, "iae_m_s");
+  ASSERT_EQ(iae.values.size(), 4u);
+  EXPECT_EQ(*iae.values[0], 50.0);
+  EXPECT_EQ(*iae.values[1], 100.0);
+  EXPECT_EQ(*iae.values[2], 40.0);
+  EXPECT_EQ(*iae.values[3], 99.0);
+  EXPECT_DOUBLE_EQ(*iae.ratio_mmpc_smpc, 0.99);
+  EXPECT_EQ(c.rows[3].metric, "num_models");
+  EXPECT_FALSE(c.rows[3].values[0].has_value());
+  EXPECT_EQ(*c.rows[3].values[3], 6.0);
+  ASSERT_TRUE(c.verdict.has_value());
+  EXPECT_EQ(*c.verdict, Verdict::no_significant_difference);  // 99 vs 100: within 2%
+  EXPECT_EQ(c.verdict_smpc.iae_m_s, 100.0);
+  EXPECT_EQ(c.verdict_mmpc.iae_m_s, 99.0);
+
+  // Without mmpc: every column still shown, no ratio, no verdict.
+  const Comparison no_mmpc = compare_controllers({a, s, n}, 0.02);
+  EXPECT_EQ(no_mmpc.controllers.size(), 3u);
+  EXPECT_FALSE(no_mmpc.has_ratio);
+  EXPECT_EQ(no_mmpc.no_verdict_reason, "the file has no mmpc group");
+}
+
+// ---------------------------------------------------------------------------------------------
+// `followers:` files (issue 6): entries "<controller>" (the formation) and "<controller>/<f>".
+
+ControllerResult formation(const std::string& name, int followers, double min_separation) {
+  ControllerResult c;
+  c.controller = name;
+  c.completed = true;
+  c.status_text = "ok";
+  c.metrics = {{"min_separation_m", min_separation}, {"num_followers", double(followers)}};
+  c.datasets = {{"time", "s", {0.0, 0.2, 0.4, 0.6}, 1},
+                {"separation/leader-f1", "m", {90.0, 80.0, 70.0, 71.0}, 1},
+                {"separation/leader-f2", "m", {95.0, 85.0, 75.0, 76.0}, 1},
+                {"separation/f1-f2", "m", {40.0, 35.0, 30.0, 31.0}, 1}};
+  return c;
+}
+
+ControllerResult follower(const std::string& controller_name, const std::string& f, double iae,
+                          double settle) {
+  ControllerResult c = controller(controller_name + "/" + f, iae, settle);
+  c.metrics.push_back({"min_separation_m", 70.0});
+  return c;
+}
+
+/// smpc: f1 IAE 100 settling at 30 s, f2 IAE 200 at 40 s (totals 300, 40 s).
+/// mmpc: f1 IAE 110 at 31 s, f2 IAE 170 at 35 s (totals 280, 35 s).
+std::vector<ControllerResult> two_followers() {
+  return {formation("smpc", 2, 30.0), follower("smpc", "f1", 100, 30),
+          follower("smpc", "f2", 200, 40), formation("mmpc", 2, 29.5),
+          follower("mmpc", "f1", 110, 31),  follower("mmpc", "f2", 170, 35)};
+}
+
+TEST(CompareFollowers, VerdictFromTheFormationTotals) {
+  const Comparison c = compare_controllers(two_followers(), 0.02);
+  ASSERT_EQ(c.controllers, (std::vector<std::string>{"smpc", "mmpc"}));
+  EXPECT_TRUE(c.from_formation_totals);
+  EXPECT_TRUE(c.has_ratio);
+  // By hand: totals smpc 100 + 200 = 300 (latest 40 s), mmpc 110 + 170 = 280 (latest 35 s).
+  // 280 < (1 - 0.02) 300 = 294 and 35 <= 40: MMPC better, although f1 alone is an SMPC win
+  // (100 < 0.98 * 110 = 107.8, 30 <= 31) and f2 alone an MMPC win (170 < 196, 35 <= 40).
+  ASSERT_TRUE(c.verdict.has_value());
+  EXPECT_EQ(*c.verdict, Verdict::mmpc_better);
+  EXPECT_EQ(c.verdict_smpc.iae_m_s, 300.0);
+  EXPECT_EQ(c.verdict_smpc.settle_time_s, 40.0);
+  EXPECT_EQ(c.verdict_mmpc.iae_m_s, 280.0);
+  EXPECT_EQ(c.verdict_mmpc.settle_time_s, 35.0);
+  ASSERT_EQ(c.followers.size(), 2u);
+  EXPECT_EQ(c.followers[0].follower, "f1");
+  EXPECT_EQ(c.followers[1].follower, "f2");
+  ASSERT_TRUE(c.followers[0].verdict.verdict.has_value());
+  EXPECT_EQ(*c.followers[0].verdict.verdict, Verdict::smpc_better);
+  ASSERT_TRUE(c.followers[1].verdict.verdict.has_value());
+  EXPECT_EQ(*c.followers[1].verdict.verdict, Verdict::mmpc_better);
+
+  // Per-follower tables: that follower's metrics, columns = controllers.
+  const std::vector<ComparisonRow>& f2 = c.followers[1].rows;
+  ASSERT_EQ(f2.size(), 5u);  // settle, iae, qp_failures, min_separation_m, completed
+  EXPECT_EQ(f2[1].metric, "iae_m_s");
+  EXPECT_EQ(*f2[1].values[0], 200.0);
+  EXPECT_EQ(*f2[1].values[1], 170.0);
+  EXPECT_DOUBLE_EQ(*f2[1].ratio_mmpc_smpc, 0.85);
+  EXPECT_EQ(f2.back().metric, "completed");
+
+  // Formation rows: the formation groups' own metrics, then completed; totals beside them.
+  ASSERT_EQ(c.rows.size(), 3u);
+  EXPECT_EQ(c.rows[0].metric, "min_separation_m");
+  EXPECT_EQ(*c.rows[0].values[1], 29.5);
+  EXPECT_EQ(c.rows[1].metric, "num_followers");
+  EXPECT_EQ(c.rows[2].metric, "completed");
+  ASSERT_EQ(c.totals.size(), 2u);
+  EXPECT_EQ(c.totals[0].metric, kTotalIaeRow);
+  EXPECT_EQ(*c.totals[0].values[0], 300.0);
+  EXPECT_EQ(*c.totals[0].values[1], 280.0);
+  EXPECT_DOUBLE_EQ(*c.totals[0].ratio_mmpc_smpc, 280.0 / 300.0);
+  EXPECT_EQ(c.totals[1].metric, kLatestSettleRow);
+  EXPECT_EQ(*c.totals[1].values[0], 40.0);
+  EXPECT_EQ(*c.totals[1].values[1], 35.0);
+}
+
+TEST(CompareFollowers, AFollowerThatNeverSettlesMakesTheFormationNeverSettle) {
+  std::vector<ControllerResult> cs = two_followers();
+  cs[5].metrics[0].second = kNaN;  // mmpc/f2 never settles
+  const Comparison c = compare_controllers(cs, 0.02);
+  // mmpc: 280 < 294 but settles never (after 40 s); smpc: 300 is not < 0.98 * 280 = 274.4.
+  ASSERT_TRUE(c.verdict.has_value());
+  EXPECT_EQ(*c.verdict, Verdict::no_significant_difference);
+  EXPECT_TRUE(std::isnan(c.verdict_mmpc.settle_time_s));
+  EXPECT_TRUE(std::isnan(*c.totals[1].values[1]));
+  EXPECT_EQ(*c.totals[1].values[0], 40.0);
+
+  // The same numbers with smpc/f1 never settling instead: both NaN, equal; 280 < 294 wins.
+  cs = two_followers();
+  cs[5].metrics[0].second = kNaN;
+  cs[1].metrics[0].second = kNaN;
+  EXPECT_EQ(*compare_controllers(cs, 0.02).verdict, Verdict::mmpc_better);
+  // A 10% tolerance: 280 is not below 270: no significant difference.
+  EXPECT_EQ(*compare_controllers(cs, 0.10).verdict, Verdict::no_significant_difference);
+}
+
+TEST(CompareFollowers, NoVerdictWhenAFollowerRunIsMissingOrIncomplete) {
+  std::vector<ControllerResult> cs = two_followers();
+  cs.pop_back();  // no mmpc/f2
+  Comparison c = compare_controllers(cs, 0.02);
+  EXPECT_FALSE(c.verdict.has_value());
+  EXPECT_EQ(c.no_verdict_reason, "mmpc has no entry for follower f2");
+  EXPECT_FALSE(c.totals[0].values[1].has_value());  // mmpc's total is unknown
+  EXPECT_FALSE(c.followers[1].rows[1].values[1].has_value());
+  EXPECT_EQ(c.followers[1].verdict.no_verdict_reason, "the file has no mmpc/f2 group");
+  EXPECT_TRUE(c.followers[0].verdict.verdict.has_value());  // f1 still has one
+
+  cs = two_followers();
+  cs[3].completed = false;
+  cs[3].status_text = "f2 stopped at step 12";
+  cs[5].completed = false;
+  cs[5].status_text = "non-finite command at step 12";
+  c = compare_controllers(cs, 0.02);
+  EXPECT_EQ(c.no_verdict_reason, "mmpc did not complete (f2 stopped at step 12)");
+  EXPECT_EQ(c.followers[1].verdict.no_verdict_reason,
+            "mmpc/f2 did not complete (non-finite command at step 12)");
+  EXPECT_EQ(*c.rows.back().values[1], 0.0);  // formation completed row
+
+  cs = two_followers();
+  cs[2].metrics[1].second = INFINITY;  // smpc/f2 iae
+  EXPECT_EQ(compare_controllers(cs, 0.02).no_verdict_reason, "smpc/f2's iae_m_s is not finite");
+
+  cs = two_followers();
+  cs.erase(cs.begin(), cs.begin() + 3);  // mmpc only
+  c = compare_controllers(cs, 0.02);
+  EXPECT_FALSE(c.has_ratio);
+  EXPECT_EQ(c.no_verdict_reason, "the file has no smpc group");
+}
+
+TEST(CompareFollowers, FourControllersWithFollowers) {
+  std::vector<ControllerResult> cs = two_followers();
+  for (const char* extra : {"ampc", "nmpc"}) {
+    cs.push_back(formation(extra, 2, 31.0));
+    cs.push_back(follower(extra, "f1", 60, 20));
+    cs.push_back(follower(extra, "f2", 70, 21));
+  }
+  const Comparison c = compare_controllers(cs, 0.02);
+  ASSERT_EQ(c.controllers, (std::vector<std::string>{"smpc", "mmpc", "ampc", "nmpc"}));
+  ASSERT_EQ(c.followers.size(), 2u);
+  for (const FollowerComparison& f : c.followers) {
+    for (const ComparisonRow& r : f.rows) EXPECT_EQ(r.values.size(), 4u) << r.metric;
+  }
+  EXPECT_EQ(*c.totals[0].values[2], 130.0);  // ampc 60 + 70
+  EXPECT_EQ(*c.totals[1].values[3], 21.0);   // nmpc latest
+  EXPECT_EQ(*c.verdict, Verdict::mmpc_better);  // still mmpc vs smpc only
 }
 
 TEST(Compare, RejectsToleranceOutsideZeroToOne) {
@@ -218,6 +410,61 @@ TEST(Diff, LayoutChangesAreRegressions) {
   r = diff_results(a, b, {1.0, 1.0, true});
   EXPECT_TRUE(r.regression());
   EXPECT_EQ(r.controllers[0].metrics[0].name, "completed");
+}
+
+TEST(DiffFollowers, NestedEntriesAreComparedLikeAnyEntry) {
+  const ResultFile a = file_of(two_followers());
+  ResultFile b = a;
+  b.controllers[2].datasets[1].values[3] = -74.0;  // smpc/f2 relative/x[3]
+  DiffReport r = diff_results(a, b, {});
+  EXPECT_TRUE(r.regression());
+  ASSERT_EQ(r.controllers.size(), 6u);
+  EXPECT_EQ(r.controllers[2].controller, "smpc/f2");
+  ASSERT_EQ(r.controllers[2].datasets.size(), 1u);
+  EXPECT_EQ(r.controllers[2].datasets[0].name, "relative/x");
+  EXPECT_EQ(r.controllers[2].datasets[0].index, 3u);
+  for (std::size_t i : {0u, 1u, 3u, 4u, 5u}) EXPECT_TRUE(r.controllers[i].equal()) << i;
+  EXPECT_EQ(r.controllers[0].datasets_compared, 4u);  // time + 3 separations
+
+  b = a;
+  b.controllers.pop_back();  // no mmpc/f2
+  r = diff_results(a, b, {});
+  EXPECT_EQ(r.only_in_baseline, std::vector<std::string>{"mmpc/f2"});
+  b = a;
+  b.controllers[0].metrics[0].second = 25.0;  // smpc's formation min_separation_m
+  r = diff_results(a, b, {1e-9, 1e-12, true});
+  ASSERT_EQ(r.controllers[0].metrics.size(), 1u);
+  EXPECT_EQ(r.controllers[0].metrics[0].name, "min_separation_m");
+  EXPECT_TRUE(r.controllers[1].equal());
+}
+
+TEST(DiffFollowers, AFormationEntryReadFromAFileHasOnlyItsOwnDatasets) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() /
+                       ("formation-analysis-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const ResultFile a = file_of(two_followers());
+  const std::string base = (dir / "base.h5").string();
+  const std::string cand = (dir / "cand.h5").string();
+  write_result_file(base, a.metadata, a.controllers);
+  ResultFile b = a;
+  b.controllers[4].datasets[1].values[0] = -99.0;  // mmpc/f1 relative/x[0]
+  write_result_file(cand, b.metadata, b.controllers);
+
+  const ResultFile ra = read_result_file(base);
+  const ResultFile rb = read_result_file(cand);
+  fs::remove_all(dir);
+  ASSERT_EQ(ra.controllers.size(), 6u);
+  EXPECT_EQ(ra.controllers[3].controller, "mmpc");
+  EXPECT_EQ(ra.controllers[3].datasets.size(), 4u);  // time + 3 separations only
+  EXPECT_EQ(ra.controllers[4].controller, "mmpc/f1");
+  EXPECT_FALSE(diff_results(ra, ra, {}).regression());
+  const DiffReport r = diff_results(ra, rb, {});
+  EXPECT_TRUE(r.regression());
+  EXPECT_TRUE(r.controllers[3].equal());  // the formation entry does not see f1's change
+  ASSERT_EQ(r.controllers[4].datasets.size(), 1u);
+  EXPECT_EQ(r.controllers[4].datasets[0].name, "relative/x");
+  EXPECT_EQ(r.controllers[4].datasets_compared, 3u);  // solve times excluded
 }
 
 }  // namespace

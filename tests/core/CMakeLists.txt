@@ -16,10 +16,19 @@ if(NOT FORMATION_SANITIZE)
             ${src}/model/relative.cpp ${src}/model/unicycle.cpp
             ${src}/reference/reference.cpp ${src}/reference/model_set.cpp
             ${src}/qp/qp_problem.cpp ${src}/qp/active_set_solver.cpp ${src}/qp/nlopt_solver.cpp
-            ${src}/mpc/condensed_qp.cpp ${src}/mpc/controller.cpp
+            ${src}/mpc/condensed_qp.cpp ${src}/mpc/affine_condensed_qp.cpp ${src}/mpc/controller.cpp
+            ${src}/model/linearization.cpp ${src}/model/relative_step.cpp
     LIBS Eigen3::Eigen NLopt::nlopt)
   target_include_directories(test_no_allocation PRIVATE ${src})
   target_compile_definitions(test_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
   target_compile_options(test_no_allocation PRIVATE -UNDEBUG)
   target_compile_features(test_no_allocation PRIVATE cxx_std_17)
 endif()
+
+formation_add_test(test_plant SOURCES plant_test.cpp LIBS formation::model)
+# AMPC building blocks (issue 6): successive linearization and the affine condensing.
+formation_add_test(test_ampc SOURCES linearization_test.cpp affine_condensed_qp_test.cpp
+  LIBS formation::mpc formation::model)
+# NMPC (issue 6): the exact relative one-sample map and the NLopt-based controller.
+formation_add_test(test_nmpc SOURCES nmpc_test.cpp relative_step_test.cpp
+  LIBS formation::mpc formation::model)

@@ -24,7 +24,10 @@ TEST(Metrics, NearestRankPercentiles) {
   EXPECT_EQ(timing_stats(v).p99, 198.0);
 }
 
-ClosedLoopRun run_with_errors(const std::vector<double>& x) {
+/// Targets per sample: `target` throughout, or `second` from sample `switch_at` on (an event).
+ClosedLoopRun run_with_errors(const std::vector<double>& x, Eigen::Vector2d target = {-50.0, 0.0},
+                              std::size_t switch_at = SIZE_MAX,
+                              Eigen::Vector2d second = {0.0, 0.0}) {
   ClosedLoopRun run;
   run.completed = true;
   auto& r = run.record;
@@ -36,6 +39,9 @@ ClosedLoopRun run_with_errors(const std::vector<double>& x) {
     r.leader_y_m.push_back(0.0);
     r.follower_x_m.push_back(x[k]);
     r.follower_y_m.push_back(0.0);
+    const Eigen::Vector2d t = k >= switch_at ? second : target;
+    r.target_x_m.push_back(t.x());
+    r.target_y_m.push_back(t.y());
   }
   return run;
 }
@@ -61,6 +67,25 @@ TEST(Metrics, SettleIaeOvershootSeparation) {
   // Never settled at the end: NaN; never above the tolerance: 0.
   EXPECT_TRUE(std::isnan(compute_metrics(s, run_with_errors({-60, -50, -40})).settle_time_s));
   EXPECT_EQ(compute_metrics(s, run_with_errors({-51, -50, -49.5})).settle_time_s, 0.0);
+}
+
+// A retargeting event (issue 6): errors against the target in force at each sample; overshoot on
+// the last leg only, from the true position where it began.
+TEST(Metrics, ErrorsFollowTheTargetInForceAndOvershootTheLastLeg) {
+  Scenario s;
+  s.dt_s = 1.0;
+  s.duration_s = 6.0;
+  s.metrics.settle_tolerance_m = 2.0;
+  s.metrics.steady_window_s = 2.0;
+  // Target -50 until sample 3, then -20: x -60, -52, -49 (1 past -50: not the last leg),
+  // then -45, -30, -18 (2 past -20, direction +x from -45), -20.
+  const ClosedLoopRun run = run_with_errors({-60, -52, -49, -45, -30, -18, -20}, {-50.0, 0.0}, 3,
+                                            {-20.0, 0.0});
+  const Metrics m = compute_metrics(s, run);
+  // Errors 10, 2, 1 | 25, 10, 2, 0: within 2 m for good from t = 5.
+  EXPECT_DOUBLE_EQ(m.iae_m_s, 10 + 2 + 1 + 25 + 10 + 2);
+  EXPECT_EQ(m.settle_time_s, 5.0);
+  EXPECT_DOUBLE_EQ(m.overshoot_x_m, 2.0);
 }
 
 }  // namespace

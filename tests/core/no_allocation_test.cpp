@@ -73,12 +73,14 @@ TEST(NoAllocationGuard, EigenGuardFiresOnAHeapAllocation) {
       "");
 }
 
-class NoAllocation : public ::testing::TestWithParam<std::tuple<ControllerKind, int>> {};
+class NoAllocation
+    : public ::testing::TestWithParam<std::tuple<ControllerKind, int, Schedule>> {};
 
 TEST_P(NoAllocation, ControlStepAfterStart) {
   ControllerConfig config;
   config.kind = std::get<0>(GetParam());
   config.mpc.horizon = std::get<1>(GetParam());
+  config.mpc.schedule = std::get<2>(GetParam());
   config.num_steps = 500;
   config.target_m = {-50.0, -50.0};
   // The default backend, held here too so the test can see which path each solve took.
@@ -113,14 +115,23 @@ TEST_P(NoAllocation, ControlStepAfterStart) {
   EXPECT_GT(warm_steps, 0) << "the warm-start path was never exercised";
 }
 
+std::string param_name(const ::testing::TestParamInfo<NoAllocation::ParamType>& info) {
+  return std::string(to_string(std::get<0>(info.param))) + "_" +
+         to_string(std::get<2>(info.param)) + "_N" + std::to_string(std::get<1>(info.param));
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Controllers, NoAllocation,
-    ::testing::Combine(::testing::Values(ControllerKind::kSmpc, ControllerKind::kMmpc),
-                       ::testing::Values(5, 20, 40)),
-    [](const auto& info) {
-      return std::string(to_string(std::get<0>(info.param))) + "_N" +
-             std::to_string(std::get<1>(info.param));
-    });
+    ::testing::Combine(::testing::Values(ControllerKind::kSmpc, ControllerKind::kMmpc,
+                                         ControllerKind::kAmpc),
+                       ::testing::Values(5, 20, 40), ::testing::Values(Schedule::kTime)),
+    param_name);
+// MMPC scheduled by the predicted state (issue 6).
+INSTANTIATE_TEST_SUITE_P(
+    StateSchedule, NoAllocation,
+    ::testing::Combine(::testing::Values(ControllerKind::kMmpc), ::testing::Values(5, 40),
+                       ::testing::Values(Schedule::kState)),
+    param_name);
 
 }  // namespace
 }  // namespace formation

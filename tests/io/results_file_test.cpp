@@ -170,14 +170,15 @@ ControllerResult full_controller(const std::string& name, bool with_model_set) {
   return c;
 }
 
-/// A controller that stopped at once: zero-length datasets, no solver datasets.
+/// A controller that stopped at once: zero-length datasets, no solver datasets (the solver group
+/// holds status_names only).
 ControllerResult stopped_controller() {
   ControllerResult c;
   c.controller = "mmpc_tight";
   c.completed = false;
   c.status_text = "solver failed at step 0: infeasible";
   c.metrics = {{"iae", kNaN}, {"ise", kNaN}};
-  c.status_names = {};
+  c.status_names = {"optimal", "infeasible"};
   c.datasets.push_back({"time", "s", {0.0}, 1});
   c.datasets.push_back({"command/speed", "m/s", {}, 1});
   c.datasets.push_back({"model_set/weights", "1", {}, kPoints});
@@ -186,6 +187,57 @@ ControllerResult stopped_controller() {
 
 std::vector<ControllerResult> sample_controllers() {
   return {full_controller("smpc", false), full_controller("mmpc", true), stopped_controller()};
+}
+
+/// The formation entry of a `followers:` scenario (issue 6): its own metrics, time and the
+/// pairwise separations, no status_names (so no solver group).
+ControllerResult formation_entry(const std::string& controller,
+                                 const std::vector<std::string>& followers) {
+  const int k1 = kSteps + 1;
+  ControllerResult c;
+  c.controller = controller;
+  c.completed = true;
+  c.status_text = "ok";
+  c.metrics = {{"min_separation_m", 12.25}, {"num_followers", double(followers.size())}};
+  std::vector<double> time(static_cast<std::size_t>(k1));
+  for (int i = 0; i < k1; ++i) time[static_cast<std::size_t>(i)] = 0.1 * i;
+  c.datasets.push_back({"time", "s", time, 1});
+  std::vector<std::string> aircraft = {"leader"};
+  aircraft.insert(aircraft.end(), followers.begin(), followers.end());
+  double phase = 0.0;
+  for (std::size_t a = 0; a < aircraft.size(); ++a) {
+    for (std::size_t b = a + 1; b < aircraft.size(); ++b) {
+      c.datasets.push_back({"separation/" + aircraft[a] + "-" + aircraft[b], "m",
+                            series(k1, phase += 0.25), 1});
+    }
+  }
+  return c;
+}
+
+/// A follower entry "<controller>/<follower>": the single-follower layout, and target/{x,y}.
+ControllerResult follower_entry(const std::string& controller, const std::string& follower,
+                                bool with_model_set) {
+  ControllerResult c = full_controller(controller + "/" + follower, with_model_set);
+  c.metrics.push_back({"min_separation_m", 30.5});
+  const std::size_t k1 = kSteps + 1;
+  std::vector<double> tx(k1, -50.0), ty(k1, -50.0);
+  for (std::size_t i = k1 / 2; i < k1; ++i) tx[i] = -30.0;  // a retargeting event half-way
+  c.datasets.push_back({"target/x", "m", tx, 1});
+  c.datasets.push_back({"target/y", "m", ty, 1});
+  return c;
+}
+
+/// Two controllers with two followers each, in the order the simulation writes them.
+std::vector<ControllerResult> two_follower_controllers() {
+  const std::vector<std::string> followers = {"f1", "wing_2"};
+  std::vector<ControllerResult> out;
+  for (const char* controller : {"smpc", "mmpc"}) {
+    out.push_back(formation_entry(controller, followers));
+    for (const std::string& f : followers) {
+      out.push_back(follower_entry(controller, f, std::string(controller) == "mmpc"));
+    }
+  }
+  return out;
 }
 
 void expect_same_result(const RunMetadata& meta, const std::vector<ControllerResult>& expected,
@@ -235,6 +287,71 @@ TEST_F(ResultFileTest, RoundTripPreservesEverythingInWriteOrder) {
   write_result_file(file, meta, controllers);
   expect_same_result(meta, controllers, read_result_file(file));
   EXPECT_EQ(folder_entries(), std::vector<std::string>{"run.h5"});  // no temporary left
+}
+
+TEST_F(ResultFileTest, RoundTripOfATwoFollowerFile) {
+  const RunMetadata meta = sample_metadata();
+  const std::vector<ControllerResult> controllers = two_follower_controllers();
+  const std::string file = path("formation.h5");
+  write_result_file(file, meta, controllers);
+  const ResultFile back = read_result_file(file);
+  // Entries in write order, each follower right after its formation entry, and a formation
+  // entry's datasets are its own only (time, separations), not its followers'.
+  std::vector<std::string> names;
+  for (const ControllerResult& c : back.controllers) names.push_back(c.controller);
+  EXPECT_EQ(names, (std::vector<std::string>{"smpc", "smpc/f1", "smpc/wing_2", "mmpc",
+                                             "mmpc/f1", "mmpc/wing_2"}));
+  ASSERT_EQ(back.controllers.size(), 6u);
+  EXPECT_EQ(back.controllers[0].datasets.size(), 4u);  // time + 3 pairs
+  EXPECT_EQ(back.controllers[0].datasets[3].path, "separation/f1-wing_2");
+  EXPECT_TRUE(back.controllers[0].status_names.empty());
+  expect_same_result(meta, controllers, back);
+}
+
+TEST_F(ResultFileTest, EmptyStatusNamesWriteNoSolverGroup) {
+  ControllerResult c = full_controller("smpc", false);
+  c.status_names.clear();
+  c.datasets.erase(std::remove_if(c.datasets.begin(), c.datasets.end(),
+                                  [](const Dataset& d) { return d.path.rfind("solver/", 0) == 0; }),
+                   c.datasets.end());
+  write_result_file(path("run.h5"), sample_metadata(), {c});
+  expect_same_result(sample_metadata(), {c}, read_result_file(path("run.h5")));
+  const hid_t file = H5Fopen(path("run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  EXPECT_EQ(H5Lexists(file, "smpc/solver", H5P_DEFAULT), 0);
+  EXPECT_GT(H5Lexists(file, "smpc/leader", H5P_DEFAULT), 0);
+  H5Fclose(file);
+}
+
+/// The golden result files (tests/golden, single-follower layout, written by an earlier writer)
+/// read back and written again give the same bytes: the layout of a single-follower file is
+/// unchanged. The folder is found beside this test's h5py checker (tests/io -> tests/golden).
+TEST_F(ResultFileTest, GoldenSingleFollowerFilesRewriteByteIdentical) {
+  const fs::path golden = fs::path(FORMATION_RESULTS_CHECKER).parent_path().parent_path() /
+                          "golden";
+  std::vector<fs::path> files;
+  if (fs::is_directory(golden)) {
+    for (const auto& e : fs::directory_iterator(golden)) {
+      if (e.path().extension() == ".h5") files.push_back(e.path());
+    }
+  }
+  if (files.empty()) GTEST_SKIP() << "no golden files in " << golden;
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    SCOPED_TRACE(f.string());
+    const ResultFile in = read_result_file(f.string());
+    ASSERT_FALSE(in.controllers.empty());
+    for (const ControllerResult& c : in.controllers) {
+      EXPECT_EQ(c.controller.find('/'), std::string::npos) << c.controller;
+      EXPECT_FALSE(c.status_names.empty()) << c.controller;
+    }
+    const std::string copy = path(f.filename().string());
+    write_result_file(copy, in.metadata, in.controllers);
+    const std::string a = read_bytes(f.string());
+    const std::string b = read_bytes(copy);
+    EXPECT_TRUE(a == b) << "rewritten " << copy << " differs (sizes " << a.size() << ", "
+                        << b.size() << ")";
+  }
 }
 
 TEST_F(ResultFileTest, NoControllersIsAValidFile) {
@@ -321,8 +438,10 @@ std::set<std::string> expected_paths(const std::vector<ControllerResult>& contro
     for (const Attribute& m : c.metrics) p.insert(g + "@" + m.first);
     p.insert(g + "@completed");
     p.insert(g + "@status_text");
-    p.insert(g + "/solver");
-    p.insert(g + "/solver@status_names");
+    if (!c.status_names.empty()) {
+      p.insert(g + "/solver");
+      p.insert(g + "/solver@status_names");
+    }
     for (const Dataset& d : c.datasets) {
       std::string prefix = g;
       std::size_t start = 0;
@@ -356,6 +475,27 @@ TEST_F(ResultFileTest, H5dumpListsEveryGroupDatasetAndAttribute) {
   EXPECT_THAT(dump, HasSubstr("DATASPACE  SIMPLE { ( 0, 3 ) / ( 0, 3 ) }"));    // stopped at once
   EXPECT_THAT(dump, HasSubstr("CSET H5T_CSET_UTF8;"));
   EXPECT_THAT(dump, HasSubstr("STRSIZE H5T_VARIABLE;"));
+}
+
+TEST_F(ResultFileTest, TwoFollowerLayoutAsH5dumpSeesIt) {
+  if (!on_path("h5dump")) GTEST_SKIP() << "h5dump is not on PATH";
+  const std::vector<ControllerResult> controllers = two_follower_controllers();
+  const std::string file = path("formation.h5");
+  write_result_file(file, sample_metadata(), controllers);
+  std::string dump;
+  ASSERT_EQ(run("h5dump -H '" + file + "'", dump, path("dump.txt")), 0) << dump;
+  const std::set<std::string> found = h5dump_paths(dump);
+  const std::set<std::string> expected = expected_paths(controllers);
+  for (const std::string& p : expected) EXPECT_EQ(found.count(p), 1u) << "missing " << p;
+  for (const std::string& p : found) EXPECT_EQ(expected.count(p), 1u) << "unexpected " << p;
+  // Spelled out: the formation group has no solver subgroup; followers nest inside it.
+  EXPECT_EQ(found.count("/smpc/solver"), 0u);
+  EXPECT_EQ(found.count("/smpc@min_separation_m"), 1u);
+  EXPECT_EQ(found.count("/smpc/separation/leader-f1"), 1u);
+  EXPECT_EQ(found.count("/smpc/wing_2@completed"), 1u);
+  EXPECT_EQ(found.count("/smpc/wing_2/solver@status_names"), 1u);
+  EXPECT_EQ(found.count("/mmpc/f1/model_set/weights"), 1u);
+  EXPECT_EQ(found.count("/mmpc/f1/target/x"), 1u);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -535,6 +675,43 @@ TEST_F(ResultFileTest, InvalidContentIsAnIoErrorNamingIt) {
   cs = sample_controllers();
   cs[0].metrics.push_back({"iae", 1.0});
   expect_error(cs, "metric 'iae' is given twice");
+}
+
+TEST_F(ResultFileTest, BadEntryNamesAreRefused) {
+  const std::string file = path("run.h5");
+  const RunMetadata meta = sample_metadata();
+  const auto expect_error = [&](std::vector<ControllerResult> cs, const std::string& text) {
+    EXPECT_THAT([&] { write_result_file(file, meta, cs); },
+                ThrowsMessage<IoError>(HasSubstr(text)));
+    EXPECT_TRUE(folder_entries().empty()) << text;
+  };
+  const auto named = [](const std::string& name) {
+    ControllerResult c = full_controller("x", false);
+    c.controller = name;
+    return c;
+  };
+  const std::vector<ControllerResult> two = two_follower_controllers();
+  // A follower before (or without) its formation entry.
+  expect_error({named("smpc/f1")},
+               "entry 'smpc/f1': its formation entry 'smpc' must be written before it");
+  expect_error({two[1], two[0]},
+               "entry 'smpc/f1': its formation entry 'smpc' must be written before it");
+  // The same follower twice, or a follower named like one of the entry's dataset groups.
+  expect_error({two[0], two[1], two[1]},
+               "entry 'smpc/f1': 'smpc' already has a member 'f1'");
+  expect_error({full_controller("smpc", false), named("smpc/leader")},
+               "entry 'smpc/leader': 'smpc' already has a member 'leader'");
+  expect_error({full_controller("smpc", false), named("smpc/solver")},
+               "entry 'smpc/solver': 'smpc' already has a member 'solver'");
+  // More than one '/', empty parts, '.' and '..'.
+  for (const char* bad : {"smpc/f1/x", "smpc/", "/f1", "smpc//f1", "smpc/.", "smpc/..", "./f1"}) {
+    expect_error({two[0], named(bad)},
+                 "invalid controller name '" + std::string(bad) +
+                     "' (expected 'controller' or 'controller/follower'");
+  }
+  for (const char* bad : {"", ".", ".."}) {
+    expect_error({named(bad)}, "invalid controller name '" + std::string(bad) + "'");
+  }
 }
 
 TEST_F(ResultFileTest, TargetThatIsAFolderIsRefused) {

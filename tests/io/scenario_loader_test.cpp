@@ -493,7 +493,10 @@ TEST(ScenarioLoader, ResolvedYamlFollowsTheSchemaOrderWithEveryKey) {
     for (const yaml::MapEntry& entry : map.entries) printed.push_back(entry.key);
     std::vector<std::string> expected;
     for (const auto& key : schema.keys) {
-      if (key.name != "include") expected.emplace_back(key.name);
+      // `followers` replaces `follower` (issue 6); `events` is printed only when there are some.
+      if (key.name != "include" && key.name != "followers" && key.name != "events") {
+        expected.emplace_back(key.name);
+      }
     }
     EXPECT_EQ(printed, expected) << where;
   };
@@ -556,6 +559,14 @@ mpc:
   max_models: 64
   qp_max_iterations: 1000
   warm_start: true
+  schedule: time
+  nmpc_max_iterations: 200
+  nmpc_max_time: 0.05
+  nmpc_tolerance: 1e-10
+plant:
+  speed_time_constant: 0
+  turn_rate_time_constant: 0
+  wind: [0, 0]
 sensors:
   leader_position_noise: 0.5
 metrics:
@@ -586,7 +597,7 @@ TEST(ScenarioLoaderErrors, ExactLocationsAndText) {
             "test.yaml:3:3: leader.speed: expected a number > 0, found nothing (a required key is missing)");
   EXPECT_EQ(LoadError("name: 5\n"), "test.yaml:1:7: name: expected a string, found 5");
   EXPECT_EQ(LoadError(std::string(kMinimal) + "controllers: {smpc: 1}\n"),
-            "test.yaml:9:14: controllers: expected a non-empty list of controller names (smpc, mmpc), "
+            "test.yaml:9:14: controllers: expected a non-empty list of controller names (smpc, mmpc, ampc, nmpc), "
             "found a map");
   EXPECT_EQ(LoadError("leader: [1, 2\n"),
             "test.yaml:2:1: invalid YAML: end of sequence flow not found");
@@ -607,12 +618,12 @@ TEST(ScenarioLoaderErrors, ExactLocationsAndText) {
   EXPECT_EQ(LoadError(std::string(kMinimal) + "controllers: [smpc, smpc]\n"),
             "test.yaml:9:21: controllers[1]: expected each controller once, found \"smpc\" again");
   EXPECT_EQ(LoadError(std::string(kMinimal) + "controllers: []\n"),
-            "test.yaml:9:14: controllers: expected a non-empty list of controller names (smpc, mmpc), "
+            "test.yaml:9:14: controllers: expected a non-empty list of controller names (smpc, mmpc, ampc, nmpc), "
             "found an empty list");
   EXPECT_EQ(LoadError(std::string(kMinimal) + "zzzzzz: 1\n"),
             "test.yaml:9:1: zzzzzz: expected a scenario key, found unknown key 'zzzzzz' (valid keys: "
-            "name, description, include, duration, dt, seed, leader, follower, formation, reference, "
-            "limits, mpc, sensors, metrics, controllers)");
+            "name, description, include, duration, dt, seed, leader, follower, followers, formation, "
+            "events, reference, limits, mpc, plant, sensors, metrics, controllers)");
   EXPECT_EQ(LoadError(std::string(kMinimal) + "dt: 0.3\n"),
             "test.yaml:1:11: duration: expected a multiple of dt = 0.3, found 100 (333.3333333 steps)");
 }

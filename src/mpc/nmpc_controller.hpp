@@ -1,0 +1,199 @@
+#pragma once
+// Nonlinear MPC (issue 6, controller `nmpc`): the cost (39) and constraints (40) of SPEC section 3
+// with the exact sampled relative kinematics (model/relative_step.hpp) as the prediction instead
+// of a linear model, minimized over u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}) with NLopt's
+// SLSQP (C API).
+//
+// - Prediction: s_0 = the measured (x, y, psi), s_{i} = relative_step(s_{i-1}, v_{i-1},
+//   omega_{i-1}, v_l, dt) with the leader straight at its current speed (14); outputs
+//   y_hat_i = (x_i, y_i) + e(k) (37)-(38), reference r_i = r(t_k + i dt) (16).
+// - Feedback correction (37): e(k) = measured (x, y) at k minus relative_step(measured state at
+//   k-1, input applied at k-1, leader speed at k-1, dt); e(0) = 0.
+// - Gradient: analytic, by the adjoint (backward) recursion through the step Jacobians.
+// - Scaling: u = D z with D = diag(1/sqrt(H_ii)), H_ii the Gauss-Newton diagonal of J at the start
+//   point (the same Jacobi scaling as qp/nlopt_solver.cpp), so SLSQP's identity BFGS start fits.
+// - Start: the last successful plan shifted to the current sample (last move repeated); with no
+//   plan, v_prev and omega_prev held. Then made feasible for (40) by a forward clip.
+// - Stopping: maxeval = mpc.nmpc_max_iterations, maxtime = mpc.nmpc_max_time_s when > 0,
+//   xtol_rel = mpc.nmpc_tolerance (scaled variables), ftol_rel = kFtolRel.
+// - Status: see map_nlopt_result() in the .cpp and the class comment below.
+// - On a failed solve, the fallback of MpcController: the last successful plan's move due now,
+//   else the previous input, projected onto (40); objective NaN.
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "model/relative.hpp"
+#include "mpc/formation_controller.hpp"
+#include "mpc/mpc_settings.hpp"
+#include "qp/active_set_solver.hpp"
+#include "qp/qp_problem.hpp"
+#include "reference/reference.hpp"
+
+struct nlopt_opt_s;  // nlopt.h: typedef struct nlopt_opt_s* nlopt_opt
+
+namespace formation {
+
+/// What one NMPC step's cost depends on. Column i-1 of reference_m is r(t_k + i dt), i = 1..N.
+struct NmpcProblem {
+  RelativeState initial_state = RelativeState::Zero();  // s_0: measured (x, y, psi) at t_k
+  Eigen::Vector2d correction_m = Eigen::Vector2d::Zero();  // e(k) of (37)
+  double leader_speed_mps = 0.0;   // held over the horizon (14)
+  double dt_s = 0.2;
+  double previous_speed_mps = 0.0;  // v_prev of (39)-(40)
+  double lambda_speed = 1.0;        // (39)
+  double lambda_turn = 1000.0;
+  Eigen::Matrix2Xd reference_m;     // 2 x N
+};
+
+/// J of (39) on the nonlinear prediction, with its gradient. Sized once by resize(); evaluate()
+/// and gauss_newton_diagonal() are allocation-free. Copyable (tests evaluate copies).
+class NmpcCost {
+ public:
+  NmpcCost() = default;
+  explicit NmpcCost(int horizon) { resize(horizon); }
+  /// Allocates for horizon N: 2N inputs; problem().reference_m becomes 2 x N.
+  void resize(int horizon);
+  int horizon() const { return horizon_; }
+
+  NmpcProblem& problem() { return problem_; }
+  const NmpcProblem& problem() const { return problem_; }
+
+  /// J(u) with every constant; gradient (2N, may be null) dJ/du by the adjoint recursion.
+  /// u and gradient: 2N doubles, u = (v_0, omega_0, v_1, ...).
+  double evaluate(const double* u, double* gradient);
+  double evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* gradient = nullptr);
+
+  /// Diagonal of the Gauss-Newton Hessian 2 (G'G + diag(lambda)) of J at u, G = d y_hat / d u
+  /// (forward sensitivities, O(N^2)). diagonal: 2N doubles.
+  void gauss_newton_diagonal(const double* u, double* diagonal);
+
+  /// Predicted corrected outputs y_hat_i (2 x N) of the last evaluate() call.
+  const Eigen::Matrix2Xd& predicted_outputs() const { return outputs_m_; }
+
+ private:
+  /// s_1..s_N from u into states_, the step Jacobians into d_state_ / d_input_.
+  void forward(const double* u);
+
+  int horizon_ = 0;
+  NmpcProblem problem_;
+  Eigen::Matrix3Xd states_;     // 3 x (N+1): s_0..s_N
+  Eigen::Matrix3Xd d_state_;    // 3 x 3N: block i-1 = d s_i / d s_{i-1}
+  Eigen::Matrix3Xd d_input_;    // 3 x 2N: block i-1 = d s_i / d u_{i-1}
+  Eigen::Matrix2Xd outputs_m_;  // 2 x N: y_hat_i
+};
+
+/// NMPC controller (ControllerKind::kNmpc). Allocation: the constructor allocates every
+/// workspace and the nlopt_opt (with its constraints); step() allocates nothing of ours, but
+/// NLopt's SLSQP allocates its work arrays inside every nlopt_optimize call (accepted: NLopt gives
+/// no way to preallocate them).
+///
+/// Status mapping of NLopt's outcome: SUCCESS / FTOL_REACHED / XTOL_REACHED -> kOptimal,
+/// MAXEVAL_REACHED -> kIterationLimit, MAXTIME_REACHED -> kTimeLimit, ROUNDOFF_LIMITED ->
+/// kRoundoffLimited unless the returned point passes the first-order check below, other failures
+/// -> kSolverFailure. An "optimal" point outside (40) by more than kFeasibilityCheckTol is
+/// kSolverFailure. ROUNDOFF_LIMITED (SLSQP's line search finds no descent, usually at round-off
+/// level next to the optimum) is accepted as kOptimal only when the returned point (NLopt's best
+/// feasible one) improved on the start and is first-order critical: the projected gradient step
+/// d = P(z - grad_z J) - z onto (40), in the scaled variables, has ||d||_inf <= kKktTol (computed
+/// exactly, as the QP min 0.5||d||^2 + grad_z' d over the shifted constraints, with our active-set
+/// solver). d = 0 is exactly the KKT conditions of (39)-(40).
+class NmpcController final : public FormationController {
+ public:
+  /// config.kind must be kNmpc and config.mpc.horizon >= 1 (std::invalid_argument otherwise).
+  explicit NmpcController(const ControllerConfig& config);
+  ~NmpcController() override;
+  NmpcController(const NmpcController&) = delete;
+  NmpcController& operator=(const NmpcController&) = delete;
+
+  ControllerKind kind() const override { return config_.kind; }
+  void start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
+             double initial_turn_rate_rps) override;
+  void retarget(int k, const Eigen::Vector2d& measured_position_m,
+                const Eigen::Vector2d& target_m) override;
+  /// Control step k at t_k = k dt. Nothing of ours allocates (NLopt does, see above).
+  StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
+
+  Eigen::Vector2d reference_position(double t_s) const override { return reference_.position(t_s); }
+  const ExponentialReference& reference() const { return reference_; }
+  /// No model set: empty.
+  const std::vector<CharacteristicPoint>& model_points() const override { return no_points_; }
+  const Eigen::VectorXd& first_transition_weights() const override { return no_weights_; }
+
+  /// The whole plan of the last successful solve, u = (v_0, omega_0, ...).
+  const Eigen::VectorXd& plan() const { return plan_; }
+  /// The cost of the last step (its problem data: s_0, e(k), v_l, v_prev, references).
+  const NmpcCost& cost() const { return cost_; }
+  /// The point NLopt returned at the last step (its best feasible point), applied or not.
+  const Eigen::VectorXd& last_solution() const { return u_; }
+  /// NLopt's raw nlopt_result of the last step.
+  int last_nlopt_result() const { return last_result_; }
+  /// ||d||_inf of the first-order check of the last ROUNDOFF_LIMITED outcome (NaN otherwise).
+  double last_criticality() const { return last_criticality_; }
+  /// The same first-order measure for last_solution(), computed now (any outcome; diagnostics
+  /// and tests). Allocation-free.
+  double criticality_of_last_solution() { return criticality(); }
+
+  /// Tolerances (see the class comment).
+  /// kFtolRel: NLopt's ftol_rel, off. Any positive value ends the solve on a J change at round-off
+  /// level (J ~ 1e2..1e5, changes ~1e-12) before the plan has settled: measured on the paper's
+  /// turn scenario, ftol_rel 1e-14 stopped about half the steps FTOL_REACHED with stationarity
+  /// residuals 10x those of the xtol stops. xtol_rel (mpc.nmpc_tolerance) alone ends every solve
+  /// there (XTOL_REACHED: SLSQP's iterates stop moving).
+  static constexpr double kFtolRel = 0.0;
+  /// NLopt's feasibility tolerance of the speed-step rows, relative (1 + dv), as in
+  /// qp/nlopt_solver.hpp.
+  static constexpr double kConstraintTol = 1e-10;
+  /// An "optimal" point outside (40) by more than this (1 + |side|) is kSolverFailure.
+  static constexpr double kFeasibilityCheckTol = 1e-6;
+  /// ROUNDOFF_LIMITED is accepted when ||d||_inf <= kKktTol in the scaled variables (unit
+  /// Gauss-Newton curvature, so J is then within about 0.5 kKktTol^2 of a stationary value).
+  /// The points SLSQP ends on with XTOL_REACHED measure up to ~1e-4 (p99 ~3e-6) on the paper's
+  /// turn scenario and a bound-active case: 1e-5 asks a ROUNDOFF point to be as good as those.
+  static constexpr double kKktTol = 1e-5;
+
+ private:
+  static double objective(unsigned n, const double* z, double* grad, void* data);
+  static void speed_step_rows(unsigned count, double* result, unsigned n, const double* z,
+                              double* grad, void* data);
+  void warm_start_point(int steps_ahead);
+  bool feasible(const Eigen::VectorXd& u, double tol) const;
+  double criticality();
+  void fallback_command(StepResult& result) const;
+  void project_onto_limits(double speed_mps, double turn_rate_rps, StepResult& result) const;
+
+  ControllerConfig config_;
+  ExponentialReference reference_;
+  NmpcCost cost_;
+  nlopt_opt_s* opt_ = nullptr;
+  int evaluations_ = 0;
+  int last_result_ = 0;
+  double last_criticality_ = std::numeric_limits<double>::quiet_NaN();
+
+  // Workspaces, 2N each: bounds of u (original units), scale D, z, bounds of z, gradient.
+  Eigen::VectorXd lb_, ub_, scale_, z_, lbz_, ubz_, u_, grad_u_, start_u_;
+  std::vector<double> row_tol_;  // 2 (N-1): NLopt's tolerance per speed-step inequality
+  // First-order check (ROUNDOFF_LIMITED): QP in the step d of the scaled variables.
+  qp::QpProblem kkt_qp_;
+  qp::QpSolution kkt_solution_;
+  std::unique_ptr<qp::ActiveSetSolver> kkt_solver_;
+
+  std::vector<CharacteristicPoint> no_points_;
+  Eigen::VectorXd no_weights_;
+
+  // Feedback correction (37): the previous step's measured state, input and leader speed.
+  bool has_previous_ = false;
+  RelativeState previous_state_ = RelativeState::Zero();
+  double previous_leader_speed_mps_ = 0.0;
+  double previous_speed_mps_ = 0.0;  // v_prev of (39)-(40)
+  double previous_turn_rate_rps_ = 0.0;
+
+  // The last successful plan and how many steps ago it was made.
+  Eigen::VectorXd plan_;
+  bool has_plan_ = false;
+  int steps_since_plan_ = 0;
+};
+
+}  // namespace formation
