@@ -21,8 +21,9 @@ written atomically (temporary file, then rename):
                          model_set group: not SMPC, AMPC or NMPC)
 
 A `followers:` file (issue 6: /<ctrl> formation groups holding /<ctrl>/<follower> runs) gives:
-  paths.png              one panel per controller (shared axes): the leader in black and every
-                         follower in its own colour, dots at the start
+  paths.png              one panel per controller (shared axes, to scale unless the flight is
+                         over 5 times longer than wide): the leader in black and every follower
+                         in its own colour, dots at the start
   separation.png         the smallest distance over every pair of aircraft (leader included,
                          from /<ctrl>/separation/*) against time, one line per controller
   relative_x_<f>.png, relative_y_<f>.png, speed_<f>.png, turn_rate_<f>.png,
@@ -752,11 +753,13 @@ def _formation_figures(result, fig):
     aspect = (np.ptp(ys) + 1.0) / (np.ptp(xs) + 1.0)   # data height / width
     cols = 2 if n > 1 and aspect >= 0.6 else 1         # wide paths: panels one above another
     rows = (n + cols - 1) // cols
+    to_scale = aspect >= 0.2   # a long, narrow flight gets a stretched y axis instead
     width = 6.5 if cols == 2 else 9.0
-    height = max(3.5, width * min(aspect, 1.5) + 1.2)  # room for title and labels
-    f, axes = fig.plt.subplots(rows, cols, figsize=(width * cols, height * rows), squeeze=False,
-                               sharex=True, sharey=True, constrained_layout=True)
-    f.suptitle(f"{fig.name}: flight paths (world frame)")
+    height = max(3.0, width * min(aspect, 1.5) + 1.2) if to_scale else 3.0
+    f, axes = fig.plt.subplots(rows, cols, figsize=(width * cols + 1.5, height * rows),
+                               squeeze=False, sharex=True, sharey=True, constrained_layout=True)
+    f.suptitle(f"{fig.name}: flight paths (world frame"
+               + ("" if to_scale else "; y axis stretched, not to scale") + ")")
     for ax, (cn, formation) in zip(axes.flat, ctrls.items()):
         runs = formation["followers"]
         lead = next(iter(runs.values()))
@@ -769,8 +772,9 @@ def _formation_figures(result, fig):
         ax.set_xlabel("x east [m]")
         ax.set_ylabel("y north [m]")
         ax.grid(True, alpha=0.3)
-        ax.set_aspect("equal", adjustable="box")   # shared axes: the box adapts, not the limits
-        ax.legend(loc="best", fontsize="small")
+        if to_scale:
+            ax.set_aspect("equal", adjustable="box")   # shared axes: the box adapts
+        ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize="small")
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
     fig.save(f, "paths")

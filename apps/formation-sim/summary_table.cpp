@@ -27,15 +27,7 @@ void print_summary_table(std::ostream& out, const Scenario& s,
                 width, "controller", "settle_s", "iae_m_s", "final_m", "over_x_m", "over_y_m", "min_sep_m",
                 "models", "solve_us", "solve_p99", "qp_fail");
   out << line;
-  for (const ControllerResult& r : results) {
-    if (s.has_follower_list && r.controller.find('/') == std::string::npos) {
-      // A formation group: the smallest distance between any two aircraft.
-      std::snprintf(line, sizeof line, "%-*s %s %.2f m%s\n", width, r.controller.c_str(),
-                    "formation: min separation of any two aircraft", metric(r, "min_separation_m"),
-                    r.completed ? "" : ("  [stopped: " + r.status_text + "]").c_str());
-      out << line;
-      continue;
-    }
+  const auto print_row = [&](const ControllerResult& r) {
     std::snprintf(line, sizeof line,
                   "%-*s %9.2f %10.2f %9.3f %9.3f %9.3f %10.2f %6.0f %10.2f %10.2f %7.0f%s\n",
                   width, r.controller.c_str(), metric(r, "settle_time_s"), metric(r, "iae_m_s"),
@@ -44,7 +36,27 @@ void print_summary_table(std::ostream& out, const Scenario& s,
                   metric(r, "solve_time_mean_us"), metric(r, "solve_time_p99_us"),
                   metric(r, "qp_failures"), r.completed ? "" : ("  [stopped: " + r.status_text + "]").c_str());
     out << line;
+  };
+  // With followers, a formation group (no '/') comes before its followers in the file; the table
+  // shows the followers first, then the formation's smallest distance between any two aircraft.
+  const ControllerResult* formation = nullptr;
+  const auto print_formation = [&]() {
+    if (formation == nullptr) return;
+    std::snprintf(line, sizeof line, "%-*s formation: min separation of any two aircraft %.2f m%s\n",
+                  width, formation->controller.c_str(), metric(*formation, "min_separation_m"),
+                  formation->completed ? "" : ("  [stopped: " + formation->status_text + "]").c_str());
+    out << line;
+    formation = nullptr;
+  };
+  for (const ControllerResult& r : results) {
+    if (s.has_follower_list && r.controller.find('/') == std::string::npos) {
+      print_formation();
+      formation = &r;
+      continue;
+    }
+    print_row(r);
   }
+  print_formation();
 }
 
 }  // namespace formation

@@ -128,14 +128,10 @@ std::string format_count(double value) {
 }
 
 std::string format_number(double value) {
-  // Shortest form that reads back (for limits quoted in messages).
+  // Shortest form that reads back (for limits quoted in messages): "10", "0.3", "1e-07".
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
 }
 
 [[noreturn]] void fail(const SourceLocation& where, const std::string& path,

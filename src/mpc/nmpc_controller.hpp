@@ -95,8 +95,9 @@ class NmpcCost {
 /// kRoundoffLimited unless the returned point passes the first-order check below, other failures
 /// -> kSolverFailure. An "optimal" point outside (40) by more than kFeasibilityCheckTol is
 /// kSolverFailure. ROUNDOFF_LIMITED (SLSQP's line search finds no descent, usually at round-off
-/// level next to the optimum) is accepted as kOptimal only when the returned point (NLopt's best
-/// feasible one) improved on the start and is first-order critical: the projected gradient step
+/// level next to the optimum) is accepted as kOptimal only when the returned point is feasible
+/// (it is NLopt's best feasible point, so never worse than the start, which the forward clip makes
+/// feasible) and first-order critical: the projected gradient step
 /// d = P(z - grad_z J) - z onto (40), in the scaled variables, has ||d||_inf <= kKktTol (computed
 /// exactly, as the QP min 0.5||d||^2 + grad_z' d over the shifted constraints, with our active-set
 /// solver). d = 0 is exactly the KKT conditions of (39)-(40).
@@ -150,8 +151,9 @@ class NmpcController final : public FormationController {
   static constexpr double kFeasibilityCheckTol = 1e-6;
   /// ROUNDOFF_LIMITED is accepted when ||d||_inf <= kKktTol in the scaled variables (unit
   /// Gauss-Newton curvature, so J is then within about 0.5 kKktTol^2 of a stationary value).
-  /// The points SLSQP ends on with XTOL_REACHED measure up to ~1e-4 (p99 ~3e-6) on the paper's
-  /// turn scenario and a bound-active case: 1e-5 asks a ROUNDOFF point to be as good as those.
+  /// The points SLSQP ends on with XTOL_REACHED measure up to ~1e-4 (median ~1e-8, p99 ~3e-6)
+  /// on the paper's turn scenario and a bound-active case: 1e-5 asks a ROUNDOFF point to be as
+  /// good as nearly all of those.
   static constexpr double kKktTol = 1e-5;
 
  private:

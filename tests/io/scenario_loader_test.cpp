@@ -561,7 +561,7 @@ mpc:
   warm_start: true
   schedule: time
   nmpc_max_iterations: 200
-  nmpc_max_time: 0.05
+  nmpc_max_time: 0.5
   nmpc_tolerance: 1e-10
 plant:
   speed_time_constant: 0

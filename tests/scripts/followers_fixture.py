@@ -81,7 +81,11 @@ def copy_group(src, dst):
 
 
 def put(group, path, values, units):
-    d = group.create_dataset(path, data=np.asarray(values, dtype=np.float64))
+    """A float64 dataset with units; intermediate groups track creation order too."""
+    *parents, leaf = path.split("/")
+    for name in parents:
+        group = group[name] if name in group else group.create_group(name, track_order=True)
+    d = group.create_dataset(leaf, data=np.asarray(values, dtype=np.float64))
     d.attrs["units"] = units
 
 

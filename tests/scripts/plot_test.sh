@@ -125,7 +125,7 @@ PY
 import h5py, shutil
 shutil.copy('formation.h5', 'no_target.h5')
 with h5py.File('no_target.h5', 'a') as f:
-    f.attrs['resolved_yaml'] = f.attrs['resolved_yaml'].replace('target: [-50, 50]', 'speed: 40')
+    f.attrs.modify('resolved_yaml', f.attrs['resolved_yaml'].replace('target: [-50, 50]', 'speed: 40'))
 shutil.copy('formation.h5', 'no_separation.h5')
 with h5py.File('no_separation.h5', 'a') as f: del f['mmpc/separation']"
 

@@ -1,0 +1,9 @@
+# expect: events[0].follower: expected a follower name (f1), found "f2"
+# at: 8:32
+duration: 10
+leader:
+  speed: 40
+followers:
+  - {name: f1, relative: [-100, -100], target: [-50, -50]}
+events:
+  - {time: 5, follower: f2, target: [-60, 30]}

@@ -1,0 +1,7 @@
+# expect: followers[0].name: expected a name of letters, digits and _ (not 'leader'), found "wing/left"
+# at: 7:12
+duration: 10
+leader:
+  speed: 40
+followers:
+  - {name: "wing/left", relative: [-100, -100], target: [-50, -50]}
