@@ -1,4 +1,4 @@
-# expect: duration: expected a multiple of dt = 2e+01, found 10 (0.5 steps)
+# expect: duration: expected a multiple of dt = 20, found 10 (0.5 steps)
 # at: 3:11
 duration: 10
 leader:

@@ -1,5 +1,5 @@
 # expect: events[0].time: expected a time in [0, duration = 10) s, found 10
-# at: 8:11
+# at: 9:12
 duration: 10
 leader:
   speed: 40

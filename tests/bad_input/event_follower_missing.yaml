@@ -1,5 +1,5 @@
 # expect: events[0].follower: expected a follower name (f1), found nothing (a required key is missing)
-# at: 7:5
+# at: 9:5
 duration: 10
 leader:
   speed: 40

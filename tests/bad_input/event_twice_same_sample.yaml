@@ -1,5 +1,5 @@
 # expect: events[1].time: expected one event per follower and sample, found a second event for follower at sample 25
-# at: 9:11
+# at: 10:12
 duration: 10
 leader:
   speed: 40

@@ -1,5 +1,5 @@
 # expect: events[0].follower: expected a follower name (f1), found "f2"
-# at: 8:32
+# at: 9:25
 duration: 10
 leader:
   speed: 40
