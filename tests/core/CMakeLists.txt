@@ -32,3 +32,5 @@ formation_add_test(test_ampc SOURCES linearization_test.cpp affine_condensed_qp_
 # NMPC (issue 6): the exact relative one-sample map and the NLopt-based controller.
 formation_add_test(test_nmpc SOURCES nmpc_test.cpp relative_step_test.cpp
   LIBS formation::mpc formation::model)
+formation_add_test(test_formation SOURCES formation_test.cpp
+  LIBS formation::sim formation::scenario_io)

@@ -92,6 +92,31 @@ TEST(ModelSet, WeightsExpFormZeroOutsideNormalizedAndFallback) {
   EXPECT_EQ(fallback.x(), sparse.points()[1].position_m.x());
 }
 
+// State scheduling (issue 6): the same exp form on the distance of a predicted position from
+// each point. The set of the test above has points (100, 7), (25, 7), (3.125, 7), (~0, 7).
+TEST(ModelSet, StateWeightsFromTheDistanceToEachPoint) {
+  const ExponentialReference r({100.0, 7.0}, {0.0, 7.0}, 0.5);
+  const ModelSet set(r, 0, 1.0, 20, 20.0, 64);
+  ASSERT_EQ(set.size(), 4);
+  Eigen::VectorXd w(set.size());
+  // (20, 10): 80.06 m from the first point (outside e_max = 20), sqrt(25 + 9) from the second,
+  // sqrt(16.875^2 + 9) = 17.14 from the third, 20.22 from the last (just outside).
+  const Eigen::Vector2d point = set.blend_by_position({20.0, 10.0}, w);
+  const double d2 = std::sqrt(34.0);
+  const double d3 = std::hypot(20.0 - 3.125, 3.0);
+  const double w2 = std::exp(-(d2 / 20.0) * (d2 / 20.0)), w3 = std::exp(-(d3 / 20.0) * (d3 / 20.0));
+  EXPECT_EQ(w(0), 0.0);
+  EXPECT_NEAR(w(1), w2 / (w2 + w3), 1e-15);
+  EXPECT_NEAR(w(2), w3 / (w2 + w3), 1e-15);
+  EXPECT_EQ(w(3), 0.0);
+  EXPECT_NEAR(point.x(), w(1) * 25.0 + w(2) * 3.125, 1e-12);
+  // Far from every point: the nearest one alone ((100, 7), 100 m from (200, 7)).
+  const Eigen::Vector2d nearest = set.blend_by_position({200.0, 7.0}, w);
+  EXPECT_EQ(w(0), 1.0);
+  EXPECT_EQ(w.sum(), 1.0);
+  EXPECT_EQ(nearest.x(), 100.0);
+}
+
 TEST(ModelAxis, AutoPicksYOnlyBeyondTheMargin) {
   EXPECT_EQ(choose_model_axis(ModelAxis::kAuto, {-100, -100}, {-50, -50}), 0);
   EXPECT_EQ(choose_model_axis(ModelAxis::kAuto, {-100, -100.4}, {-50, -50}), 0);
