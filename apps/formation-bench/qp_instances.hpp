@@ -54,21 +54,16 @@ struct RecordedRun {
 };
 
 
-/// Flies `scenario` with `kind` through a recording active-set backend.
-inline RecordedRun record_run(const Scenario& scenario, ControllerKind kind) {
-  RecordedRun out;
-  qp::QpSettings settings;
-  settings.max_iterations = scenario.mpc.qp_max_iterations;
-  MpcController controller(controller_config(scenario, kind),
-                           std::make_unique<RecordingSolver>(
-                               std::make_unique<qp::ActiveSetSolver>(settings), &out.qps));
+/// Flies `scenario` with `controller` (already built from the scenario), recording the inputs
+/// and the applied command of every step into `out` (its QPs, if any, are the backend's business).
+inline void fly_recorded(const Scenario& scenario, FormationController& controller,
+                         RecordedRun& out) {
   const int num_steps = scenario.num_steps();
   const double dt = scenario.dt_s;
   const LeaderProgram program(scenario.leader);
   LeaderPositionSensor sensor(scenario.seed, scenario.sensors.leader_position_noise_m);
   const InitialConditions ic = initial_conditions(scenario);
   Pose leader = ic.leader, follower = ic.follower;
-  out.qps.reserve(static_cast<std::size_t>(num_steps));
   for (int k = 0; k < num_steps; ++k) {
     const double t = k * dt;
     const RelativeState truth = relative_state(leader, follower);
@@ -88,6 +83,25 @@ inline RecordedRun record_run(const Scenario& scenario, ControllerKind kind) {
     follower = propagate_exact(follower, step.speed_mps, step.turn_rate_rps, dt);
     leader = program.advance(leader, t, (k + 1) * dt);
   }
+}
+
+/// Flies `scenario` with `kind`: SMPC, MMPC and AMPC through a recording active-set backend
+/// (every QP kept in `qps`); NMPC, which solves no QP, as make_controller builds it (`qps` empty).
+inline RecordedRun record_run(const Scenario& scenario, ControllerKind kind) {
+  RecordedRun out;
+  if (kind == ControllerKind::kNmpc) {
+    const std::unique_ptr<FormationController> controller =
+        make_controller(controller_config(scenario, kind));
+    fly_recorded(scenario, *controller, out);
+    return out;
+  }
+  qp::QpSettings settings;
+  settings.max_iterations = scenario.mpc.qp_max_iterations;
+  MpcController controller(controller_config(scenario, kind),
+                           std::make_unique<RecordingSolver>(
+                               std::make_unique<qp::ActiveSetSolver>(settings), &out.qps));
+  out.qps.reserve(static_cast<std::size_t>(scenario.num_steps()));
+  fly_recorded(scenario, controller, out);
   return out;
 }
 

@@ -33,6 +33,44 @@ def fail(msg):
     sys.exit(1)
 
 
+def check_group(g, c, dt):
+    """One controller's (or one follower's) group: the per-controller layout of SPEC section 7."""
+    k_plus_1 = g["time"].shape[0]
+    if not np.allclose(g["time"][:], dt * np.arange(k_plus_1), rtol=0, atol=1e-9):
+        fail(f"{c}/time is not k dt")
+    for name in SAMPLE_SERIES + STEP_SERIES:
+        if name not in g:
+            fail(f"{c}/{name} missing")
+        d = g[name]
+        if d.dtype != np.float64 or "units" not in d.attrs:
+            fail(f"{c}/{name}: dtype {d.dtype}, attrs {list(d.attrs)}")
+        want = k_plus_1 if name in SAMPLE_SERIES else k_plus_1 - 1
+        if d.shape != (want,):
+            fail(f"{c}/{name}: shape {d.shape}, expected ({want},)")
+    for m in METRICS + ["completed", "num_models"]:
+        if m not in g.attrs:
+            fail(f"{c}: metric attribute {m} missing")
+    if int(g.attrs["completed"]) != 1:
+        fail(f"{c}: completed = {g.attrs['completed']}")
+    names = list(g["solver"].attrs["status_names"])
+    if names[0] != "optimal":
+        fail(f"{c}: status_names {names}")
+    psi = g["relative/heading_error"][:]
+    if np.any(psi <= -np.pi) or np.any(psi > np.pi):
+        fail(f"{c}: heading_error not wrapped")
+    if c.split("/")[0] == "mmpc":
+        s = g["model_set/time"].shape[0]
+        if s != int(g.attrs["num_models"]):
+            fail("model_set size differs from num_models")
+        w = g["model_set/weights"]
+        if w.shape != (k_plus_1 - 1, s):
+            fail(f"weights shape {w.shape}")
+        if not np.allclose(w[:].sum(axis=1), 1.0, atol=1e-12):
+            fail("weights rows do not sum to 1")
+    elif "model_set" in g:
+        fail(f"{c} has a model_set")
+
+
 def layout(path, controllers):
     with h5py.File(path, "r") as f:
         for a in ROOT_ATTRS:
@@ -45,42 +83,71 @@ def layout(path, controllers):
             fail(f"controller groups {groups}, expected {sorted(controllers)}")
         dt = float(f.attrs["dt"])
         for c in controllers:
-            g = f[c]
-            k_plus_1 = g["time"].shape[0]
-            if not np.allclose(g["time"][:], dt * np.arange(k_plus_1), rtol=0, atol=1e-9):
-                fail(f"{c}/time is not k dt")
-            for name in SAMPLE_SERIES + STEP_SERIES:
-                if name not in g:
-                    fail(f"{c}/{name} missing")
-                d = g[name]
-                if d.dtype != np.float64 or "units" not in d.attrs:
-                    fail(f"{c}/{name}: dtype {d.dtype}, attrs {list(d.attrs)}")
-                want = k_plus_1 if name in SAMPLE_SERIES else k_plus_1 - 1
-                if d.shape != (want,):
-                    fail(f"{c}/{name}: shape {d.shape}, expected ({want},)")
-            for m in METRICS + ["completed", "num_models"]:
-                if m not in g.attrs:
-                    fail(f"{c}: metric attribute {m} missing")
-            if int(g.attrs["completed"]) != 1:
-                fail(f"{c}: completed = {g.attrs['completed']}")
-            names = list(g["solver"].attrs["status_names"])
-            if names[0] != "optimal":
-                fail(f"{c}: status_names {names}")
-            psi = g["relative/heading_error"][:]
-            if np.any(psi <= -np.pi) or np.any(psi > np.pi):
-                fail(f"{c}: heading_error not wrapped")
-            if c == "mmpc":
-                s = g["model_set/time"].shape[0]
-                if s != int(g.attrs["num_models"]):
-                    fail("model_set size differs from num_models")
-                w = g["model_set/weights"]
-                if w.shape != (k_plus_1 - 1, s):
-                    fail(f"weights shape {w.shape}")
-                if not np.allclose(w[:].sum(axis=1), 1.0, atol=1e-12):
-                    fail("weights rows do not sum to 1")
-            elif "model_set" in g:
-                fail(f"{c} has a model_set")
+            check_group(f[c], c, dt)
     print(f"layout ok: {path} ({', '.join(controllers)})")
+
+
+def followers(path, controllers, names):
+    """The followers layout of issue 6: /<controller> with the pairwise separations, recomputed
+    here from the aircraft positions, and /<controller>/<follower> each with the SPEC 7 layout."""
+    with h5py.File(path, "r") as f:
+        if sorted(f.keys()) != sorted(controllers):
+            fail(f"controller groups {sorted(f.keys())}, expected {sorted(controllers)}")
+        dt = float(f.attrs["dt"])
+        for c in controllers:
+            g = f[c]
+            members = [k for k in g.keys() if "completed" in g[k].attrs]
+            if members != names:
+                fail(f"{c}: followers {members}, expected {names}")
+            for n in names:
+                check_group(g[n], f"{c}/{n}", dt)
+            tracks = [("leader", g[names[0]]["leader/x"][:], g[names[0]]["leader/y"][:])]
+            tracks += [(n, g[n]["follower/x"][:], g[n]["follower/y"][:]) for n in names]
+            smallest = np.inf
+            pairs = 0
+            for i in range(len(tracks)):
+                for j in range(i + 1, len(tracks)):
+                    key = f"separation/{tracks[i][0]}-{tracks[j][0]}"
+                    if key not in g:
+                        fail(f"{c}/{key} missing")
+                    want = np.hypot(tracks[i][1] - tracks[j][1], tracks[i][2] - tracks[j][2])
+                    if not np.allclose(g[key][:], want, rtol=1e-12, atol=1e-9):
+                        fail(f"{c}/{key} differs from the positions")
+                    smallest = min(smallest, want.min())
+                    pairs += 1
+            if len(g["separation"].keys()) != pairs:
+                fail(f"{c}: {len(g['separation'].keys())} separations, expected {pairs}")
+            if not np.isclose(g.attrs["min_separation_m"], smallest, rtol=1e-12):
+                fail(f"{c}: min_separation_m {g.attrs['min_separation_m']} != {smallest}")
+            if int(g.attrs["completed"]) != 1 or int(g.attrs["num_followers"]) != len(names):
+                fail(f"{c}: completed/num_followers attributes")
+    print(f"followers ok: {path} ({', '.join(controllers)}; {', '.join(names)})")
+
+
+def same_group(a, group_a, b, group_b):
+    """Every dataset of one group equals the other's, bit for bit (timing aside)."""
+    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+        ga, gb = fa[group_a], fb[group_b]
+        names_a, names_b = [], []
+        ga.visit(lambda n: names_a.append(n) if isinstance(ga[n], h5py.Dataset) else None)
+        gb.visit(lambda n: names_b.append(n) if isinstance(gb[n], h5py.Dataset) else None)
+        if names_a != names_b:
+            fail(f"datasets differ: {sorted(set(names_a) ^ set(names_b))}")
+        for n in names_a:
+            if any(n.endswith(t) for t in TIMING):
+                continue
+            if ga[n][()].tobytes() != gb[n][()].tobytes():
+                fail(f"{group_a}/{n} differs from {group_b}/{n}")
+    print(f"same_group ok: {a}:{group_a} == {b}:{group_b}")
+
+
+def target_switch(path, group, k, x, y):
+    """target/{x,y} change to (x, y) exactly at sample k."""
+    with h5py.File(path, "r") as f:
+        tx, ty = f[group]["target/x"][:], f[group]["target/y"][:]
+        if not (tx[k] == x and ty[k] == y and (tx[k - 1] != x or ty[k - 1] != y)):
+            fail(f"{group}: target at {k - 1}, {k}: ({tx[k-1]}, {ty[k-1]}), ({tx[k]}, {ty[k]})")
+    print(f"target_switch ok: {group} at sample {k}")
 
 
 def attr_equal(x, y):
@@ -129,6 +196,13 @@ if __name__ == "__main__":
     cmd = sys.argv[1]
     if cmd == "layout":
         layout(sys.argv[2], sys.argv[3:])
+    elif cmd == "followers":
+        followers(sys.argv[2], sys.argv[3].split(","), sys.argv[4].split(","))
+    elif cmd == "same_group":
+        same_group(sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5])
+    elif cmd == "target_switch":
+        target_switch(sys.argv[2], sys.argv[3], int(sys.argv[4]), float(sys.argv[5]),
+                      float(sys.argv[6]))
     elif cmd == "same":
         same(sys.argv[2], sys.argv[3])
     elif cmd == "noise_free":

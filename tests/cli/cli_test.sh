@@ -85,5 +85,28 @@ grep -q "singular.yaml:4:3: mpc.lambda_turn: expected a value that keeps every Q
 [ ! -e singular.h5 ] && ok "no file for a singular QP" || bad "file written for a singular QP"
 expect_exit 0 "zero lambda_speed accepted" -- "$exe" run "$src/scenarios/paper_straight.yaml" -o zero.h5 --set mpc.lambda_speed=0
 
+# 11. Issue 6: four controllers, many followers, retargeting events.
+expect_exit 0 "run reconfigure_vee, 4 controllers" -- "$exe" run "$src/scenarios/reconfigure_vee.yaml" -o vee.h5 \
+  --summary-csv vee.csv
+if $check followers vee.h5 smpc,mmpc,ampc,nmpc f1,f2,f3,f4; then ok "followers layout"; else bad "followers layout"; fi
+# Events at t = 60 s = sample 300; f1 has none.
+if $check target_switch vee.h5 mmpc/f4 300 -160 120; then ok "event at sample 300"; else bad "event at sample 300"; fi
+grep -q "formation: min separation of any two aircraft" out.txt && grep -q "nmpc/f4" out.txt \
+  && ok "formation rows in the summary" || bad "formation rows in the summary"
+[ "$(grep -c '^reconfigure_vee,' vee.csv)" -eq 16 ] && grep -q '^reconfigure_vee,ampc/f2,' vee.csv \
+  && ok "one CSV row per follower run" || { bad "CSV rows per follower run"; cat vee.csv; }
+# The same follower flown alone (with its own event) is the same run, bit for bit.
+printf 'include: [%s/configs/paper.yaml]\nduration: 140\nleader: {position: [0, 0], heading: 0}\nfollower: {relative: [-150, -80]}\nformation: {target: [-80, -60]}\nevents: [{time: 60, target: [-160, 120]}]\n' "$src" >f4_alone.yaml
+expect_exit 0 "f4 alone" -- "$exe" run f4_alone.yaml -o f4.h5 --controllers mmpc,nmpc
+if $check same_group vee.h5 mmpc/f4 f4.h5 mmpc && $check same_group vee.h5 nmpc/f4 f4.h5 nmpc; then
+  ok "a follower of the formation equals its single run"; else bad "follower vs single run"; fi
+expect_exit 0 "compare the formation" -- "$exe" compare vee.h5
+grep -q "formation totals" out.txt && grep -q "nmpc" out.txt && ok "compare shows the totals and every controller" \
+  || { bad "compare of a formation"; cat out.txt; }
+"$exe" check "$src/scenarios/reconfigure_vee.yaml" >vee_resolved.yaml
+"$exe" check vee_resolved.yaml >vee_resolved2.yaml
+if diff <(grep -v '^name:' vee_resolved.yaml) <(grep -v '^name:' vee_resolved2.yaml) >/dev/null; then
+  ok "followers and events round-trip through check"; else bad "followers round-trip"; fi
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
