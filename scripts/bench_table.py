@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""Prints the issue-4 table from a formation-bench JSON file (medians of the repetitions).
+"""Prints the issue-4 tables from a formation-bench JSON file (medians of the repetitions).
 
 Usage: bench_table.py RESULT.json
-Ratios are to the Cholesky yardstick (Eigen LLT of H and a solve for g) of the same run; the
-DAQP ratios are issue 4's table divided by its Cholesky column.
+QP ratios are to the Cholesky yardstick (Eigen LLT of H and a solve for g) of the same run; the
+DAQP ratios are issue 4's table divided by its Cholesky column. Control-step ratios are to
+SMPC's control step at the same N in the same run (issue 6's controllers).
 """
 import json
 import sys
@@ -13,6 +14,9 @@ DAQP_COLD = {5: 3.15, 10: 11.6, 20: 57.0, 40: 533.0}
 DAQP_WARM = {5: 1.94, 10: 7.3, 20: 32.0, 40: 282.0}
 ISSUE_NLOPT = {5: 77.0, 10: 394.0, 20: 2900.0, 40: 18800.0}
 ISSUE_CHOLESKY = {5: 0.50, 10: 1.15, 20: 6.1, 40: 21.8}
+# BM_ControlStep labels and how the table names them (issue 6's controllers beside SMPC / MMPC).
+CONTROLLERS = (("smpc", "SMPC"), ("mmpc", "MMPC (time)"), ("mmpc_state", "MMPC (state)"),
+               ("ampc", "AMPC"), ("nmpc", "NMPC (SLSQP)"))
 
 
 def load(path):
@@ -77,15 +81,27 @@ def main():
         d = get(m, f"BM_Condense/dense/N:{n}")
         print(f"| {n} | {fmt(s, 3)} | {fmt(d, 3)} | {fmt(d / s if s and d else None, 1)}x |")
     print()
-    print("Whole control step (blending + condensing + warm QP) against its QP alone, paper turn, us per step")
+    print("Control step of every controller (replaying its own paper-turn run, seed 1), medians in us per step;")
+    print("ratios to SMPC's control step at the same N (the baseline of this run), and to the step's QP alone")
     print()
-    print("| controller | N | step | QP alone | step/QP (target <= 2 for MMPC) |")
-    print("|---|---|---|---|---|")
-    for kind in ("smpc", "mmpc"):
-        for n in (5, 20):
+    print("| controller | N | step | step/SMPC step | QP alone | step/QP (target <= 2 for MMPC) "
+          "| optimal steps | iterations/step |")
+    print("|---|---|---|---|---|---|---|---|")
+    for kind, label in CONTROLLERS:
+        for n in (5, 20, 40):
             st = get(m, f"BM_ControlStep/{kind}/N:{n}")
+            if st is None:
+                continue
+            base = get(m, f"BM_ControlStep/smpc/N:{n}")
             q = get(m, f"BM_QpReplay/{kind}/N:{n}")
-            print(f"| {kind.upper()} | {n} | {fmt(st)} | {fmt(q)} | {fmt(st / q if st and q else None)} |")
+            opt = get(m, f"BM_ControlStep/{kind}/N:{n}", "optimal_fraction")
+            it = get(m, f"BM_ControlStep/{kind}/N:{n}", "mean_iterations")
+            diff = max(get(m, f"BM_ControlStep/{kind}/N:{n}", "replay_max_speed_diff") or 0.0,
+                       get(m, f"BM_ControlStep/{kind}/N:{n}", "replay_max_turn_rate_diff") or 0.0)
+            note = "" if diff == 0.0 else f" (replay differs: {diff:.1e})"
+            print(f"| {label}{note} | {n} | {fmt(st)} | {fmt(st / base if st and base else None)} "
+                  f"| {fmt(q)} | {fmt(st / q if st and q else None)} "
+                  f"| {'-' if opt is None else f'{100 * opt:.1f}%'} | {fmt(it, 1)} |")
     print()
     run = m.get("BM_PaperTurnRun/real_time") or m.get("BM_PaperTurnRun")
     if run is not None:

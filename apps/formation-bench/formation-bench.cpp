@@ -8,8 +8,12 @@
 //   Nlopt/N        the same instances through NloptSlsqpSolver (every k-th instance, see below)
 //   Cholesky/N     Eigen LLT of H and a solve for g: the in-run yardstick
 //   Condense/...   structured O(N^2) condensing against the dense Gamma'Gamma product
-//   ControlStep/kind/N  MpcController::step (blending + condensing + solve), paper turn, seed 1
-//   QpReplay/kind/N     the QPs of that same run alone, warm, for the step/QP ratio
+//   ControlStep/kind/N  one control step of every controller of issue 6 (FormationController::
+//                       step, as make_controller builds it), replaying the recorded paper-turn run
+//                       (seed 1, noise 0.5 m) of that controller; SMPC's is the in-run baseline.
+//                       kind: smpc, mmpc (time schedule), mmpc_state (mpc.schedule: state), ampc,
+//                       nmpc (NLopt SLSQP on the nonlinear prediction; N = 40 too)
+//   QpReplay/kind/N     the QPs of that same run alone, warm, for the step/QP ratio (not nmpc)
 //   PaperTurnRun   formation-sim run scenarios/paper_turn.yaml: both controllers, metrics, HDF5
 //
 // The counter us_per_item is the time per instance (per step for ControlStep) in microseconds.
@@ -18,10 +22,14 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <random>
+#include <string>
 #include <unistd.h>
 
 #include "io/result_file.hpp"
@@ -56,12 +64,34 @@ const std::vector<qp::QpProblem>& instances(int horizon) {
   return it->second;
 }
 
-const RecordedRun& turn_run(ControllerKind kind, int horizon) {
-  static std::map<std::pair<int, int>, RecordedRun> cache;
-  const auto key = std::make_pair(static_cast<int>(kind), horizon);
+/// A controller as the benchmark flies it: its kind and, for MMPC, the schedule of the weights.
+struct Variant {
+  const char* name;  // the benchmark's label
+  ControllerKind kind;
+  Schedule schedule;
+};
+constexpr Variant kSmpc{"smpc", ControllerKind::kSmpc, Schedule::kTime};
+constexpr Variant kMmpc{"mmpc", ControllerKind::kMmpc, Schedule::kTime};  // the paper's (32)
+constexpr Variant kMmpcState{"mmpc_state", ControllerKind::kMmpc, Schedule::kState};
+constexpr Variant kAmpc{"ampc", ControllerKind::kAmpc, Schedule::kTime};
+constexpr Variant kNmpc{"nmpc", ControllerKind::kNmpc, Schedule::kTime};
+
+/// The paper-turn scenario (seed 1, noise 0.5 m, horizon N) as `variant` flies it. NMPC's
+/// wall-clock cap per step (mpc.nmpc_max_time) is off so that what is computed does not depend
+/// on the machine's load (STYLE 6); its evaluation cap (mpc.nmpc_max_iterations) stays.
+Scenario turn_scenario(const Variant& variant, int horizon) {
+  Scenario s = with(paper_scenarios()[0], horizon, 0.5, 1);
+  s.mpc.schedule = variant.schedule;
+  s.mpc.nmpc_max_time_s = 0.0;
+  return s;
+}
+
+const RecordedRun& turn_run(const Variant& variant, int horizon) {
+  static std::map<std::pair<std::string, int>, RecordedRun> cache;
+  const auto key = std::make_pair(std::string(variant.name), horizon);
   auto it = cache.find(key);
   if (it == cache.end()) {
-    it = cache.emplace(key, record_run(with(paper_scenarios()[0], horizon, 0.5, 1), kind)).first;
+    it = cache.emplace(key, record_run(turn_scenario(variant, horizon), variant.kind)).first;
   }
   return it->second;
 }
@@ -207,31 +237,48 @@ void BM_Condense(benchmark::State& state, bool dense) {
   per_item(state, 1);
 }
 
-void BM_ControlStep(benchmark::State& state, ControllerKind kind) {
+// Every controller replays the measurements of its own recorded closed loop (the same scenario,
+// seed and noise draws for all), so each step sees the states it saw in closed loop, and its
+// commands are checked to equal the recorded ones (the replay counters are 0).
+void BM_ControlStep(benchmark::State& state, Variant variant) {
   const int horizon = static_cast<int>(state.range(0));
-  const RecordedRun& run = turn_run(kind, horizon);
-  const Scenario s = with(paper_scenarios()[0], horizon, 0.5, 1);
-  MpcController controller(controller_config(s, kind));
+  const RecordedRun& run = turn_run(variant, horizon);
+  const Scenario s = turn_scenario(variant, horizon);
+  const std::unique_ptr<FormationController> controller =
+      make_controller(controller_config(s, variant.kind));
   const std::size_t steps = run.inputs.measured.size();
-  double max_diff = 0.0;
+  double max_speed_diff = 0.0, max_turn_rate_diff = 0.0;
+  long iterations = 0;
+  std::size_t optimal = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    controller.start(run.inputs.initial_measured_m, run.inputs.initial_speed_mps, 0.0);
+    controller->start(run.inputs.initial_measured_m, run.inputs.initial_speed_mps, 0.0);
+    iterations = 0;
+    optimal = 0;
     state.ResumeTiming();
     for (std::size_t k = 0; k < steps; ++k) {
-      const StepResult r =
-          controller.step(static_cast<int>(k), run.inputs.measured[k], run.inputs.leader_speed_mps[k]);
-      max_diff = std::max(max_diff, std::abs(r.speed_mps - run.speed_mps[k]));
+      const StepResult r = controller->step(static_cast<int>(k), run.inputs.measured[k],
+                                            run.inputs.leader_speed_mps[k]);
+      max_speed_diff = std::max(max_speed_diff, std::abs(r.speed_mps - run.speed_mps[k]));
+      max_turn_rate_diff =
+          std::max(max_turn_rate_diff, std::abs(r.turn_rate_rps - run.turn_rate_rps[k]));
+      iterations += r.iterations;
+      optimal += qp::is_optimal(r.status) ? 1 : 0;
       benchmark::DoNotOptimize(r.turn_rate_rps);
     }
   }
   per_item(state, steps);
-  state.counters["replay_max_speed_diff"] = max_diff;  // 0: the replay is the recorded run
+  // 0: the replay is the recorded run.
+  state.counters["replay_max_speed_diff"] = max_speed_diff;
+  state.counters["replay_max_turn_rate_diff"] = max_turn_rate_diff;
+  // Per step: active-set iterations of the QP (0 on the warm path), or NLopt cost evaluations.
+  state.counters["mean_iterations"] = static_cast<double>(iterations) / steps;
+  state.counters["optimal_fraction"] = static_cast<double>(optimal) / steps;
 }
 
-void BM_QpReplay(benchmark::State& state, ControllerKind kind) {
+void BM_QpReplay(benchmark::State& state, Variant variant) {
   const int horizon = static_cast<int>(state.range(0));
-  const RecordedRun& run = turn_run(kind, horizon);
+  const RecordedRun& run = turn_run(variant, horizon);
   qp::ActiveSetSolver solver;
   solver.setup(2 * horizon, horizon - 1);
   qp::QpSolution sol;
@@ -239,10 +286,14 @@ void BM_QpReplay(benchmark::State& state, ControllerKind kind) {
   qp::QpActiveSet found, guess;
   found.resize(2 * horizon, horizon - 1);
   guess.resize(2 * horizon, horizon - 1);
+  long hits = 0, iterations = 0;
   for (auto _ : state) {
+    hits = iterations = 0;
     solver.clear_warm_start();
     for (const auto& qp : run.qps) {
       const qp::QpStatus status = solver.solve(qp, sol);
+      hits += solver.last_solve_was_warm() ? 1 : 0;
+      iterations += sol.iterations;
       if (qp::is_optimal(status) && solver.active_set(found)) {
         shift_active_set(found, guess);
         solver.set_warm_start(guess);
@@ -253,6 +304,8 @@ void BM_QpReplay(benchmark::State& state, ControllerKind kind) {
     }
   }
   per_item(state, run.qps.size());
+  state.counters["warm_fraction"] = static_cast<double>(hits) / run.qps.size();
+  state.counters["mean_iterations"] = static_cast<double>(iterations) / run.qps.size();
 }
 
 void BM_PaperTurnRun(benchmark::State& state) {
@@ -289,13 +342,24 @@ BENCHMARK(BM_Nlopt)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond)->Ar
 BENCHMARK(BM_Cholesky)->Apply(horizons)->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK_CAPTURE(BM_Condense, structured, false)->Apply(horizons)->ArgName("N");
 BENCHMARK_CAPTURE(BM_Condense, dense, true)->Apply(horizons)->ArgName("N");
-BENCHMARK_CAPTURE(BM_ControlStep, smpc, ControllerKind::kSmpc)->Arg(5)->Arg(20)
+// The control step of every controller; SMPC's (at every N used) is the baseline of the ratios.
+BENCHMARK_CAPTURE(BM_ControlStep, smpc, kSmpc)->Arg(5)->Arg(20)->Arg(40)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_ControlStep, mmpc, ControllerKind::kMmpc)->Arg(5)->Arg(20)
+BENCHMARK_CAPTURE(BM_ControlStep, mmpc, kMmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_QpReplay, smpc, ControllerKind::kSmpc)->Arg(5)->Arg(20)
+BENCHMARK_CAPTURE(BM_ControlStep, mmpc_state, kMmpcState)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_QpReplay, mmpc, ControllerKind::kMmpc)->Arg(5)->Arg(20)
+BENCHMARK_CAPTURE(BM_ControlStep, ampc, kAmpc)->Arg(5)->Arg(20)
+    ->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK_CAPTURE(BM_ControlStep, nmpc, kNmpc)->Arg(5)->Arg(20)->Arg(40)
+    ->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK_CAPTURE(BM_QpReplay, smpc, kSmpc)->Arg(5)->Arg(20)
+    ->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK_CAPTURE(BM_QpReplay, mmpc, kMmpc)->Arg(5)->Arg(20)
+    ->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK_CAPTURE(BM_QpReplay, mmpc_state, kMmpcState)->Arg(5)->Arg(20)
+    ->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK_CAPTURE(BM_QpReplay, ampc, kAmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK(BM_PaperTurnRun)->Unit(benchmark::kMillisecond)->UseRealTime();
 
