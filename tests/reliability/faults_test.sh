@@ -99,6 +99,24 @@ if "${check[@]}" completed d1/nonfinite.h5 smpc && "${check[@]}" same_group d1/n
 if "${check[@]}" prefix d1/nonfinite.h5 mmpc d1/clean.h5; then ok "non-finite: mmpc holds what it had"; else bad "non-finite: mmpc prefix"; fi
 only_files d1 it1.h5 clean.h5 infeasible.h5 nonfinite.h5
 
+# 3b. Issue 6: a failing controller in a formation. NMPC's command turns NaN at step 50 for every
+# follower; those runs stop there, SMPC's formation completes, and the file has everything.
+mkdir d2
+FORMATION_FAULT_NONFINITE_STEP=nmpc:50 "$exe" run "$src/scenarios/reconfigure_vee.yaml" -o d2/vee.h5 \
+  --controllers smpc,nmpc --quiet 2>err
+expect_rc "formation: non-finite command" 3 $?
+if grep -q "controller nmpc (follower f3) stopped early: non-finite command at step 50" err; then
+  ok "formation: message names the follower"; else bad "formation: message: $(cat err)"; fi
+if "${check[@]}" stopped d2/vee.h5 nmpc/f3 51 "non-finite command at step 50"; then
+  ok "formation: nmpc/f3 kept with 51 samples"; else bad "formation: nmpc/f3"; fi
+all_smpc=1
+for f in f1 f2 f3 f4; do "${check[@]}" completed d2/vee.h5 "smpc/$f" >/dev/null || all_smpc=0; done
+[ "$all_smpc" -eq 1 ] && "${check[@]}" completed d2/vee.h5 smpc >/dev/null \
+  && ok "formation: every smpc run completed" || bad "formation: smpc runs"
+if /usr/bin/python3 -c 'import h5py, sys; g = h5py.File(sys.argv[1])["nmpc"]; sys.exit(int(g.attrs["completed"]) != 0 or g["time"].shape[0] != 51)' d2/vee.h5; then
+  ok "formation: nmpc group completed = 0, separations over the 51 common samples"; else bad "formation: nmpc group"; fi
+only_files d2 vee.h5
+
 # 4. SIGTERM and SIGINT mid-run: results so far written, exit 143 / 130, no temporary file.
 for sig in TERM INT; do
   mkdir "s$sig"
