@@ -2,8 +2,9 @@
 # Same scenario + same seed = byte-identical data (issue 5), read back with h5py:
 #   determinism_test.sh FORMATION_SIM SOURCE_DIR
 # Two full runs of the noisy paper scenario agree on every dataset and attribute except
-# created_utc and the timing figures; the smpc (mmpc) group of a `--controllers smpc` (mmpc) run
-# equals that of the full run; and a different seed does differ (the comparison can fail).
+# created_utc and the timing figures, for all four controllers (NMPC's SLSQP included); the smpc
+# (mmpc, nmpc) group of a `--controllers smpc` (mmpc, nmpc) run equals that of the full run; and a
+# different seed does differ (the comparison can fail).
 set -u
 exe=$1
 src=$2
@@ -17,16 +18,19 @@ ok() { passed=$((passed + 1)); echo "ok   $1"; }
 bad() { failed=$((failed + 1)); echo "FAIL $1"; }
 turn="$src/scenarios/paper_turn.yaml"
 
-for run in a b; do "$exe" run "$turn" -o $run.h5 --quiet || bad "run $run failed"; done
+all=smpc,mmpc,ampc,nmpc
+for run in a b; do "$exe" run "$turn" -o $run.h5 --quiet --controllers $all || bad "run $run failed"; done
 "$exe" run "$turn" -o smpc.h5 --quiet --controllers smpc || bad "smpc-only run failed"
 "$exe" run "$turn" -o mmpc.h5 --quiet --controllers mmpc || bad "mmpc-only run failed"
-"$exe" run "$turn" -o seed2.h5 --quiet --set seed=2 || bad "seed 2 run failed"
+"$exe" run "$turn" -o nmpc.h5 --quiet --controllers nmpc || bad "nmpc-only run failed"
+"$exe" run "$turn" -o seed2.h5 --quiet --set seed=2 --controllers $all || bad "seed 2 run failed"
 
 if "${check[@]}" same_root a.h5 b.h5; then ok "two runs: root attributes"; else bad "two runs: root attributes"; fi
-for c in smpc mmpc; do
+for c in smpc mmpc ampc nmpc; do
   if "${check[@]}" same_group a.h5 $c b.h5 $c; then ok "two runs: $c"; else bad "two runs: $c"; fi
-  if "${check[@]}" same_group a.h5 $c $c.h5 $c; then ok "--controllers $c equals the full run's $c"; else bad "--controllers $c"; fi
   if "${check[@]}" same_group a.h5 $c seed2.h5 $c >/dev/null; then bad "seed 2 gives the same $c data"; else ok "seed 2 differs ($c)"; fi
+  [[ -e $c.h5 ]] || continue
+  if "${check[@]}" same_group a.h5 $c $c.h5 $c; then ok "--controllers $c equals the full run's $c"; else bad "--controllers $c"; fi
 done
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]
