@@ -108,7 +108,9 @@ int diff_command(const DiffCommandOptions& options) {
     std::cout << " (" << tol << ")\n";
     return 1;
   }
-  std::cout << "diff: equal within tolerance: " << report.controllers.size() << " controllers, "
+  // A group is a controller, or with followers a formation group or one follower's run.
+  std::cout << "diff: equal within tolerance: " << report.controllers.size()
+            << (report.controllers.size() == 1 ? " group, " : " groups, ")
             << metrics << " metrics"
             << (o.metrics_only ? "" : ", " + std::to_string(datasets) + " datasets") << " ("
             << tol << ")\n";

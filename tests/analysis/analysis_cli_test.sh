@@ -107,7 +107,7 @@ expect_exit 2 "compare --expect bogus" -- "$exe" compare base.h5 --expect bogus
 
 # --- diff ----------------------------------------------------------------------------------
 expect_exit 0 "diff an identical rerun" -- "$exe" diff base.h5 rerun.h5
-expect_grep out.txt "diff: equal within tolerance: 2 controllers" "identical rerun: final line"
+expect_grep out.txt "diff: equal within tolerance: 2 groups" "identical rerun: final line"
 expect_exit 0 "diff a file with itself --metrics-only" -- "$exe" diff base.h5 rerun.h5 --metrics-only
 
 # One value of one dataset changed by 0.01 m (> 1e-12 + 1e-9 * 50 m).
