@@ -12,7 +12,8 @@
 //                       step, as make_controller builds it), replaying the recorded paper-turn run
 //                       (seed 1, noise 0.5 m) of that controller; SMPC's is the in-run baseline.
 //                       kind: smpc, mmpc (time schedule), mmpc_state (mpc.schedule: state), ampc,
-//                       nmpc (NLopt SLSQP on the nonlinear prediction; N = 40 too)
+//                       nmpc (NLopt SLSQP on the nonlinear prediction; N = 40 only with
+//                       FORMATION_BENCH_NMPC40=1 in the environment: a minute per pass)
 //   QpReplay/kind/N     the QPs of that same run alone, warm, for the step/QP ratio (not nmpc)
 //   PaperTurnRun   formation-sim run scenarios/paper_turn.yaml: both controllers, metrics, HDF5
 //
@@ -25,6 +26,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -351,7 +353,9 @@ BENCHMARK_CAPTURE(BM_ControlStep, mmpc_state, kMmpcState)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK_CAPTURE(BM_ControlStep, ampc, kAmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_ControlStep, nmpc, kNmpc)->Arg(5)->Arg(20)->Arg(40)
+// NMPC at N = 40 (about 66 ms a step, a minute a pass on the 2-core box) only on request: see
+// kNmpc40Variable and main() below.
+BENCHMARK_CAPTURE(BM_ControlStep, nmpc, kNmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK_CAPTURE(BM_QpReplay, smpc, kSmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
@@ -363,7 +367,24 @@ BENCHMARK_CAPTURE(BM_QpReplay, ampc, kAmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK(BM_PaperTurnRun)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+/// Set to 1, registers BM_ControlStep/nmpc/N:40 too (recording plus 5 repetitions: ~6 minutes).
+constexpr const char* kNmpc40Variable = "FORMATION_BENCH_NMPC40";
+
 }  // namespace
 }  // namespace formation::bench
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  using namespace formation::bench;
+  const char* nmpc40 = std::getenv(kNmpc40Variable);
+  if (nmpc40 != nullptr && std::string(nmpc40) == "1") {
+    benchmark::RegisterBenchmark("BM_ControlStep/nmpc", BM_ControlStep, kNmpc)
+        ->Arg(40)
+        ->Unit(benchmark::kMillisecond)
+        ->ArgName("N");
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -7,6 +7,7 @@
 
 #include "model/linearization.hpp"
 #include "model/relative_step.hpp"
+#include "mpc/applied_command.hpp"
 #include "qp/active_set_solver.hpp"
 #include "qp/nlopt_solver.hpp"
 
@@ -126,26 +127,6 @@ Eigen::Vector2d MpcController::linearization_point(int grid_index,
   return model_set_.blend(grid_index, weights);  // (32)-(35) at tau = grid_index dt
 }
 
-void MpcController::fallback_command(StepResult& result) const {
-  // The previous plan's next move, else the previous input, projected onto (40).
-  double v = previous_speed_mps_;
-  double w = previous_turn_rate_rps_;
-  const int next = steps_since_plan_;  // plan made `next` steps ago: its move `next` is due now
-  if (has_plan_ && next < config_.mpc.horizon) {
-    v = plan_(2 * next);
-    w = plan_(2 * next + 1);
-  }
-  project_onto_limits(v, w, result);
-}
-
-void MpcController::project_onto_limits(double speed_mps, double turn_rate_rps,
-                                        StepResult& result) const {
-  const LimitsSettings& lim = config_.limits;
-  const double v_lo = std::max(lim.speed_min_mps, previous_speed_mps_ - lim.speed_step_mps);
-  const double v_hi = std::min(lim.speed_max_mps, previous_speed_mps_ + lim.speed_step_mps);
-  result.speed_mps = std::clamp(speed_mps, v_lo, v_hi);
-  result.turn_rate_rps = std::clamp(turn_rate_rps, lim.turn_rate_min_rps, lim.turn_rate_max_rps);
-}
 
 void MpcController::predict_positions_for_schedule(const RelativeState& measured,
                                                    double leader_speed_mps) {
@@ -235,7 +216,7 @@ StepResult MpcController::step(int k, const RelativeState& measured, double lead
     has_plan_ = true;
     steps_since_plan_ = 0;
     // The solver's bounds hold to round-off; the aircraft gets a command inside (40) exactly.
-    project_onto_limits(plan_(0), plan_(1), result);
+    project_onto_limits(config_.limits, previous_speed_mps_, plan_(0), plan_(1), result);
     result.objective = solution_.objective + (config_.kind == ControllerKind::kAmpc
                                                   ? affine_condensed_.constant_term()
                                                   : condensed_.constant_term());
@@ -250,7 +231,8 @@ StepResult MpcController::step(int k, const RelativeState& measured, double lead
     solver_->clear_warm_start();
     if (qp::is_optimal(result.status)) result.status = qp::QpStatus::kNumericalError;
     if (has_plan_) ++steps_since_plan_;
-    fallback_command(result);
+    fallback_command(config_.limits, config_.mpc.horizon, plan_, has_plan_, steps_since_plan_,
+                     previous_speed_mps_, previous_turn_rate_rps_, result);
     result.objective = std::numeric_limits<double>::quiet_NaN();
   }
 

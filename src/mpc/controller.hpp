@@ -67,9 +67,6 @@ class MpcController final : public FormationController {
   void predict_positions_for_schedule(const RelativeState& measured, double leader_speed_mps);
   /// AMPC: the QP of one step from the model linearized at the measured state.
   void build_ampc(int k, const RelativeState& measured, double leader_speed_mps);
-  void fallback_command(StepResult& result) const;
-  /// The first move clamped onto the box of (40) at this step (v_prev +- dv within the limits).
-  void project_onto_limits(double speed_mps, double turn_rate_rps, StepResult& result) const;
 
   ControllerConfig config_;
   ExponentialReference reference_;

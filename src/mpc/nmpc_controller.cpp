@@ -10,6 +10,7 @@
 #include <string>
 
 #include "model/relative_step.hpp"
+#include "mpc/applied_command.hpp"
 
 namespace formation {
 namespace {
@@ -307,26 +308,6 @@ double NmpcController::criticality() {
   return kkt_solution_.x.cwiseAbs().maxCoeff();
 }
 
-void NmpcController::fallback_command(StepResult& result) const {
-  // As MpcController: the last plan's move due now, else the previous input, projected on (40).
-  double v = previous_speed_mps_;
-  double w = previous_turn_rate_rps_;
-  const int next = steps_since_plan_;
-  if (has_plan_ && next < config_.mpc.horizon) {
-    v = plan_(2 * next);
-    w = plan_(2 * next + 1);
-  }
-  project_onto_limits(v, w, result);
-}
-
-void NmpcController::project_onto_limits(double speed_mps, double turn_rate_rps,
-                                         StepResult& result) const {
-  const LimitsSettings& lim = config_.limits;
-  const double v_lo = std::max(lim.speed_min_mps, previous_speed_mps_ - lim.speed_step_mps);
-  const double v_hi = std::min(lim.speed_max_mps, previous_speed_mps_ + lim.speed_step_mps);
-  result.speed_mps = std::clamp(speed_mps, v_lo, v_hi);
-  result.turn_rate_rps = std::clamp(turn_rate_rps, lim.turn_rate_min_rps, lim.turn_rate_max_rps);
-}
 
 StepResult NmpcController::step(int k, const RelativeState& measured, double leader_speed_mps) {
   StepResult result;
@@ -402,11 +383,12 @@ StepResult NmpcController::step(int k, const RelativeState& measured, double lea
     plan_ = u_;
     has_plan_ = true;
     steps_since_plan_ = 0;
-    project_onto_limits(plan_(0), plan_(1), result);
+    project_onto_limits(config_.limits, previous_speed_mps_, plan_(0), plan_(1), result);
     result.objective = cost_.evaluate(plan_.data(), nullptr);  // J of (39), constants included
   } else {
     if (has_plan_) ++steps_since_plan_;
-    fallback_command(result);
+    fallback_command(config_.limits, config_.mpc.horizon, plan_, has_plan_, steps_since_plan_,
+                     previous_speed_mps_, previous_turn_rate_rps_, result);
     result.objective = kNaN;
   }
 

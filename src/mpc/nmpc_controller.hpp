@@ -163,8 +163,6 @@ class NmpcController final : public FormationController {
   void warm_start_point(int steps_ahead);
   bool feasible(const Eigen::VectorXd& u, double tol) const;
   double criticality();
-  void fallback_command(StepResult& result) const;
-  void project_onto_limits(double speed_mps, double turn_rate_rps, StepResult& result) const;
 
   ControllerConfig config_;
   ExponentialReference reference_;

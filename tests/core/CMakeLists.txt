@@ -17,6 +17,7 @@ if(NOT FORMATION_SANITIZE)
             ${src}/reference/reference.cpp ${src}/reference/model_set.cpp
             ${src}/qp/qp_problem.cpp ${src}/qp/active_set_solver.cpp ${src}/qp/nlopt_solver.cpp
             ${src}/mpc/condensed_qp.cpp ${src}/mpc/affine_condensed_qp.cpp ${src}/mpc/controller.cpp
+            ${src}/mpc/applied_command.cpp
             ${src}/model/linearization.cpp ${src}/model/relative_step.cpp
     LIBS Eigen3::Eigen NLopt::nlopt)
   target_include_directories(test_no_allocation PRIVATE ${src})
