@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# Benchmark of issue 4: builds formation-bench (Release) if needed, runs it with 5 repetitions
-# (medians), writes the JSON to results/bench/, and prints the table of docs/performance.md.
+# Benchmark of issues 4 and 6: builds formation-bench (Release) if needed, runs it with 5
+# repetitions (medians), writes the JSON to results/bench/, and prints the tables of
+# docs/performance.md.
 #
-#   scripts/bench.sh                       # everything (about 5 minutes on 2 cores)
+#   scripts/bench.sh                       # everything (about 4-5 minutes on 2 cores)
 #   scripts/bench.sh --benchmark_filter=Qp # extra arguments go to the benchmark binary
 #   FORMATION_BUILD_DIR=build-perf scripts/bench.sh   # another build folder (default: build)
+#   FORMATION_BENCH_NMPC40=1 scripts/bench.sh --benchmark_filter='ControlStep/(smpc|nmpc)/N:40'
+#                                          # NMPC at N = 40 too (about 8 more minutes)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${FORMATION_BUILD_DIR:-$root/build}"

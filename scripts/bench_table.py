@@ -81,26 +81,32 @@ def main():
         d = get(m, f"BM_Condense/dense/N:{n}")
         print(f"| {n} | {fmt(s, 3)} | {fmt(d, 3)} | {fmt(d / s if s and d else None, 1)}x |")
     print()
-    print("Control step of every controller (replaying its own paper-turn run, seed 1), medians in us per step;")
-    print("ratios to SMPC's control step at the same N (the baseline of this run), and to the step's QP alone")
+    print("Control step of every controller (replaying its own paper-turn run, seed 1), "
+          "medians in us per step;")
+    print("ratios to SMPC's control step at the same N in this run: of the medians, and paired "
+          "(median over the")
+    print("repetitions of CPU(controller) / CPU(SMPC), passes interleaved one for one); "
+          "step/QP: to its QPs alone")
     print()
-    print("| controller | N | step | step/SMPC step | QP alone | step/QP (target <= 2 for MMPC) "
-          "| optimal steps | iterations/step |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| controller | N | step | step/SMPC (medians) | step/SMPC (paired) | QP alone "
+          "| step/QP (target <= 2 for MMPC) | optimal steps | iterations/step |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for kind, label in CONTROLLERS:
         for n in (5, 20, 40):
-            st = get(m, f"BM_ControlStep/{kind}/N:{n}")
+            name = f"BM_ControlStep/{kind}/N:{n}"
+            st = get(m, name)
             if st is None:
                 continue
             base = get(m, f"BM_ControlStep/smpc/N:{n}")
+            paired = get(m, name, "ratio_to_smpc")
             q = get(m, f"BM_QpReplay/{kind}/N:{n}")
-            opt = get(m, f"BM_ControlStep/{kind}/N:{n}", "optimal_fraction")
-            it = get(m, f"BM_ControlStep/{kind}/N:{n}", "mean_iterations")
-            diff = max(get(m, f"BM_ControlStep/{kind}/N:{n}", "replay_max_speed_diff") or 0.0,
-                       get(m, f"BM_ControlStep/{kind}/N:{n}", "replay_max_turn_rate_diff") or 0.0)
+            opt = get(m, name, "optimal_fraction")
+            it = get(m, name, "mean_iterations")
+            diff = max(get(m, name, "replay_max_speed_diff") or 0.0,
+                       get(m, name, "replay_max_turn_rate_diff") or 0.0)
             note = "" if diff == 0.0 else f" (replay differs: {diff:.1e})"
             print(f"| {label}{note} | {n} | {fmt(st)} | {fmt(st / base if st and base else None)} "
-                  f"| {fmt(q)} | {fmt(st / q if st and q else None)} "
+                  f"| {fmt(paired)} | {fmt(q)} | {fmt(st / q if st and q else None)} "
                   f"| {'-' if opt is None else f'{100 * opt:.1f}%'} | {fmt(it, 1)} |")
     print()
     run = m.get("BM_PaperTurnRun/real_time") or m.get("BM_PaperTurnRun")

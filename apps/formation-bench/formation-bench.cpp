@@ -13,7 +13,8 @@
 //                       (seed 1, noise 0.5 m) of that controller; SMPC's is the in-run baseline.
 //                       kind: smpc, mmpc (time schedule), mmpc_state (mpc.schedule: state), ampc,
 //                       nmpc (NLopt SLSQP on the nonlinear prediction; N = 40 only with
-//                       FORMATION_BENCH_NMPC40=1 in the environment: a minute per pass)
+//                       FORMATION_BENCH_NMPC40=1 in the environment: a minute or more per pass).
+//                       Counter ratio_to_smpc: CPU time over SMPC's, passes interleaved 1:1.
 //   QpReplay/kind/N     the QPs of that same run alone, warm, for the step/QP ratio (not nmpc)
 //   PaperTurnRun   formation-sim run scenarios/paper_turn.yaml: both controllers, metrics, HDF5
 //
@@ -32,6 +33,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <time.h>  // clock_gettime(CLOCK_THREAD_CPUTIME_ID): POSIX
 #include <unistd.h>
 
 #include "io/result_file.hpp"
@@ -239,43 +241,89 @@ void BM_Condense(benchmark::State& state, bool dense) {
   per_item(state, 1);
 }
 
-// Every controller replays the measurements of its own recorded closed loop (the same scenario,
-// seed and noise draws for all), so each step sees the states it saw in closed loop, and its
-// commands are checked to equal the recorded ones (the replay counters are 0).
-void BM_ControlStep(benchmark::State& state, Variant variant) {
-  const int horizon = static_cast<int>(state.range(0));
-  const RecordedRun& run = turn_run(variant, horizon);
-  const Scenario s = turn_scenario(variant, horizon);
-  const std::unique_ptr<FormationController> controller =
-      make_controller(controller_config(s, variant.kind));
-  const std::size_t steps = run.inputs.measured.size();
-  double max_speed_diff = 0.0, max_turn_rate_diff = 0.0;
-  long iterations = 0;
-  std::size_t optimal = 0;
-  for (auto _ : state) {
-    state.PauseTiming();
-    controller->start(run.inputs.initial_measured_m, run.inputs.initial_speed_mps, 0.0);
-    iterations = 0;
-    optimal = 0;
-    state.ResumeTiming();
-    for (std::size_t k = 0; k < steps; ++k) {
-      const StepResult r = controller->step(static_cast<int>(k), run.inputs.measured[k],
-                                            run.inputs.leader_speed_mps[k]);
-      max_speed_diff = std::max(max_speed_diff, std::abs(r.speed_mps - run.speed_mps[k]));
-      max_turn_rate_diff =
-          std::max(max_turn_rate_diff, std::abs(r.turn_rate_rps - run.turn_rate_rps[k]));
-      iterations += r.iterations;
-      optimal += qp::is_optimal(r.status) ? 1 : 0;
+/// A controller replaying the measurements of its own recorded closed loop (the same scenario,
+/// seed and noise draws for every controller), so each step sees the states it saw in closed
+/// loop; its commands are checked against the recorded ones.
+class Replay {
+ public:
+  Replay(const Variant& variant, int horizon)
+      : run_(turn_run(variant, horizon)),
+        controller_(make_controller(
+            controller_config(turn_scenario(variant, horizon), variant.kind))) {}
+
+  std::size_t steps() const { return run_.inputs.measured.size(); }
+  /// From t = 0 (reference, feedback memory, plan and warm start reset).
+  void restart() {
+    controller_->start(run_.inputs.initial_measured_m, run_.inputs.initial_speed_mps, 0.0);
+    iterations_ = 0;
+    optimal_ = 0;
+  }
+  /// Every step of the run, after restart().
+  void pass() {
+    for (std::size_t k = 0; k < steps(); ++k) {
+      const StepResult r = controller_->step(static_cast<int>(k), run_.inputs.measured[k],
+                                             run_.inputs.leader_speed_mps[k]);
+      max_speed_diff_ = std::max(max_speed_diff_, std::abs(r.speed_mps - run_.speed_mps[k]));
+      max_turn_rate_diff_ =
+          std::max(max_turn_rate_diff_, std::abs(r.turn_rate_rps - run_.turn_rate_rps[k]));
+      iterations_ += r.iterations;
+      optimal_ += qp::is_optimal(r.status) ? 1 : 0;
       benchmark::DoNotOptimize(r.turn_rate_rps);
     }
   }
-  per_item(state, steps);
-  // 0: the replay is the recorded run.
-  state.counters["replay_max_speed_diff"] = max_speed_diff;
-  state.counters["replay_max_turn_rate_diff"] = max_turn_rate_diff;
-  // Per step: active-set iterations of the QP (0 on the warm path), or NLopt cost evaluations.
-  state.counters["mean_iterations"] = static_cast<double>(iterations) / steps;
-  state.counters["optimal_fraction"] = static_cast<double>(optimal) / steps;
+  /// Largest |command - recorded command| over every pass: 0 when the replay is the recorded run.
+  double max_speed_diff() const { return max_speed_diff_; }
+  double max_turn_rate_diff() const { return max_turn_rate_diff_; }
+  /// Of the last pass, per step: QP active-set iterations (0 on the warm path) or NLopt cost
+  /// evaluations; the share of steps with an optimal solve.
+  double mean_iterations() const { return static_cast<double>(iterations_) / steps(); }
+  double optimal_fraction() const { return static_cast<double>(optimal_) / steps(); }
+
+ private:
+  const RecordedRun& run_;
+  std::unique_ptr<FormationController> controller_;
+  double max_speed_diff_ = 0.0, max_turn_rate_diff_ = 0.0;
+  long iterations_ = 0;
+  std::size_t optimal_ = 0;
+};
+
+/// CPU time of the calling thread, seconds (what Google Benchmark's CPU time measures).
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// One control step of `variant`: the benchmark's time is `variant`'s replay alone. Every
+// iteration also replays SMPC at the same N, with the benchmark's timer paused, and both passes
+// are timed on the thread's CPU clock: the counter ratio_to_smpc is the variant's CPU time over
+// SMPC's, from passes interleaved one for one, so load on the shared machine that comes and
+// goes over seconds hits both sides (for smpc itself it shows what is left of that noise).
+void BM_ControlStep(benchmark::State& state, Variant variant) {
+  const int horizon = static_cast<int>(state.range(0));
+  Replay replay(variant, horizon);
+  Replay baseline(kSmpc, horizon);
+  double variant_cpu_s = 0.0, smpc_cpu_s = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    baseline.restart();
+    const double b0 = thread_cpu_s();
+    baseline.pass();
+    smpc_cpu_s += thread_cpu_s() - b0;
+    replay.restart();
+    state.ResumeTiming();
+    const double t0 = thread_cpu_s();
+    replay.pass();
+    variant_cpu_s += thread_cpu_s() - t0;
+  }
+  per_item(state, replay.steps());
+  state.counters["ratio_to_smpc"] = variant_cpu_s / smpc_cpu_s;
+  state.counters["replay_max_speed_diff"] =
+      std::max(replay.max_speed_diff(), baseline.max_speed_diff());
+  state.counters["replay_max_turn_rate_diff"] =
+      std::max(replay.max_turn_rate_diff(), baseline.max_turn_rate_diff());
+  state.counters["mean_iterations"] = replay.mean_iterations();
+  state.counters["optimal_fraction"] = replay.optimal_fraction();
 }
 
 void BM_QpReplay(benchmark::State& state, Variant variant) {
@@ -347,14 +395,14 @@ BENCHMARK_CAPTURE(BM_Condense, dense, true)->Apply(horizons)->ArgName("N");
 // The control step of every controller; SMPC's (at every N used) is the baseline of the ratios.
 BENCHMARK_CAPTURE(BM_ControlStep, smpc, kSmpc)->Arg(5)->Arg(20)->Arg(40)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_ControlStep, mmpc, kMmpc)->Arg(5)->Arg(20)
+BENCHMARK_CAPTURE(BM_ControlStep, mmpc, kMmpc)->Arg(5)->Arg(20)->Arg(40)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_ControlStep, mmpc_state, kMmpcState)->Arg(5)->Arg(20)
+BENCHMARK_CAPTURE(BM_ControlStep, mmpc_state, kMmpcState)->Arg(5)->Arg(20)->Arg(40)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_ControlStep, ampc, kAmpc)->Arg(5)->Arg(20)
+BENCHMARK_CAPTURE(BM_ControlStep, ampc, kAmpc)->Arg(5)->Arg(20)->Arg(40)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-// NMPC at N = 40 (about 66 ms a step, a minute a pass on the 2-core box) only on request: see
-// kNmpc40Variable and main() below.
+// NMPC at N = 40 (66-80 ms a step, more than a minute a pass on the 2-core box) only on request:
+// see kNmpc40Variable and main() below.
 BENCHMARK_CAPTURE(BM_ControlStep, nmpc, kNmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK_CAPTURE(BM_QpReplay, smpc, kSmpc)->Arg(5)->Arg(20)
@@ -367,7 +415,8 @@ BENCHMARK_CAPTURE(BM_QpReplay, ampc, kAmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK(BM_PaperTurnRun)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// Set to 1, registers BM_ControlStep/nmpc/N:40 too (recording plus 5 repetitions: ~6 minutes).
+/// Set to 1, registers BM_ControlStep/nmpc/N:40 too (the recording plus 5 repetitions: about
+/// 7-8 minutes on the 2-core box).
 constexpr const char* kNmpc40Variable = "FORMATION_BENCH_NMPC40";
 
 }  // namespace

@@ -44,7 +44,8 @@ struct MpcSettings {
   // NMPC (issue 6): NLopt SLSQP on the nonlinear prediction, bounded by evaluations and time.
   int nmpc_max_iterations = 200;   // mpc.nmpc_max_iterations: cost evaluations per step
   double nmpc_max_time_s = 0.5;    // mpc.nmpc_max_time: wall-clock cap per step (0 = none); far
-                                   // above a solve (~0.1 ms), so it only stops a stalled machine
+                                   // above a solve (0.1 ms at N = 5, 7 ms at N = 20, 80 ms at
+                                   // N = 40), so it only stops a stalled machine
   double nmpc_tolerance = 1e-10;   // mpc.nmpc_tolerance: relative tolerance on u (xtol_rel)
 };
 
