@@ -608,7 +608,7 @@ class _Figures:
                 ax.plot(first["time"], first["leader/speed"], color="black", lw=0.8, ls="-.",
                         label="leader speed")
             for j, lim in enumerate(limits):
-                ax.axhline(lim, color="red", ls=":", lw=1.2,
+                ax.axhline(lim, color="0.35", ls=(0, (1, 3)), lw=1.2,
                            label=f"{limit_name} [{limits[0]:g}, {limits[1]:g}] {unit}"
                            if j == 0 else None)
             span = limits[1] - limits[0]
@@ -639,7 +639,7 @@ class _Figures:
                 if math.isfinite(settle):
                     a.axvline(settle, color=colour_of(cn, i), lw=0.8, ls=":")
         for a in (ax, axz):
-            a.axhline(tol, color="red", ls=":", lw=1.2,
+            a.axhline(tol, color="0.35", ls=(0, (1, 3)), lw=1.2,
                       label=f"settle tolerance {tol:g} m" if a is ax else None)
             a.set_ylabel("formation error [m]")
             a.grid(True, alpha=0.3)
