@@ -16,6 +16,7 @@
 #include "model/linearization.hpp"
 #include "mpc/affine_condensed_qp.hpp"
 #include "mpc/condensed_qp.hpp"
+#include "random_prediction.hpp"
 #include "reference/model_set.hpp"
 
 namespace formation {
@@ -71,23 +72,6 @@ constexpr double kGradientTol = 1e-5;
       << expected(wi, wj) << ", |difference| " << worst << " > " << tol << " = " << rel_tol
       << " * " << scale;
   return ::testing::AssertionFailure() << out.str();
-}
-
-PredictionProblem random_smpc_problem(std::mt19937_64& rng, int horizon) {
-  std::uniform_real_distribution<double> pos(-150.0, 150.0), small(-2.0, 2.0);
-  PredictionProblem p;
-  p.initial_state = RelativeState(pos(rng), pos(rng), 0.1 * small(rng));
-  p.correction_m = Eigen::Vector2d(small(rng), small(rng));
-  p.leader_speed_mps = 40.0 + small(rng);
-  p.dt_s = 0.2;
-  p.previous_speed_mps = 40.0 + small(rng);
-  p.linearization_points_m.resize(2, horizon);
-  p.reference_m.resize(2, horizon);
-  for (int m = 0; m < horizon; ++m) {
-    p.linearization_points_m.col(m) = Eigen::Vector2d(pos(rng), pos(rng));
-    p.reference_m.col(m) = Eigen::Vector2d(pos(rng), pos(rng));
-  }
-  return p;
 }
 
 // The same step with the models given explicitly: local_model(p_m, v_l, dt) per transition.
@@ -190,7 +174,7 @@ TEST(AffineCondensedQp, PapersLocalModelsPerTransitionGiveCondensedQpsQp) {
     const int trials = horizon > 50 ? 2 : 10;
     for (int trial = 0; trial < trials; ++trial) {
       SCOPED_TRACE(::testing::Message() << "horizon " << horizon << ", trial " << trial);
-      const PredictionProblem p = random_smpc_problem(rng, horizon);
+      const PredictionProblem p = random_prediction_problem(rng, horizon);
       smpc.build_dense(p, mpc, limits, expected_dense);
       const double dense_constant = smpc.constant_term();
       smpc.build(p, mpc, limits, expected);
@@ -224,7 +208,7 @@ TEST(AffineCondensedQp, AmpcLinearizedAtTheSmpcPointEqualsSmpc) {
     actual.resize(2 * horizon, horizon - 1);
     for (int trial = 0; trial < 10; ++trial) {
       SCOPED_TRACE(::testing::Message() << "horizon " << horizon << ", trial " << trial);
-      PredictionProblem p = random_smpc_problem(rng, horizon);
+      PredictionProblem p = random_prediction_problem(rng, horizon);
       const Eigen::Vector2d target = p.linearization_points_m.col(0);  // (x_c, y_c)
       p.linearization_points_m = target.replicate(1, horizon);
       AffinePrediction a;

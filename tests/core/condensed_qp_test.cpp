@@ -8,26 +8,10 @@
 #include <random>
 
 #include "mpc/condensed_qp.hpp"
+#include "random_prediction.hpp"
 
 namespace formation {
 namespace {
-
-PredictionProblem random_problem(std::mt19937_64& rng, int horizon) {
-  std::uniform_real_distribution<double> pos(-150.0, 150.0), small(-2.0, 2.0);
-  PredictionProblem p;
-  p.initial_state = RelativeState(pos(rng), pos(rng), 0.1 * small(rng));
-  p.correction_m = Eigen::Vector2d(small(rng), small(rng));
-  p.leader_speed_mps = 40.0 + small(rng);
-  p.dt_s = 0.2;
-  p.previous_speed_mps = 40.0 + small(rng);
-  p.linearization_points_m.resize(2, horizon);
-  p.reference_m.resize(2, horizon);
-  for (int m = 0; m < horizon; ++m) {
-    p.linearization_points_m.col(m) = Eigen::Vector2d(pos(rng), pos(rng));
-    p.reference_m.col(m) = Eigen::Vector2d(pos(rng), pos(rng));
-  }
-  return p;
-}
 
 TEST(CondensedQp, QuadraticFormEqualsSimulatedCost) {
   std::mt19937_64 rng(7);
@@ -42,7 +26,7 @@ TEST(CondensedQp, QuadraticFormEqualsSimulatedCost) {
     qp::QpProblem qp;
     qp.resize(2 * horizon, horizon - 1);
     for (int trial = 0; trial < 20; ++trial) {
-      const PredictionProblem p = random_problem(rng, horizon);
+      const PredictionProblem p = random_prediction_problem(rng, horizon);
       condensed.build(p, mpc, limits, qp);
       EXPECT_LT((qp.H - qp.H.transpose()).cwiseAbs().maxCoeff(), 1e-9);
       EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(qp.H).info(), Eigen::Success);
@@ -77,7 +61,7 @@ TEST(CondensedQp, ConstraintsEncodeTheSpeedStepWithThePreviousSpeed) {
   qp::QpProblem qp;
   qp.resize(6, 2);
   std::mt19937_64 rng(1);
-  PredictionProblem p = random_problem(rng, 3);
+  PredictionProblem p = random_prediction_problem(rng, 3);
   p.previous_speed_mps = 44.8;
   condensed.build(p, mpc, limits, qp);
   EXPECT_DOUBLE_EQ(qp.lb(0), 44.3);   // v_prev - dv
