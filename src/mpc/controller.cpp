@@ -65,7 +65,8 @@ MpcController::MpcController(const ControllerConfig& config, std::unique_ptr<qp:
   prediction_.linearization_points_m.setZero(2, n);
   prediction_.reference_m.setZero(2, n);
   plan_.setZero(2 * n);
-  first_weights_.setOnes(1);
+  first_weights_.setOnes(1);  // SMPC: one model, weight 1 (MMPC resizes at start, AMPC below)
+  weights_scratch_.setOnes(1);
   if (config.kind == ControllerKind::kAmpc) {
     affine_condensed_.setup(n);
     affine_prediction_.resize(n, 1);
@@ -79,19 +80,7 @@ MpcController::~MpcController() = default;
 
 void MpcController::start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
                           double initial_turn_rate_rps) {
-  reference_ = ExponentialReference(measured_position_m, config_.target_m, config_.reference.xi);
-  if (config_.kind == ControllerKind::kMmpc) {
-    const int axis = choose_model_axis(config_.mpc.model_axis, measured_position_m, config_.target_m);
-    model_set_ = ModelSet(reference_, axis, config_.dt_s, config_.num_steps + config_.mpc.horizon,
-                          config_.mpc.e_max_m, config_.mpc.max_models);
-    weights_scratch_.setZero(model_set_.size());
-    first_weights_.setZero(model_set_.size());
-  } else if (config_.kind == ControllerKind::kSmpc) {
-    smpc_point_m_ = config_.mpc.smpc_point == SmpcPoint::kInitial ? measured_position_m
-                                                                   : config_.target_m;
-    weights_scratch_.setOnes(1);
-    first_weights_.setOnes(1);
-  }
+  begin_leg(0, measured_position_m, config_.target_m);
   solver_->clear_warm_start();  // a new run starts cold
   has_previous_ = false;
   has_plan_ = false;
@@ -102,9 +91,14 @@ void MpcController::start(const Eigen::Vector2d& measured_position_m, double ini
 
 void MpcController::retarget(int k, const Eigen::Vector2d& measured_position_m,
                              const Eigen::Vector2d& target_m) {
+  begin_leg(k, measured_position_m, target_m);
+}
+
+void MpcController::begin_leg(int k, const Eigen::Vector2d& measured_position_m,
+                              const Eigen::Vector2d& target_m) {
   config_.target_m = target_m;
-  const double t_s = k * config_.dt_s;
-  reference_ = ExponentialReference(measured_position_m, target_m, config_.reference.xi, t_s);
+  reference_ = ExponentialReference(measured_position_m, target_m, config_.reference.xi,
+                                    k * config_.dt_s);
   if (config_.kind == ControllerKind::kMmpc) {
     const int axis = choose_model_axis(config_.mpc.model_axis, measured_position_m, target_m);
     model_set_ = ModelSet(reference_, axis, config_.dt_s, k, config_.num_steps + config_.mpc.horizon,

@@ -60,6 +60,9 @@ class MpcController final : public FormationController {
   const Eigen::VectorXd& plan() const { return plan_; }
 
  private:
+  /// From sample k (0 at start, an event's sample at retarget): the reference (16) from the
+  /// measured position towards `target_m`, and MMPC's characteristic points or SMPC's point.
+  void begin_leg(int k, const Eigen::Vector2d& measured_position_m, const Eigen::Vector2d& target_m);
   Eigen::Vector2d linearization_point(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const;
   /// mpc.schedule = state: the relative positions the step predicts, column m at the end of
   /// transition m, from the measured state with the previous plan shifted one sample (the
