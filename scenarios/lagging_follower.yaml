@@ -1,4 +1,4 @@
-# A follower that cannot keep up with its reference (issue 6: time vs state scheduling of MMPC).
+# A follower that cannot keep up with its reference (MMPC's time vs state scheduling).
 # The leader flies straight; the follower starts 300 m behind and 100 m to the right and must form
 # (-60, 30), but may fly at most 42 m/s (2 m/s faster than the leader): the reference (16) closes
 # the gap in about 30 s, the aircraft needs well over 100 s. The paper's time schedule (32) picks

@@ -5,7 +5,7 @@
 # by the leader's heading into the relative state (-100*sqrt(2), 0). The follower starts ALIGNED
 # with the leader (heading pi/4), not at Table 1's pi/2: (42) assumes aligned headings, and a
 # follower at pi/2 would swing the relative position hundreds of metres off and make the 40 s
-# formation impossible within the speed limits (SPEC section 2).
+# formation impossible within the speed limits (docs/model.md, on Table 1's heading).
 name: paper_straight
 description: Leader straight at pi/4; follower from (-100*sqrt(2), 0) to (-60, 30).
 include: [../configs/paper.yaml]

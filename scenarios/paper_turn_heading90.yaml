@@ -1,6 +1,7 @@
 # Stress case: paper scenario 2 with Table 1 taken literally -- the follower at world
 # (-100, -100) with heading pi/2 while the leader flies heading 0. The relative state then starts
-# far from aligned flight and the formation cannot form within the paper's 40 s (SPEC section 2).
+# far from aligned flight and the formation cannot form within the paper's 40 s (docs/model.md,
+# on Table 1's heading).
 name: paper_turn_heading90
 description: paper_turn with the follower at Table 1's heading pi/2 (not aligned with the leader).
 include: [../configs/paper.yaml]

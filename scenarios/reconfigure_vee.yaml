@@ -1,4 +1,4 @@
-# Formation reconfiguration (issue 6; the paper's future work). A leader flying straight east at
+# Formation reconfiguration (the paper's future work). A leader flying straight east at
 # 40 m/s and four followers that start in a loose box 100-150 m behind it. They first form a vee,
 # then at t = 60 s three of them are given new targets and the vee becomes a left echelon:
 #

@@ -1,4 +1,4 @@
-# Model mismatch (issue 6): the paper's turn scenario flown by a follower whose autopilot lags
+# Model mismatch: the paper's turn scenario flown by a follower whose autopilot lags
 # its commands (first order: 1 s on the speed, 0.5 s on the yaw rate) in a constant 8.9 m/s wind
 # from the west-north-west (blowing towards [8, -4] m/s). The controllers keep their kinematic models. The wind carries both
 # aircraft, so it does not move the relative position by itself; what it changes is what the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issues 4 and 6: builds formation-bench (Release) if needed, runs it with 5
+# The benchmark of docs/performance.md: builds formation-bench (Release) if needed, runs it with 5
 # repetitions (medians), writes the JSON to results/bench/, and prints the tables of
 # docs/performance.md.
 #

@@ -1,20 +1,21 @@
 #!/usr/bin/python3
-"""Prints the issue-4 tables from a formation-bench JSON file (medians of the repetitions).
+"""Prints the tables of docs/performance.md from a formation-bench JSON file (medians of the
+repetitions).
 
 Usage: bench_table.py RESULT.json
 QP ratios are to the Cholesky yardstick (Eigen LLT of H and a solve for g) of the same run; the
-DAQP ratios are issue 4's table divided by its Cholesky column. Control-step ratios are to
-SMPC's control step at the same N in the same run (issue 6's controllers).
+DAQP ratios are the reference figures of docs/performance.md divided by their Cholesky column.
+Control-step ratios are to SMPC's control step at the same N in the same run (every controller).
 """
 import json
 import sys
 
-# Issue 4: medians in microseconds, setup + solve, per horizon N.
+# Reference figures (docs/performance.md): medians in microseconds, setup + solve, per horizon N.
 DAQP_COLD = {5: 3.15, 10: 11.6, 20: 57.0, 40: 533.0}
 DAQP_WARM = {5: 1.94, 10: 7.3, 20: 32.0, 40: 282.0}
-ISSUE_NLOPT = {5: 77.0, 10: 394.0, 20: 2900.0, 40: 18800.0}
-ISSUE_CHOLESKY = {5: 0.50, 10: 1.15, 20: 6.1, 40: 21.8}
-# BM_ControlStep labels and how the table names them (issue 6's controllers beside SMPC / MMPC).
+REF_NLOPT = {5: 77.0, 10: 394.0, 20: 2900.0, 40: 18800.0}
+REF_CHOLESKY = {5: 0.50, 10: 1.15, 20: 6.1, 40: 21.8}
+# BM_ControlStep labels and how the table names them (AMPC and NMPC beside SMPC / MMPC).
 CONTROLLERS = (("smpc", "SMPC"), ("mmpc", "MMPC (time)"), ("mmpc_state", "MMPC (state)"),
                ("ampc", "AMPC"), ("nmpc", "NMPC (SLSQP)"))
 
@@ -68,8 +69,8 @@ def main():
         rw = warm / chol if warm and chol else None
         nl_s = "-" if nl is None else f"{fmt(nl)} ({100 * ro:.0f}%)"
         print(f"| {n} ({2 * n}) | {fmt(inst, 0)} | {fmt(cold)} | {fmt(warm)} | {nl_s} | {fmt(chol)} "
-              f"| {fmt(rc, 1)} ({DAQP_COLD[n] / ISSUE_CHOLESKY[n]:.1f}) "
-              f"| {fmt(rw, 1)} ({DAQP_WARM[n] / ISSUE_CHOLESKY[n]:.1f}) "
+              f"| {fmt(rc, 1)} ({DAQP_COLD[n] / REF_CHOLESKY[n]:.1f}) "
+              f"| {fmt(rw, 1)} ({DAQP_WARM[n] / REF_CHOLESKY[n]:.1f}) "
               f"| {'-' if hit is None else f'{100 * hit:.0f}%'} | {DAQP_COLD[n]} / {DAQP_WARM[n]} |")
     print()
     print("Condensing per build, us: structured O(N^2) against the dense Gamma'Gamma product")

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of one formation-sim result file (SPEC section 7), every controller on shared axes.
+"""Figures of a formation-sim result file (docs/result-format.md), all controllers on shared axes.
 
     scripts/plot.py RESULT.h5 -o FOLDER [--format png] [--dpi 110]
 
@@ -13,14 +13,14 @@ written atomically (temporary file, then rename):
   relative_y.png         relative y, the same (Figs 8, 13)
   speed.png              follower speed command with the speed limits (Figs 9, 14)
   turn_rate.png          follower yaw-rate command with the yaw-rate limits (Figs 10, 15)
-  formation_error.png    ||(x - x_c, y - y_c)|| against time with the settle tolerance (SPEC 4)
+  formation_error.png    ||(x - x_c, y - y_c)|| against time with the settle tolerance
   solve_time.png         per-step solve time against time, per controller, in microseconds
   solve_time_hist.png    histogram of the per-step solve time
   weights_<ctrl>.png     MMPC: T-S model weights (32)-(35) of the first transition at each step,
                          stacked, one band per characteristic point (only for controllers with a
                          model_set group: not SMPC, AMPC or NMPC)
 
-A `followers:` file (issue 6: /<ctrl> formation groups holding /<ctrl>/<follower> runs) gives:
+A `followers:` file (/<ctrl> formation groups holding /<ctrl>/<follower> runs) gives:
   paths.png              one panel per controller (shared axes, to scale unless the flight is
                          over 5 times longer than wide): the leader in black and every follower
                          in its own colour, dots at the start
@@ -187,7 +187,7 @@ def scenario_settings(resolved_yaml, require_target=True):
         value = lookup(path)
         dotted = ".".join(path)
         if name == "settle_tolerance_m":
-            out[name] = 2.0 if value is None else float(value)   # SPEC 4 default
+            out[name] = 2.0 if value is None else float(value)   # the default tolerance
             continue
         if name == "target_m" and value is None and not require_target:
             out[name] = None
@@ -371,7 +371,7 @@ RUN_DATASETS = ("time", "leader/x", "leader/y", "follower/x", "follower/y", "rel
 
 
 def _read_run(path, g, label):
-    """One closed-loop run (SPEC 7's per-controller layout) of group g, named `label`."""
+    """One closed-loop run (a result file's per-controller layout) of group g, named `label`."""
     import numpy as np
 
     def need(name):
@@ -443,10 +443,10 @@ def _read_formation(path, g, name):
 def read_result(path):
     """Everything the figures need, as numpy arrays; InputError when it is not a result.
 
-    Single-follower file (SPEC 7): "controllers" maps each controller to its run, "followers"
-    is None. `followers:` file (issue 6): "followers" lists the follower names (file order),
-    "controllers" maps each controller to its formation (time, separation, followers: {name:
-    run}) and "follower_settings" gives each follower's target and limits.
+    Single-follower file: "controllers" maps each controller to its run, "followers" is None.
+    `followers:` file: "followers" lists the follower names (file order), "controllers" maps
+    each controller to its formation (time, separation, followers: {name: run}) and
+    "follower_settings" gives each follower's target and limits.
     """
     import h5py
 
@@ -617,7 +617,7 @@ class _Figures:
             self.save(fig, f"{fname}{suffix}")
 
     def formation_error(self, runs, target, suffix="", who=""):
-        """Formation error against time with the settle tolerance (SPEC 4); with retargeting
+        """Formation error against time with the settle tolerance; with retargeting
         events the error to the target in force at each sample."""
         np = self.np
         tol = self.s["settle_tolerance_m"]
@@ -707,7 +707,7 @@ class _Figures:
 
 
 def _single_figures(result, fig):
-    """SPEC 7 file: every controller's follower on shared axes."""
+    """Single-follower file: every controller's follower on shared axes."""
     ctrls = result["controllers"]
     target = fig.s["target_m"]
     first = next(iter(ctrls.values()))

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# MMPC's time schedule (the paper's (32)) against the state schedule of issue 6, on one scenario:
+# One scenario flown with MMPC's time schedule (the paper's (32)) and with its state schedule
+# (docs/model.md):
 #   scripts/schedule_side_by_side.sh SCENARIO.yaml [OUT_FOLDER] [--set KEY=VALUE ...]
 # Runs the scenario twice (mpc.schedule=time, then state) into OUT_FOLDER (default results/),
 # as <name>_schedule_time.h5 and <name>_schedule_state.h5, and prints both summary tables and

@@ -1,14 +1,14 @@
-// formation-bench: the QP and the control step against the targets of issue 4 (Google
-// Benchmark). Every QP figure is setup + solve (the Hessian changes every step), per instance,
-// on QPs recorded along the paper scenarios' closed loops (both controllers, leader-position
-// noise 0.5 m, seeds 1..3; seed 1 only at N = 40), solved in trajectory order.
+// formation-bench: the QP and the control step against the targets of docs/performance.md
+// (Google Benchmark). Every QP figure is setup + solve (the Hessian changes every step), per
+// instance, on QPs recorded along the paper scenarios' closed loops (both controllers,
+// leader-position noise 0.5 m, seeds 1..3; seed 1 only at N = 40), solved in trajectory order.
 //
 //   QpCold/N       active set, no guess
 //   QpWarm/N       active set, guess = previous optimum's active set shifted one sample
 //   Nlopt/N        the same instances through NloptSlsqpSolver (every k-th instance, see below)
 //   Cholesky/N     Eigen LLT of H and a solve for g: the in-run yardstick
 //   Condense/...   structured O(N^2) condensing against the dense Gamma'Gamma product
-//   ControlStep/kind/N  one control step of every controller of issue 6 (FormationController::
+//   ControlStep/kind/N  one control step of every controller (FormationController::
 //                       step, as make_controller builds it), replaying the recorded paper-turn run
 //                       (seed 1, noise 0.5 m) of that controller; SMPC's is the in-run baseline.
 //                       kind: smpc, mmpc (time schedule), mmpc_state (mpc.schedule: state), ampc,
@@ -82,7 +82,7 @@ constexpr Variant kNmpc{"nmpc", ControllerKind::kNmpc, Schedule::kTime};
 
 /// The paper-turn scenario (seed 1, noise 0.5 m, horizon N) as `variant` flies it. NMPC's
 /// wall-clock cap per step (mpc.nmpc_max_time) is off so that what is computed does not depend
-/// on the machine's load (STYLE 6); its evaluation cap (mpc.nmpc_max_iterations) stays.
+/// on the machine's load (reproducible batches); its evaluation cap (mpc.nmpc_max_iterations) stays.
 Scenario turn_scenario(const Variant& variant, int horizon) {
   Scenario s = with(paper_scenarios()[0], horizon, 0.5, 1);
   s.mpc.schedule = variant.schedule;

@@ -16,8 +16,8 @@ std::function<int()> add_analysis_commands(CLI::App& app) {
       "compare",
       "the controllers of one result file side by side, and the SMPC-vs-MMPC verdict");
   compare_cmd->footer(
-      "Rows: every metric of the controller groups (SPEC section 4) and 'completed'; columns:\n"
-      "each controller and the ratio mmpc/smpc. Verdict (SPEC section 6): 'MMPC better' when\n"
+      "Rows: every metric of the controller groups (docs/result-format.md) and 'completed';\n"
+      "columns: each controller and the ratio mmpc/smpc. Verdict: 'MMPC better' when\n"
       "MMPC's IAE is below (1 - tolerance) x SMPC's and it settles no later (never settled =\n"
       "later than any time); 'SMPC better' the mirror case; else 'no significant difference'.\n"
       "Exit codes: 0 success; 1 --expect not met; 2 not a formation-sim result file, or\n"

@@ -1,5 +1,5 @@
 #pragma once
-// The analysis subcommands (SPEC section 6): compare and diff.
+// The analysis subcommands: compare and diff.
 
 #include <CLI/CLI.hpp>
 #include <functional>

@@ -1,5 +1,5 @@
 #pragma once
-// `formation-sim compare RESULT.h5`: the controllers side by side and the verdict (SPEC 6).
+// `formation-sim compare RESULT.h5`: the controllers side by side and the verdict.
 
 #include <string>
 

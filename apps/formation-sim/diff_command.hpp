@@ -1,5 +1,5 @@
 #pragma once
-// `formation-sim diff BASELINE.h5 CANDIDATE.h5`: regression check (SPEC 6).
+// `formation-sim diff BASELINE.h5 CANDIDATE.h5`: regression check.
 
 #include <string>
 

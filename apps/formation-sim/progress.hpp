@@ -1,5 +1,5 @@
 #pragma once
-// The progress bar of `run` on stderr (issue 3): drawn only when stderr is a terminal, only once
+// The progress bar of `run` on stderr: drawn only when stderr is a terminal, only once
 // the run has lasted one second, and redrawn at most every 0.1 s, so short runs and scripts
 // (stderr a file or a pipe) see nothing. Fed from RunControl::progress after every step.
 

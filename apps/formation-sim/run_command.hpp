@@ -1,5 +1,5 @@
 #pragma once
-// The `run` and `check` subcommands. Each returns the process exit code (SPEC section 6):
+// The `run` and `check` subcommands. Each returns the process exit code:
 // 0 success, 2 usage or input error, 3 runtime or I/O error (including a controller that
 // stopped early: its results are still written).
 

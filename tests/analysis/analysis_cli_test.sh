@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end tests of `formation-sim compare` and `formation-sim diff` (SPEC section 6). Result
+# End-to-end tests of `formation-sim compare` and `formation-sim diff`. Result
 # files are real runs, changed where a case needs it with h5py (result_fixture.py): the verdicts
 # and differences expected below follow from the values written, by the definitions.
 # Usage: analysis_cli_test.sh FORMATION_SIM SOURCE_DIR

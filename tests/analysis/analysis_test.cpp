@@ -1,5 +1,6 @@
 // Unit tests of the compare verdict and the diff check (src/analysis), on hand-built results
-// whose expected outcomes follow from the definitions of SPEC section 6 by hand.
+// whose expected outcomes follow by hand from the definitions (`formation-sim compare --help`,
+// `formation-sim diff --help`).
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -148,7 +149,7 @@ TEST(Compare, FourControllersAreColumnsInFileOrderAndTheVerdictStaysMmpcVsSmpc) 
 }
 
 // ---------------------------------------------------------------------------------------------
-// `followers:` files (issue 6): entries "<controller>" (the formation) and "<controller>/<f>".
+// `followers:` files: entries "<controller>" (the formation) and "<controller>/<f>".
 
 ControllerResult formation(const std::string& name, int followers, double min_separation) {
   ControllerResult c;

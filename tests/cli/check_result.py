@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Independent reader (h5py) of formation-sim result files, for the CLI tests.
 
-  check_result.py layout FILE CONTROLLER...   every dataset/attribute of SPEC section 7
+  check_result.py layout FILE CONTROLLER...   every dataset/attribute of docs/result-format.md
   check_result.py same FILE_A FILE_B          identical data, timing figures and created_utc aside
   check_result.py noise_free FILE             relative_measured equals relative (noise 0)
   check_result.py attr FILE NAME              print a root attribute
@@ -34,7 +34,7 @@ def fail(msg):
 
 
 def check_group(g, c, dt):
-    """One controller's (or one follower's) group: the per-controller layout of SPEC section 7."""
+    """One controller's (or one follower's) group: the per-controller layout."""
     k_plus_1 = g["time"].shape[0]
     if not np.allclose(g["time"][:], dt * np.arange(k_plus_1), rtol=0, atol=1e-9):
         fail(f"{c}/time is not k dt")
@@ -88,8 +88,9 @@ def layout(path, controllers):
 
 
 def followers(path, controllers, names):
-    """The followers layout of issue 6: /<controller> with the pairwise separations, recomputed
-    here from the aircraft positions, and /<controller>/<follower> each with the SPEC 7 layout."""
+    """The `followers:` layout: /<controller> with the pairwise separations, recomputed here
+    from the aircraft positions, and /<controller>/<follower> each with the per-controller
+    layout."""
     with h5py.File(path, "r") as f:
         if sorted(f.keys()) != sorted(controllers):
             fail(f"controller groups {sorted(f.keys())}, expected {sorted(controllers)}")

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end tests of the formation-sim command line (SPEC section 6) with an independent reader
+# End-to-end tests of the formation-sim command line with an independent reader
 # of the result file (h5py, tests/cli/check_result.py). Usage: cli_test.sh FORMATION_SIM SOURCE_DIR
 set -uo pipefail
 exe=$1
@@ -21,7 +21,7 @@ expect_exit() {  # expect_exit CODE NAME -- command...
     bad "$name: exit $got, expected $want"; cat "$tmp/out.txt" "$tmp/err.txt"; fi
 }
 
-# 1. The paper's turn scenario: the whole layout of SPEC section 7.
+# 1. The paper's turn scenario: the whole result layout of docs/result-format.md.
 expect_exit 0 "run paper_turn" -- "$exe" run "$src/scenarios/paper_turn.yaml" -o out.h5
 if $check layout out.h5 smpc mmpc; then ok "layout of out.h5"; else bad "layout of out.h5"; fi
 grep -q "mmpc" out.txt && grep -q "settle_s" out.txt && ok "summary table printed" || bad "summary table"
@@ -85,7 +85,7 @@ grep -q "singular.yaml:4:3: mpc.lambda_turn: expected a value that keeps every Q
 [ ! -e singular.h5 ] && ok "no file for a singular QP" || bad "file written for a singular QP"
 expect_exit 0 "zero lambda_speed accepted" -- "$exe" run "$src/scenarios/paper_straight.yaml" -o zero.h5 --set mpc.lambda_speed=0
 
-# 11. Issue 6: four controllers, many followers, retargeting events.
+# 11. Four controllers, many followers, retargeting events.
 expect_exit 0 "run reconfigure_vee, 4 controllers" -- "$exe" run "$src/scenarios/reconfigure_vee.yaml" -o vee.h5 \
   --summary-csv vee.csv
 if $check followers vee.h5 smpc,mmpc,ampc,nmpc f1,f2,f3,f4; then ok "followers layout"; else bad "followers layout"; fi

@@ -2,7 +2,7 @@
 // Generators of test QPs shared by the qp tests (header-only, deterministic given the generator):
 //   random_qp     strictly convex QPs of assorted sizes and conditioning whose bounds and rows are
 //                 built around a random point x_f, so x_f proves them feasible
-//   mpc_like_qp   the condensed MPC QP of SPEC section 3 (inputs (v_i, w_i), speed/turn bounds,
+//   mpc_like_qp   the condensed MPC QP of (39)-(40) (inputs (v_i, w_i), speed/turn bounds,
 //                 speed-step rows), with a Hessian 2 (G'G + diag(lambda)) of realistic scale
 // No std::*_distribution: their output differs between standard libraries, so every draw goes
 // through uniform01() below and the problems are the same everywhere.
@@ -102,7 +102,7 @@ inline QpProblem random_qp(std::mt19937_64& rng, int n, int m) {
   return qp;
 }
 
-/// Limits of SPEC section 3 / the paper's scenarios.
+/// Limits of the paper's scenarios.
 struct MpcLimits {
   double v_min = 35.0, v_max = 45.0, w_min = -0.1, w_max = 0.1;
   double lambda_speed = 1.0, lambda_turn = 1000.0;
@@ -111,7 +111,7 @@ struct MpcLimits {
 /// The condensed MPC QP in u = (v_0, w_0, ..., v_{N-1}, w_{N-1}), n = 2N, m = N - 1:
 ///   J = ||G u - e||^2 + lambda_speed sum (v_i - v_prev)^2 + lambda_turn sum w_i^2
 ///   H = 2 (G'G + diag(lambda)),  g = -2 (G'e + lambda_speed v_prev [1 0 1 0 ...]')
-/// G is either the prediction matrix of SPEC (27)-(31) at a random linearization point
+/// G is either the prediction matrix of (27)-(31) at a random linearization point
 /// (`tall_random` false: G's block (i, k) = P A^{i-1-k} B, 2N x 2N, dt 0.2, v_l in [35, 45]) or a
 /// random tall 3N x 2N matrix with the same column magnitudes. e is the tracking error the inputs
 /// should remove: G u_t for a random target input u_t (often beyond the limits) plus noise.

@@ -1,14 +1,14 @@
-// Truth checked here: on a few thousand random strictly convex QPs and on the MPC-like family
-// of SPEC section 3, the active-set solution satisfies the KKT conditions (the mathematical
-// certificate of optimality for a convex QP) to 1e-8 relative (tolerances in qp_checks.hpp), and
-// it is consistent with a second, independent method, NLopt's SLSQP: for every point SLSQP
-// returns, whatever its status, 0.5 ||x_nl - x*||_H^2 <= f(x_nl) - f* + sum |y| viol(x_nl) (a
-// theorem for a KKT pair, see qp_checks.hpp; a wrong x* or y fails it), and where SLSQP reports
-// success its x agrees with ours within 1e-6 (1 + ||x||_inf) in at least kMinAgreement of the
-// cases. (Not in all: SLSQP sometimes reports FTOL_REACHED while stagnating short of the optimum
-// on degenerate problems, and it stops early along flat directions of ill-conditioned ones; the
-// disagreements are printed with their objective gaps, and the bound above still applies to
-// them.) The success rates are printed.
+// Truth checked here: on a few thousand random strictly convex QPs and on the MPC-like family of
+// cost (39) and constraints (40), the active-set solution satisfies the KKT conditions (the
+// mathematical certificate of optimality for a convex QP) to 1e-8 relative (tolerances in
+// qp_checks.hpp), and it is consistent with a second, independent method, NLopt's SLSQP: for every
+// point SLSQP returns, whatever its status, 0.5 ||x_nl - x*||_H^2 <= f(x_nl) - f* + sum |y|
+// viol(x_nl) (a theorem for a KKT pair, see qp_checks.hpp; a wrong x* or y fails it), and where
+// SLSQP reports success its x agrees with ours within 1e-6 (1 + ||x||_inf) in at least
+// kMinAgreement of the cases. (Not in all: SLSQP sometimes reports FTOL_REACHED while stagnating
+// short of the optimum on degenerate problems, and it stops early along flat directions of
+// ill-conditioned ones; the disagreements are printed with their objective gaps, and the bound
+// above still applies to them.) The success rates are printed.
 
 #include <cstdio>
 #include <random>

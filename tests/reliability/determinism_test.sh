@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Same scenario + same seed = byte-identical data (issue 5), read back with h5py:
+# Same scenario + same seed = byte-identical data, read back with h5py:
 #   determinism_test.sh FORMATION_SIM SOURCE_DIR
 # Two full runs of the noisy paper scenario agree on every dataset and attribute except
 # created_utc and the timing figures, for all four controllers (NMPC's SLSQP included); the smpc

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Faults during a run (issue 5), end to end through the formation-sim executable:
+# Faults during a run, end to end through the formation-sim executable:
 #   faults_test.sh FORMATION_SIM SOURCE_DIR
 # QP failures (iteration limit 1 via --set, injected infeasible steps), a non-finite command,
 # SIGINT/SIGTERM mid-run, an interrupted overwrite, an unwritable folder, a full disk.
@@ -59,7 +59,8 @@ signal_mid_run() {
   return "$rc"
 }
 
-# 1. Iteration limit 1: SPEC section 3's fallback, statuses recorded and counted, exit 0.
+# 1. Iteration limit 1: the controller's fallback on a failed QP; statuses recorded and counted;
+#    exit 0.
 mkdir d1
 "$exe" run "$turn" -o d1/it1.h5 --quiet --set mpc.qp_max_iterations=1 2>err
 expect_rc "qp_max_iterations=1" 0 $?
@@ -99,7 +100,7 @@ if "${check[@]}" completed d1/nonfinite.h5 smpc && "${check[@]}" same_group d1/n
 if "${check[@]}" prefix d1/nonfinite.h5 mmpc d1/clean.h5; then ok "non-finite: mmpc holds what it had"; else bad "non-finite: mmpc prefix"; fi
 only_files d1 it1.h5 clean.h5 infeasible.h5 nonfinite.h5
 
-# 3b. Issue 6: a failing controller in a formation. NMPC's command turns NaN at step 50 for every
+# 3b. A failing controller in a formation. NMPC's command turns NaN at step 50 for every
 # follower; those runs stop there, SMPC's formation completes, and the file has everything.
 mkdir d2
 FORMATION_FAULT_NONFINITE_STEP=nmpc:50 "$exe" run "$src/scenarios/reconfigure_vee.yaml" -o d2/vee.h5 \

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The run progress bar (issue 3) on stderr:
+"""The run progress bar on stderr:
   progress_test.py FORMATION_SIM SOURCE_DIR
 - stderr a pipe (not a terminal), a run of several seconds: nothing at all on stderr;
 - stderr a pseudo-terminal: a bar appears (after the first second), redrawn in place with '\\r',

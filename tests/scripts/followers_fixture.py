@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""Writes a synthetic result file in the `followers:` layout (issue 6) with h5py, independent of
+"""Writes a synthetic result file in the `followers:` layout with h5py, independent of
 formation-sim's writer, from a real single-follower result (for plot_test.sh).
 
     followers_fixture.py SINGLE.h5 OUT.h5 [--flow]
 
-Layout (SPEC 7 with issue 6's nesting), for every controller group of SINGLE.h5:
+Layout (docs/result-format.md, `followers:` form), for every controller group of SINGLE.h5:
   /<c>                 attributes completed, status_text, min_separation_m, num_followers;
                        datasets time, separation/<a>-<b> for leader-f1, leader-wing_2, f1-wing_2
   /<c>/f1              the single-follower group copied as is, plus target/{x,y}: a retargeting

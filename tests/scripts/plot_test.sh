@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/plot.py end to end on a real short result: every expected figure written as a valid,
 # non-blank PNG; the limits read from the file's resolved YAML; all four controllers; a
-# synthetic `followers:` file (issue 6) built with h5py; exit 2 on files that are not
+# synthetic `followers:` file built with h5py; exit 2 on files that are not
 # formation-sim results.   Usage: plot_test.sh FORMATION_SIM SOURCE_DIR
 set -euo pipefail
 exe=$1 src=$2
@@ -62,7 +62,7 @@ assert len(set(colours)) == 4, colours
 assert "weights" not in ctrls["ampc"] and "weights" not in ctrls["nmpc"]
 PY
 
-# A `followers:` file (issue 6), written with h5py by followers_fixture.py from turn.h5: formation
+# A `followers:` file, written with h5py by followers_fixture.py from turn.h5: formation
 # groups /smpc, /mmpc with separation/*, followers f1 (retargeted: target/{x,y}) and wing_2 (its
 # own speed limits) nested in them.
 "$py" "$src/tests/scripts/followers_fixture.py" turn.h5 formation.h5
