@@ -1,4 +1,4 @@
-# tests of issue area: analysis (compare, diff, golden regression)
+# Tests of formation::analysis and the compare/diff commands, and the golden regression.
 formation_add_test(test_analysis
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis_test.cpp
     LIBS formation::analysis)
@@ -10,7 +10,8 @@ set_tests_properties(analysis_cli PROPERTIES LABELS "cli" TIMEOUT 300)
 
 # Golden regression (label golden): scripts/bless_golden.sh regenerates the paper scenarios'
 # results with the freshly built CLI (the same recipe that made tests/golden/), then each is
-# diffed against its golden file and the compare verdicts checked against verdicts.txt.
+# diffed against its golden file bit for bit (rtol 0, atol 0; solve times are never compared) and
+# the compare verdicts checked against verdicts.txt.
 set(golden_dir ${PROJECT_SOURCE_DIR}/tests/golden)
 set(fresh_dir ${CMAKE_CURRENT_BINARY_DIR}/golden_fresh)
 add_test(NAME golden_generate
@@ -22,7 +23,8 @@ file(GLOB golden_files CONFIGURE_DEPENDS ${golden_dir}/*.h5)
 foreach(golden_file ${golden_files})
   get_filename_component(case ${golden_file} NAME_WE)
   add_test(NAME golden_diff_${case}
-           COMMAND $<TARGET_FILE:formation-sim> diff ${golden_file} ${fresh_dir}/${case}.h5)
+           COMMAND $<TARGET_FILE:formation-sim> diff --rtol 0 --atol 0 ${golden_file}
+                   ${fresh_dir}/${case}.h5)
   set_tests_properties(golden_diff_${case} PROPERTIES LABELS "golden" TIMEOUT 120
                        FIXTURES_REQUIRED golden_fresh)
 endforeach()
