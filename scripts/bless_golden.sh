@@ -10,7 +10,7 @@
 #                                              only generate the files into DIR with EXE (no build)
 #
 # Re-bless only after an intended change of numerical behaviour that you have reviewed with
-# `formation-sim diff tests/golden/X.h5 new.h5` and `formation-sim compare new.h5` (README,
+# `formation-sim diff tests/golden/X.h5 new.h5` and `formation-sim compare new.h5` (docs/testing.md,
 # "Golden regression"). Never to make a failing golden test pass without knowing why it failed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
