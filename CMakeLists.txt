@@ -15,7 +15,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 
-# Version string with the git commit when built from a checkout (SPEC section 7).
+# Version string with the git commit when built from a checkout (`formation-sim --version` and
+# the result file's provenance, docs/result-format.md).
 set(FORMATION_GIT_COMMIT "")
 find_package(Git QUIET)
 if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
@@ -34,16 +35,19 @@ endif()
 
 include(cmake/sanitize.cmake)  # FORMATION_SANITIZE, FORMATION_FUZZ
 
-# Layering (lower never includes higher): model < reference < qp < mpc < sim < io < analysis < apps.
+# Layering (lower never includes higher):
+#   model < reference < qp < mpc < scenario < sim < io < analysis < apps
 add_subdirectory(src/model)
 add_subdirectory(src/reference)
 add_subdirectory(src/qp)
 add_subdirectory(src/mpc)
+add_subdirectory(src/scenario)
 add_subdirectory(src/sim)
 add_subdirectory(src/io)
 add_subdirectory(src/analysis)
 add_subdirectory(apps/formation-sim)
-# The benchmark of issue 4 (Debian's libbenchmark-dev); skipped when it is not installed.
+# The benchmarks (Google Benchmark, Debian's libbenchmark-dev; docs/performance.md); skipped when
+# it is not installed.
 find_package(benchmark QUIET)
 if(benchmark_FOUND AND FORMATION_BUILD_BENCH)
   add_subdirectory(apps/formation-bench)

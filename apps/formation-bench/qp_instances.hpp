@@ -22,7 +22,7 @@
 #include "qp/qp_problem.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/leader_program.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/sensors.hpp"
 
 namespace formation::bench {

@@ -2,8 +2,8 @@
 #include <ostream>
 #include <vector>
 
-#include "sim/run_result.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/run_result.hpp"
+#include "scenario/scenario.hpp"
 
 namespace formation {
 /// One row per controller: settle time, IAE, final error, overshoot, minimum separation, number

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "io/errors.hpp"
-#include "sim/run_result.hpp"
+#include "scenario/run_result.hpp"
 
 namespace formation {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "io/errors.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace formation {
 

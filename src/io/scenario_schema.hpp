@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "io/yaml_tree.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace formation::scenario_schema {
 

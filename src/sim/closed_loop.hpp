@@ -15,7 +15,7 @@
 #include "model/unicycle.hpp"
 #include "mpc/controller.hpp"
 #include "reference/model_set.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace formation {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "model/unicycle.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace formation {
 

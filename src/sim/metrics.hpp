@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "sim/closed_loop.hpp"
-#include "sim/run_result.hpp"
+#include "scenario/run_result.hpp"
 
 namespace formation {
 

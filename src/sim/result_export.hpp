@@ -3,7 +3,7 @@
 
 #include "sim/closed_loop.hpp"
 #include "sim/metrics.hpp"
-#include "sim/run_result.hpp"
+#include "scenario/run_result.hpp"
 
 namespace formation {
 

@@ -1,6 +1,6 @@
 #pragma once
 // What a run produces, in a form the result writer stores without knowing the simulation:
-// named float64 datasets with units, and named scalar attributes (SPEC section 7).
+// named float64 datasets with units, and named scalar attributes (docs/result-format.md).
 
 #include <cstdint>
 #include <string>
