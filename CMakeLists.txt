@@ -15,6 +15,17 @@ find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 
+# HDF5's C library as one target: CMake's imported hdf5::hdf5 (FindHDF5 of CMake 3.19+), else
+# FindHDF5's variables.
+add_library(formation_hdf5 INTERFACE)
+if(TARGET hdf5::hdf5)
+  target_link_libraries(formation_hdf5 INTERFACE hdf5::hdf5)
+else()
+  target_link_libraries(formation_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+  target_include_directories(formation_hdf5 INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(formation_hdf5 INTERFACE ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})
+endif()
+
 # Version string with the git commit when built from a checkout (`formation-sim --version` and
 # the result file's provenance, docs/result-format.md).
 set(FORMATION_GIT_COMMIT "")

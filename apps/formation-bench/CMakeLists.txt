@@ -1,9 +1,10 @@
-# formation-bench: Google Benchmark binary for issue 4 (the QP and the control step against the
-# best embedded QP solvers). Not part of the tests: speed targets live here, not in assertions.
+# formation-bench: Google Benchmark binary for the QP and the control step of every controller
+# (docs/performance.md). Not part of the tests: speed targets live here, not in assertions.
 # Run through scripts/bench.sh (repetitions, JSON in results/bench/, the ratio table).
 add_executable(formation-bench formation-bench.cpp)
 target_link_libraries(formation-bench PRIVATE formation::sim formation::scenario_io
-                      formation::results_io benchmark::benchmark formation_warnings)
+                      formation::results_io formation::mpc formation::qp benchmark::benchmark
+                      formation_warnings)
 target_include_directories(formation-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(formation-bench PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_features(formation-bench PRIVATE cxx_std_17)
@@ -13,7 +14,7 @@ target_compile_features(formation-bench PRIVATE cxx_std_17)
 #   valgrind --tool=callgrind --instr-atstart=no formation-qp-count cold
 add_executable(formation-qp-count qp_count.cpp)
 target_link_libraries(formation-qp-count PRIVATE formation::sim formation::scenario_io
-                      formation_warnings)
+                      formation::mpc formation::qp formation_warnings)
 target_include_directories(formation-qp-count PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(formation-qp-count PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_features(formation-qp-count PRIVATE cxx_std_17)

@@ -1,15 +1,24 @@
-# The formation-sim command line. Sources by concern, each list in its own fragment:
-#   run.cmake       run and check (main.cpp, run_command, summary table, version)
-#   analysis.cmake  compare and diff
-add_executable(formation-sim)
-include(${CMAKE_CURRENT_SOURCE_DIR}/run.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/analysis.cmake)
-target_include_directories(formation-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_C_INCLUDE_DIRS}
-                           ${HDF5_INCLUDE_DIRS})
+# The formation-sim command line.
+add_executable(formation-sim
+    # run and check: the entry point, the run command, the summary table, the version strings
+    main.cpp
+    run_command.cpp
+    signals.cpp
+    progress.cpp
+    summary_table.cpp
+    version.cpp
+    # compare and diff; their logic lives in src/analysis
+    analysis_commands.cpp
+    compare_command.cpp
+    diff_command.cpp)
+target_include_directories(formation-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(formation-sim PRIVATE
     FORMATION_VERSION="${PROJECT_VERSION}"
     FORMATION_GIT_COMMIT="${FORMATION_GIT_COMMIT}"
     FORMATION_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
-target_link_libraries(formation-sim PRIVATE formation::sim formation::scenario_io
-                      formation::results_io NLopt::nlopt ${HDF5_C_LIBRARIES} CLI11::CLI11
-                      formation_warnings)
+# NLopt, HDF5 and Eigen are here for version.cpp only: it asks the libraries for their versions
+# (nlopt_version, H5get_libversion, Eigen's macros) for --version and the result file's
+# `dependencies` attribute.
+target_link_libraries(formation-sim PRIVATE
+    formation::sim formation::scenario_io formation::results_io formation::analysis
+    CLI11::CLI11 NLopt::nlopt formation_hdf5 Eigen3::Eigen formation_warnings)

@@ -1,6 +1,7 @@
 #pragma once
-// HDF5 result file of SPEC section 7, written atomically: a temporary file in the target's
-// folder, renamed into place only after a complete, closed write. Throws IoError.
+// The HDF5 result file (docs/result-format.md), written atomically: a temporary file in the
+// target's folder, renamed into place only after a complete, closed write. Throws IoError.
+// Writer: io/result_writer.cpp, reader: io/result_reader.cpp.
 
 #include <string>
 #include <vector>
@@ -11,8 +12,8 @@
 namespace formation {
 
 /// Writes one group per entry of `controllers`, in order. An entry's `controller` is either a
-/// group name "smpc" (a root group: SPEC section 7's per-controller layout, or the formation group
-/// of a `followers:` scenario) or "smpc/f1": a follower entry, the group f1 inside the entry
+/// group name "smpc" (a root group: one controller's results, or the formation group of a
+/// `followers:` scenario) or "smpc/f1": a follower entry, the group f1 inside the entry
 /// "smpc", which must have been written before it (IoError otherwise, or when "smpc" already has
 /// a member "f1"). Each part is non-empty and neither "." nor ".."; at most one '/'. The `solver`
 /// subgroup with the attribute `status_names` is written only when status_names is non-empty

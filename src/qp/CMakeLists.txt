@@ -1,4 +1,4 @@
-# formation_qp (formation::qp): the dense QP of SPEC section 3 and its two backends,
+# formation_qp (formation::qp): the dense QP (docs/model.md) and its two backends,
 #   ActiveSetSolver   our Goldfarb-Idnani dual active-set method (default, allocation-free solve)
 #   NloptSlsqpSolver  the same QP through NLopt's SLSQP (slow reference backend)
 # plus KKT residuals for tests and debug checks.

@@ -1,7 +1,11 @@
-# The closed-loop simulation: leader program, sensors, controllers in the loop, metrics.
+# formation_sim (formation::sim): the closed-loop simulation: leader program, sensors, controllers
+# in the loop, metrics, and the export of a run to the writers' form (result_export).
 add_library(formation_sim leader_program.cpp closed_loop.cpp metrics.cpp result_export.cpp)
 add_library(formation::sim ALIAS formation_sim)
 target_include_directories(formation_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(formation_sim PUBLIC formation::scenario formation::mpc formation::model
-                      Eigen3::Eigen PRIVATE formation_warnings)
+# The headers include scenario/, mpc/, reference/ and model/ headers and Eigen; qp/ headers only
+# closed_loop.cpp and result_export.cpp.
+target_link_libraries(formation_sim
+    PUBLIC formation::scenario formation::mpc formation::reference formation::model Eigen3::Eigen
+    PRIVATE formation::qp formation_warnings)
 target_compile_features(formation_sim PUBLIC cxx_std_17)

@@ -1,4 +1,4 @@
-# tests of issue area: analysis (compare, diff, golden regression)
+# Tests of the analysis (compare, diff) and the golden regression (docs/testing.md).
 formation_add_test(test_analysis
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis_test.cpp
     LIBS formation::analysis)

@@ -5,7 +5,7 @@ formation_add_test(test_core
 formation_add_test(test_closed_loop SOURCES closed_loop_test.cpp
   LIBS formation::sim formation::scenario_io)
 # It interposes glibc's malloc family to count allocations, which AddressSanitizer's own
-# allocator owns: not built in the sanitizer build (FORMATION_SANITIZE, issue 5).
+# allocator owns: not built in the sanitizer build (FORMATION_SANITIZE).
 # It also compiles the controller's sources itself with EIGEN_RUNTIME_NO_MALLOC and assertions on
 # (-UNDEBUG: Eigen's guard is an eigen_assert), so every Eigen function in the binary carries the
 # guard (no ODR mix with the library build).
@@ -27,10 +27,10 @@ if(NOT FORMATION_SANITIZE)
 endif()
 
 formation_add_test(test_plant SOURCES plant_test.cpp LIBS formation::model)
-# AMPC building blocks (issue 6): successive linearization and the affine condensing.
+# AMPC building blocks: successive linearization and the affine condensing.
 formation_add_test(test_ampc SOURCES linearization_test.cpp affine_condensed_qp_test.cpp
   LIBS formation::mpc formation::model)
-# NMPC (issue 6): the exact relative one-sample map and the NLopt-based controller.
+# NMPC: the exact relative one-sample map and the NLopt-based controller.
 formation_add_test(test_nmpc SOURCES nmpc_test.cpp relative_step_test.cpp
   LIBS formation::mpc formation::model)
 formation_add_test(test_formation SOURCES formation_test.cpp

@@ -1,4 +1,4 @@
-# tests of issue area: reliability (issue 5) and the run progress bar (issue 3).
+# Reliability tests (docs/testing.md): faults, determinism, and the run progress bar.
 # End-to-end through the executable; results read back with h5py (/usr/bin/python3).
 add_test(NAME reliability_faults
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.sh $<TARGET_FILE:formation-sim>

@@ -1,4 +1,4 @@
-# tests of issue area: scripts (scripts/plot.py, sweep.sh, sweep.slurm, plot_sweep.py), run
+# Tests of the scripts (scripts/plot.py, sweep.sh, sweep.slurm, plot_sweep.py), run
 # end to end with the formation-sim just built; Python under /usr/bin/python3 (Debian's h5py and
 # matplotlib). Each makes and removes its own temporary folder.
 set(scripts_test_dir ${CMAKE_CURRENT_SOURCE_DIR})

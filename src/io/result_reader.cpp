@@ -1,0 +1,308 @@
+#include "io/result_file.hpp"
+
+// The result reader (tests, compare, diff): files of the layout in io/result_layout.hpp, and
+// files without creation-order tracking (members by name).
+
+#include <hdf5.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "io/hdf5_handles.hpp"
+#include "io/result_layout.hpp"
+
+namespace formation {
+namespace {
+
+using h5::kFormatPrefix;
+using h5::kSolverGroup;
+using h5::kStatusNames;
+using h5::kCompleted;
+using h5::kStatusText;
+using h5::kUnits;
+using h5::check;
+using h5::checked;
+using h5::Failure;
+using h5::Hid;
+using h5::link_exists;
+using h5::squote;
+
+/// Reads a string or an array of strings (fixed or variable length) from an attribute.
+std::vector<std::string> read_strings(hid_t attr, const std::string& what) {
+  Hid file_type = checked(H5Aget_type(attr), H5Tclose, what);
+  if (H5Tget_class(file_type.get()) != H5T_STRING) throw Failure(what + ": not a string");
+  Hid space = checked(H5Aget_space(attr), H5Sclose, what);
+  const hssize_t n = check(H5Sget_simple_extent_npoints(space.get()), what);
+  std::vector<std::string> out;
+  if (n == 0) return out;
+  out.reserve(static_cast<std::size_t>(n));
+
+  const htri_t is_vlen = check(H5Tis_variable_str(file_type.get()), what);
+  Hid mem_type = checked(H5Tcopy(H5T_C_S1), H5Tclose, what);
+  check(H5Tset_cset(mem_type.get(), H5Tget_cset(file_type.get())), what);
+  if (is_vlen > 0) {
+    check(H5Tset_size(mem_type.get(), H5T_VARIABLE), what);
+    std::vector<char*> data(static_cast<std::size_t>(n), nullptr);
+    check(H5Aread(attr, mem_type.get(), data.data()), what);
+    for (const char* s : data) out.emplace_back(s != nullptr ? s : "");
+#if H5_VERSION_GE(1, 12, 0)
+    H5Treclaim(mem_type.get(), space.get(), H5P_DEFAULT, data.data());
+#else
+    H5Dvlen_reclaim(mem_type.get(), space.get(), H5P_DEFAULT, data.data());
+#endif
+  } else {
+    const std::size_t size = H5Tget_size(file_type.get());
+    check(H5Tset_size(mem_type.get(), size), what);
+    check(H5Tset_strpad(mem_type.get(), H5T_STR_NULLPAD), what);
+    std::vector<char> data(size * static_cast<std::size_t>(n), '\0');
+    check(H5Aread(attr, mem_type.get(), data.data()), what);
+    for (hssize_t i = 0; i < n; ++i) {
+      const char* begin = data.data() + static_cast<std::size_t>(i) * size;
+      std::size_t len = 0;
+      while (len < size && begin[len] != '\0') ++len;
+      out.emplace_back(begin, len);
+    }
+  }
+  return out;
+}
+
+Hid open_attribute(hid_t loc, const std::string& name, const std::string& where) {
+  const std::string what = "attribute " + squote(name) + " of " + squote(where);
+  if (check(H5Aexists(loc, name.c_str()), "cannot look up " + what) <= 0) {
+    throw Failure("missing " + what);
+  }
+  return checked(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose, "cannot open " + what);
+}
+
+std::string read_string_attribute(hid_t loc, const std::string& name, const std::string& where) {
+  Hid attr = open_attribute(loc, name, where);
+  const std::string what = "attribute " + squote(name) + " of " + squote(where);
+  std::vector<std::string> values = read_strings(attr.get(), what);
+  if (values.size() != 1) {
+    throw Failure(what + ": expected one string, found " + std::to_string(values.size()));
+  }
+  return values.front();
+}
+
+/// Reads a numeric scalar attribute, converted by HDF5 to the memory type of T.
+template <typename T>
+T read_scalar_attribute(hid_t attr, hid_t mem_type, const std::string& what) {
+  Hid space = checked(H5Aget_space(attr), H5Sclose, what);
+  if (check(H5Sget_simple_extent_npoints(space.get()), what) != 1) {
+    throw Failure(what + ": expected a scalar");
+  }
+  T value{};
+  check(H5Aread(attr, mem_type, &value), "cannot read " + what);
+  return value;
+}
+
+template <typename T>
+T read_scalar_attribute(hid_t loc, const std::string& name, hid_t mem_type,
+                        const std::string& where) {
+  Hid attr = open_attribute(loc, name, where);
+  return read_scalar_attribute<T>(attr.get(), mem_type,
+                                  "attribute " + squote(name) + " of " + squote(where));
+}
+
+/// The index to iterate a group's links or attributes by: creation order when tracked.
+H5_index_t link_index(hid_t group) {
+  Hid gcpl = checked(H5Gget_create_plist(group), H5Pclose, "cannot get group properties");
+  unsigned flags = 0;
+  check(H5Pget_link_creation_order(gcpl.get(), &flags), "cannot get link creation order");
+  return (flags & H5P_CRT_ORDER_INDEXED) != 0 ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
+}
+
+H5_index_t attribute_index(hid_t obj) {
+  // Works for groups and datasets alike through the object's creation property list.
+  Hid ocpl = checked(H5Iget_type(obj) == H5I_GROUP ? H5Gget_create_plist(obj)
+                                                   : H5Dget_create_plist(obj),
+                     H5Pclose, "cannot get object properties");
+  unsigned flags = 0;
+  check(H5Pget_attr_creation_order(ocpl.get(), &flags), "cannot get attribute creation order");
+  return (flags & H5P_CRT_ORDER_INDEXED) != 0 ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
+}
+
+/// Names of the hard links of a group, in creation order when tracked, else by name.
+std::vector<std::string> link_names(hid_t group, const std::string& where) {
+  std::vector<std::string> names;
+  const auto visit = [](hid_t, const char* name, const H5L_info_t* info, void* data) -> herr_t {
+    if (info != nullptr && info->type == H5L_TYPE_HARD) {
+      static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    }
+    return 0;
+  };
+  hsize_t idx = 0;
+  check(H5Literate(group, link_index(group), H5_ITER_INC, &idx, visit, &names),
+        "cannot list the members of " + squote(where));
+  return names;
+}
+
+std::vector<std::string> attribute_names(hid_t obj, const std::string& where) {
+  std::vector<std::string> names;
+  const auto visit = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+  hsize_t idx = 0;
+  check(H5Aiterate2(obj, attribute_index(obj), H5_ITER_INC, &idx, visit, &names),
+        "cannot list the attributes of " + squote(where));
+  return names;
+}
+
+Dataset read_dataset(hid_t dset, const std::string& path, const std::string& where) {
+  const std::string what = "dataset " + squote(where);
+  Dataset ds;
+  ds.path = path;
+  Hid space = checked(H5Dget_space(dset), H5Sclose, "cannot read " + what);
+  const int rank = check(H5Sget_simple_extent_ndims(space.get()), "cannot read " + what);
+  if (rank > 2) {
+    throw Failure(what + ": rank " + std::to_string(rank) + ", expected 1 or 2");
+  }
+  hsize_t dims[2] = {1, 1};
+  if (rank > 0) check(H5Sget_simple_extent_dims(space.get(), dims, nullptr), what);
+  ds.cols = rank == 2 ? static_cast<int>(dims[1] > 0 ? dims[1] : 1) : 1;
+  const hsize_t count = rank == 0 ? 1 : (rank == 1 ? dims[0] : dims[0] * dims[1]);
+  ds.values.resize(static_cast<std::size_t>(count));
+  if (count > 0) {
+    check(H5Dread(dset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, ds.values.data()),
+          "cannot read " + what + " as float64");
+  }
+  if (check(H5Aexists(dset, kUnits), "cannot read " + what) > 0) {
+    ds.units = read_string_attribute(dset, kUnits, where);
+  }
+  return ds;
+}
+
+/// Whether `group` is an entry of its own (it carries a `completed` attribute): a follower
+/// group inside a formation group.
+bool is_entry_group(hid_t group, const std::string& where) {
+  return check(H5Aexists(group, kCompleted), "cannot read " + squote(where)) > 0;
+}
+
+/// Appends every dataset below `group` (depth first, members in link order) to `out`, with
+/// paths relative to the controller group. With `entries` given, child groups of the top level
+/// (rel_prefix empty) that are entries of their own (is_entry_group) are skipped and their names
+/// appended to `entries`.
+void collect_datasets(hid_t group, const std::string& rel_prefix, const std::string& where,
+                      std::vector<Dataset>& out, std::vector<std::string>* entries = nullptr) {
+  for (const std::string& name : link_names(group, where)) {
+    const std::string child_where = where + "/" + name;
+    const std::string rel = rel_prefix.empty() ? name : rel_prefix + "/" + name;
+    Hid obj = checked(H5Oopen(group, name.c_str(), H5P_DEFAULT), H5Oclose,
+                      "cannot open " + squote(child_where));
+    const H5I_type_t type = H5Iget_type(obj.get());
+    if (type == H5I_GROUP) {
+      if (entries != nullptr && rel_prefix.empty() && is_entry_group(obj.get(), child_where)) {
+        entries->push_back(name);
+        continue;
+      }
+      collect_datasets(obj.get(), rel, child_where, out);
+    } else if (type == H5I_DATASET) {
+      out.push_back(read_dataset(obj.get(), rel, child_where));
+    }
+  }
+}
+
+/// Reads the entry in `group`, named `name` ("smpc" or "smpc/f1"). With `followers` given (a
+/// root group), the names of its follower entries (child groups with a `completed` attribute,
+/// link order) go there and their datasets are not the entry's.
+ControllerResult read_controller(hid_t group, const std::string& name,
+                                 std::vector<std::string>* followers = nullptr) {
+  ControllerResult c;
+  c.controller = name;
+  for (const std::string& attr_name : attribute_names(group, name)) {
+    const std::string what = "attribute " + squote(attr_name) + " of " + squote(name);
+    Hid attr = checked(H5Aopen(group, attr_name.c_str(), H5P_DEFAULT), H5Aclose,
+                       "cannot open " + what);
+    if (attr_name == kCompleted) {
+      c.completed = read_scalar_attribute<int>(attr.get(), H5T_NATIVE_INT, what) != 0;
+    } else if (attr_name == kStatusText) {
+      std::vector<std::string> s = read_strings(attr.get(), what);
+      if (s.size() != 1) throw Failure(what + ": expected one string");
+      c.status_text = s.front();
+    } else {
+      Hid type = checked(H5Aget_type(attr.get()), H5Tclose, what);
+      const H5T_class_t cls = H5Tget_class(type.get());
+      if (cls == H5T_FLOAT || cls == H5T_INTEGER) {
+        c.metrics.emplace_back(attr_name,
+                               read_scalar_attribute<double>(attr.get(), H5T_NATIVE_DOUBLE, what));
+      }
+    }
+  }
+  collect_datasets(group, "", name, c.datasets, followers);
+  if (link_exists(group, kSolverGroup, name + "/" + kSolverGroup)) {
+    const std::string solver_where = name + "/" + kSolverGroup;
+    Hid solver = checked(H5Oopen(group, kSolverGroup, H5P_DEFAULT), H5Oclose,
+                         "cannot open " + squote(solver_where));
+    if (H5Iget_type(solver.get()) == H5I_GROUP &&
+        check(H5Aexists(solver.get(), kStatusNames), "cannot read " + squote(solver_where)) > 0) {
+      Hid attr = open_attribute(solver.get(), kStatusNames, solver_where);
+      c.status_names = read_strings(
+          attr.get(), "attribute " + squote(kStatusNames) + " of " + squote(solver_where));
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+ResultFile read_result_file(const std::string& path) {
+  const std::string prefix = "cannot read results from " + squote(path);
+  std::lock_guard<std::mutex> lock(h5::hdf5_mutex());
+  h5::QuietHdf5Errors quiet;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(prefix + ": no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(prefix + ": it is a folder");
+  if (H5Fis_hdf5(path.c_str()) <= 0) {
+    throw InputError(prefix + ": not an HDF5 file");
+  }
+  try {
+    Hid file = checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
+                       "cannot open the file");
+    Hid root = checked(H5Gopen2(file.get(), "/", H5P_DEFAULT), H5Gclose,
+                       "cannot open the root group");
+    const hid_t r = root.get();
+    ResultFile out;
+    if (check(H5Aexists(r, "format"), "cannot read the root attributes") <= 0) {
+      throw InputError(prefix + ": not a formation-sim result file (no 'format' attribute)");
+    }
+    out.format = read_string_attribute(r, "format", "/");
+    if (out.format.rfind(kFormatPrefix, 0) != 0) {
+      throw InputError(prefix + ": not a formation-sim result file (format " +
+                       squote(out.format) + ", expected " + squote(kFormatPrefix) + "...)");
+    }
+    RunMetadata& m = out.metadata;
+    m.scenario_name = read_string_attribute(r, "scenario_name", "/");
+    m.scenario_yaml = read_string_attribute(r, "scenario_yaml", "/");
+    m.resolved_yaml = read_string_attribute(r, "resolved_yaml", "/");
+    m.version = read_string_attribute(r, "version", "/");
+    m.dependencies = read_string_attribute(r, "dependencies", "/");
+    m.created_utc = read_string_attribute(r, "created_utc", "/");
+    m.seed = read_scalar_attribute<std::uint64_t>(r, "seed", H5T_NATIVE_UINT64, "/");
+    m.dt_s = read_scalar_attribute<double>(r, "dt", H5T_NATIVE_DOUBLE, "/");
+
+    for (const std::string& name : link_names(r, "/")) {
+      Hid obj = checked(H5Oopen(r, name.c_str(), H5P_DEFAULT), H5Oclose,
+                        "cannot open " + squote(name));
+      if (H5Iget_type(obj.get()) != H5I_GROUP) continue;
+      std::vector<std::string> followers;
+      out.controllers.push_back(read_controller(obj.get(), name, &followers));
+      for (const std::string& follower : followers) {  // right after their formation entry
+        const std::string entry = name + "/" + follower;
+        Hid child = checked(H5Gopen2(obj.get(), follower.c_str(), H5P_DEFAULT), H5Gclose,
+                            "cannot open " + squote(entry));
+        out.controllers.push_back(read_controller(child.get(), entry));
+      }
+    }
+    return out;
+  } catch (const Failure& e) {
+    throw InputError(prefix + ": " + e.what());
+  }
+}
+
+}  // namespace formation
