@@ -5,6 +5,7 @@
 add_library(formation_qp
   qp_problem.cpp
   active_set_solver.cpp
+  active_set_warm_start.cpp
   nlopt_solver.cpp
   kkt.cpp)
 add_library(formation::qp ALIAS formation_qp)

@@ -1,5 +1,5 @@
 #pragma once
-// Dense dual active-set QP solver (Goldfarb-Idnani), the default backend of SPEC section 3.
+// Dense dual active-set QP solver (Goldfarb-Idnani), the default QP backend (docs/model.md).
 //
 //   ActiveSetSolver solver(settings);
 //   solver.setup(n, m);                   // allocates every workspace once
@@ -7,15 +7,15 @@
 //
 // Exact to round-off (the final point is recomputed from the active set in closed form), counts
 // iterations (one per change of the active set), never throws. See active_set_solver.cpp for the
-// algorithm and its reference.
+// algorithm and its reference, active_set_warm_start.cpp for the warm start.
 //
 // Warm start: set_warm_start(guess) before solve() makes it first solve the KKT system of the
 // guessed active set reduced to the free variables (a Cholesky factorization of H_FF only, plus
 // a Schur complement for active rows); when that point is primal feasible and every multiplier
 // has the right sign it is the optimum (0 iterations). Otherwise the set is corrected (violated
 // sides in, wrong-sign multipliers out) and solved again a few times; failing that the cold
-// method runs. Either
-// way the result is the unique optimum, to round-off. The guess stays until replaced or cleared.
+// method runs. Either way the result is the unique optimum, to round-off. The guess stays until
+// replaced or cleared.
 
 #include <vector>
 

@@ -15,7 +15,8 @@ if(NOT FORMATION_SANITIZE)
     SOURCES no_allocation_test.cpp
             ${src}/model/relative.cpp ${src}/model/unicycle.cpp
             ${src}/reference/reference.cpp ${src}/reference/model_set.cpp
-            ${src}/qp/qp_problem.cpp ${src}/qp/active_set_solver.cpp ${src}/qp/nlopt_solver.cpp
+            ${src}/qp/qp_problem.cpp ${src}/qp/active_set_solver.cpp
+            ${src}/qp/active_set_warm_start.cpp ${src}/qp/nlopt_solver.cpp
             ${src}/mpc/condensed_qp.cpp ${src}/mpc/affine_condensed_qp.cpp ${src}/mpc/controller.cpp
             ${src}/mpc/applied_command.cpp
             ${src}/model/linearization.cpp ${src}/model/relative_step.cpp

@@ -10,6 +10,7 @@ formation_add_test(test_qp
 formation_add_test(test_qp_no_malloc
   SOURCES no_malloc_test.cpp
           ${PROJECT_SOURCE_DIR}/src/qp/active_set_solver.cpp
+          ${PROJECT_SOURCE_DIR}/src/qp/active_set_warm_start.cpp
           ${PROJECT_SOURCE_DIR}/src/qp/qp_problem.cpp
   LIBS Eigen3::Eigen)
 target_include_directories(test_qp_no_malloc PRIVATE ${PROJECT_SOURCE_DIR}/src)

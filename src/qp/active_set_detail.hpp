@@ -1,0 +1,30 @@
+#pragma once
+// Tolerances and checks shared by the two halves of ActiveSetSolver: the cold dual method
+// (active_set_solver.cpp) and the warm start (active_set_warm_start.cpp). Private to src/qp.
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+
+namespace formation::qp::active_set_detail {
+
+// A side counts as violated when  violation > kFeasibilityTol * (||a|| + |b|)  (relative to the
+// magnitudes in the constraint; far below the 1e-8 the tests ask, far above the ~1e-15 of
+// round-off in a'x, so a polished point is never "violated" by noise).
+constexpr double kFeasibilityTol = 1e-12;
+
+// Cholesky pivots below this fraction of the diagonal entry mean H is not (numerically) positive
+// definite: its condition number would exceed ~1e13.
+constexpr double kPivotRelTol = 64 * std::numeric_limits<double>::epsilon();
+
+/// Every entry of `a` finite.
+template <typename Derived>
+bool all_finite(const Eigen::DenseBase<Derived>& a) {
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.rows(); ++i)
+      if (!std::isfinite(a(i, j))) return false;
+  return true;
+}
+
+}  // namespace formation::qp::active_set_detail

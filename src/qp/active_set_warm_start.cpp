@@ -1,0 +1,269 @@
+// The warm start of ActiveSetSolver (see active_set_solver.hpp): the guessed active set solved
+// as equalities on the free variables, corrected a few times, accepted only at a KKT point.
+// Allocation-free like the cold method: every workspace is sized in setup().
+
+#include "qp/active_set_solver.hpp"
+
+#include <cmath>
+
+#include "qp/active_set_detail.hpp"
+
+namespace formation::qp {
+namespace {
+
+using active_set_detail::all_finite;
+using active_set_detail::kFeasibilityTol;
+using active_set_detail::kPivotRelTol;
+
+// Corrections of a warm-start guess before giving up on it (each one reduced solve; measured on
+// the recorded paper-scenario QPs, see docs/performance.md).
+constexpr int kMaxGuessRounds = 2;
+
+// In-place Cholesky of the leading k x k block of `a` (lower triangle read and written).
+// False when a pivot is not clearly positive (the same test as ActiveSetSolver::factorize()).
+bool cholesky_in_place(Eigen::MatrixXd& a, int k) {
+  for (int j = 0; j < k; ++j) {
+    const double diag = a(j, j);
+    double pivot = diag;
+    for (int p = 0; p < j; ++p) pivot -= a(j, p) * a(j, p);
+    if (!(pivot > kPivotRelTol * std::abs(diag)) || !std::isfinite(pivot)) return false;
+    const double ljj = std::sqrt(pivot);
+    a(j, j) = ljj;
+    for (int i = j + 1; i < k; ++i) {
+      double s = a(i, j);
+      for (int p = 0; p < j; ++p) s -= a(i, p) * a(j, p);
+      a(i, j) = s / ljj;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+void ActiveSetSolver::set_warm_start(const QpActiveSet& guess) {
+  if (guess.bounds.size() != n_ || guess.rows.size() != m_) {  // wrong sizes: start cold
+    has_guess_ = false;
+    return;
+  }
+  guess_.bounds = guess.bounds;  // same sizes: a copy, no allocation
+  guess_.rows = guess.rows;
+  has_guess_ = true;
+}
+
+bool ActiveSetSolver::active_set(QpActiveSet& out) const {
+  if (!has_final_ || out.bounds.size() != n_ || out.rows.size() != m_) return false;
+  out.bounds = final_.bounds;
+  out.rows = final_.rows;
+  return true;
+}
+
+// The final active set of the cold method, in QpActiveSet's convention (sign +1 = lower side).
+void ActiveSetSolver::record_active_set() {
+  final_.clear();
+  for (int k = 0; k < q_; ++k) {
+    const int index = active_index_[k];
+    const int side = active_sign_[k] > 0 ? -1 : 1;
+    if (index < n_) {
+      final_.bounds(index) = side;
+    } else {
+      final_.rows(index - n_) = side;
+    }
+  }
+  has_final_ = true;
+}
+
+// Warm start: the guessed active set as equalities. With F the free variables (bounds not in
+// the guess), B the others held at their guessed side, R the guessed rows with right-hand side
+// b_R:  min 0.5 x_F' H_FF x_F + h' x_F,  h = g_F + H_FB x_B,  s.t. C_RF x_F = b_R - C_RB x_B.
+// H_FF = L L';  x0 = -H_FF^{-1} h;  W = L^{-1} C_RF';  (W'W) y_R = C_RF x0 - b';
+// x_F = x0 - L^{-T} W y_R. Multipliers (H x + g + sum y a = 0): y_B = -(H x + g + C_R' y_R)_B.
+// Accepted only when x satisfies every bound and row (the tolerances of step 1) and every
+// multiplier has the sign of its side up to 1e-12 of the magnitudes it is made of: then x, y
+// satisfy the KKT conditions and x is the unique optimum. Otherwise the set is corrected as in a
+// primal-dual active-set method (violated sides added, wrong-sign multipliers dropped, all at
+// once) and solved again, at most kMaxGuessRounds times; then the cold method takes over.
+bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) {
+  constexpr double kSignTol = 1e-12;
+  const int n = n_;
+  const int m = m_;
+  const Eigen::MatrixXd& H = problem.H;
+  trial_.bounds = guess_.bounds;
+  trial_.rows = guess_.rows;
+  int nr = 0;
+  for (int round = 0;; ++round) {
+    if (round > kMaxGuessRounds) return false;
+    bool changed = false;
+    int nf = 0;
+    for (int i = 0; i < n; ++i) {
+      const int side = trial_.bounds(i);
+      if (side == 0) {
+        free_[nf++] = i;
+        x_(i) = 0.0;
+      } else {
+        x_(i) = side < 0 ? problem.lb(i) : problem.ub(i);
+        if (!std::isfinite(x_(i))) return false;
+      }
+    }
+    nr = 0;
+    for (int r = 0; r < m; ++r) {
+      const int side = trial_.rows(r);
+      if (side == 0) continue;
+      const double b = side < 0 ? problem.cl(r) : problem.cu(r);
+      if (!std::isfinite(b)) return false;
+      rows_[nr] = r;
+      yr_(nr) = b;  // b_R for now
+      ++nr;
+    }
+    if (nr > nf) return false;  // more equations than free variables: dependent
+    // h = g_F + H_FB x_B and H_FF (lower triangle) into Lf_.
+    for (int a = 0; a < nf; ++a) {
+      const int i = free_[a];
+      double s = problem.g(i);
+      for (int j = 0; j < n; ++j) {
+        if (trial_.bounds(j) != 0) s += H(i, j) * x_(j);
+      }
+      h_(a) = s;
+      for (int b = a; b < nf; ++b) Lf_(b, a) = H(free_[b], i);
+    }
+    if (!cholesky_in_place(Lf_, nf)) return false;
+    // x0 = -L^{-T} L^{-1} h, in h_.
+    for (int a = 0; a < nf; ++a) {
+      double s = -h_(a);
+      for (int p = 0; p < a; ++p) s -= Lf_(a, p) * h_(p);
+      h_(a) = s / Lf_(a, a);
+    }
+    for (int a = nf - 1; a >= 0; --a) {
+      double s = h_(a);
+      for (int p = a + 1; p < nf; ++p) s -= Lf_(p, a) * h_(p);
+      h_(a) = s / Lf_(a, a);
+    }
+    if (nr > 0) {
+      // W(:, k) = L^{-1} C(r_k, F)'; residual C_RF x0 - (b_R - C_RB x_B) into yr_.
+      for (int k = 0; k < nr; ++k) {
+        const int r = rows_[k];
+        double resid = -yr_(k);
+        for (int j = 0; j < n; ++j) {
+          if (trial_.bounds(j) != 0) resid += problem.C(r, j) * x_(j);
+        }
+        for (int a = 0; a < nf; ++a) {
+          const double c = problem.C(r, free_[a]);
+          resid += c * h_(a);
+          double s = c;
+          for (int p = 0; p < a; ++p) s -= Lf_(a, p) * W_(p, k);
+          W_(a, k) = s / Lf_(a, a);
+        }
+        yr_(k) = resid;
+      }
+      for (int k = 0; k < nr; ++k)
+        for (int l = k; l < nr; ++l) {
+          double s = 0.0;
+          for (int a = 0; a < nf; ++a) s += W_(a, l) * W_(a, k);
+          S_(l, k) = s;
+        }
+      if (!cholesky_in_place(S_, nr)) return false;  // dependent rows and bounds
+      for (int k = 0; k < nr; ++k) {
+        double s = yr_(k);
+        for (int p = 0; p < k; ++p) s -= S_(k, p) * yr_(p);
+        yr_(k) = s / S_(k, k);
+      }
+      for (int k = nr - 1; k >= 0; --k) {
+        double s = yr_(k);
+        for (int p = k + 1; p < nr; ++p) s -= S_(p, k) * yr_(p);
+        yr_(k) = s / S_(k, k);
+      }
+      // x_F -= L^{-T} (W y_R)  (work_ holds W y_R, then the back substitution).
+      for (int a = 0; a < nf; ++a) {
+        double s = 0.0;
+        for (int k = 0; k < nr; ++k) s += W_(a, k) * yr_(k);
+        work_(a) = s;
+      }
+      for (int a = nf - 1; a >= 0; --a) {
+        double s = work_(a);
+        for (int p = a + 1; p < nf; ++p) s -= Lf_(p, a) * work_(p);
+        work_(a) = s / Lf_(a, a);
+      }
+      for (int a = 0; a < nf; ++a) h_(a) -= work_(a);
+    }
+    for (int a = 0; a < nf; ++a) x_(free_[a]) = h_(a);
+    if (!all_finite(x_)) return false;
+
+    // Multiplier signs: rows (+ upper, - lower), then bounds from the gradient.
+    for (int k = 0; k < nr; ++k) {
+      const int r = rows_[k];
+      if (problem.cl(r) == problem.cu(r)) continue;  // equality: free sign
+      const double y = yr_(k);
+      const double tol = kSignTol * (1.0 + std::abs(y));
+      if (trial_.rows(r) > 0 ? y < -tol : y > tol) {
+        trial_.rows(r) = 0;
+        changed = true;
+      }
+    }
+    // grad = H x + g + C_R' y_R; scale = |H||x| + |g| + |C_R'||y_R| entrywise, for the sign test.
+    grad_.noalias() = H * x_;
+    for (int i = 0; i < n; ++i) {
+      if (trial_.bounds(i) == 0) continue;
+      double g_i = grad_(i) + problem.g(i);
+      double scale = std::abs(problem.g(i));
+      for (int j = 0; j < n; ++j) scale += std::abs(H(i, j) * x_(j));
+      for (int k = 0; k < nr; ++k) {
+        const double t = problem.C(rows_[k], i) * yr_(k);
+        g_i += t;
+        scale += std::abs(t);
+      }
+      const double y = -g_i;
+      grad_(i) = y;  // now the bound multiplier
+      if (problem.lb(i) == problem.ub(i)) continue;
+      const double tol = kSignTol * (1.0 + scale);
+      if (trial_.bounds(i) > 0 ? y < -tol : y > tol) {
+        trial_.bounds(i) = 0;
+        changed = true;
+      }
+    }
+    // Primal feasibility of the free variables and of the rows not in the set (after the signs:
+    // a side added here must not be sign-tested in this round).
+    for (int a = 0; a < nf; ++a) {
+      const int i = free_[a];
+      const double v = x_(i);
+      const double lo = problem.lb(i), up = problem.ub(i);
+      if (lo - v > kFeasibilityTol * (1.0 + std::abs(lo))) {
+        trial_.bounds(i) = -1;
+        changed = true;
+      } else if (v - up > kFeasibilityTol * (1.0 + std::abs(up))) {
+        trial_.bounds(i) = 1;
+        changed = true;
+      }
+    }
+    if (m > 0) {
+      cx_.noalias() = problem.C * x_;
+      for (int r = 0; r < m; ++r) {
+        if (trial_.rows(r) != 0) continue;
+        const double lo = problem.cl(r), up = problem.cu(r);
+        const double norm = row_norm_(r);
+        if (lo - cx_(r) > kFeasibilityTol * (norm + std::abs(lo))) {
+          trial_.rows(r) = -1;
+          changed = true;
+        } else if (cx_(r) - up > kFeasibilityTol * (norm + std::abs(up))) {
+          trial_.rows(r) = 1;
+          changed = true;
+        }
+      }
+    }
+    if (!changed) break;
+  }  // rounds
+
+  solution.x = x_;
+  solution.y_bounds.setZero();
+  solution.y_rows.setZero();
+  for (int i = 0; i < n; ++i)
+    if (trial_.bounds(i) != 0) solution.y_bounds(i) = grad_(i);
+  for (int k = 0; k < nr; ++k) solution.y_rows(rows_[k]) = yr_(k);
+  work_.noalias() = H * x_;
+  solution.objective = 0.5 * x_.dot(work_) + problem.g.dot(x_);
+  solution.iterations = 0;
+  solution.status = QpStatus::kOptimal;
+  final_.bounds = trial_.bounds;
+  final_.rows = trial_.rows;
+  return true;
+}
+
+}  // namespace formation::qp
