@@ -276,7 +276,7 @@ Comparison compare_controllers(const std::vector<ControllerResult>& controllers,
       followers_layout = true;
     }
   }
-  if (!followers_layout) {  // SPEC 7's layout: one column per entry
+  if (!followers_layout) {  // one controller per root group: one column per entry
     out.controllers.clear();
     for (const ControllerResult& c : controllers) out.controllers.push_back(c.controller);
   }

@@ -1,6 +1,6 @@
 #pragma once
-// `compare`: the controllers of one result file side by side, and the SMPC-vs-MMPC verdict of
-// SPEC section 6 from IAE and settle time.
+// `compare`: the controllers of one result file side by side, and the SMPC-vs-MMPC verdict from
+// IAE and settle time (docs/results.md).
 
 #include <optional>
 #include <string>
@@ -12,7 +12,7 @@ namespace formation {
 
 enum class Verdict { mmpc_better, smpc_better, no_significant_difference };
 
-/// "MMPC better", "SMPC better", "no significant difference" (the words of SPEC section 6).
+/// "MMPC better", "SMPC better", "no significant difference" (the words `compare` prints).
 const char* to_string(Verdict verdict);
 
 /// The two figures the verdict is made of, for one controller.
@@ -21,7 +21,7 @@ struct VerdictInputs {
   double settle_time_s = 0.0;  // NaN = never settled
 };
 
-/// SPEC section 6. A controller "wins" when its IAE is lower than the other's by more than
+/// The verdict. A controller "wins" when its IAE is lower than the other's by more than
 /// `relative_tolerance` of the other's IAE (iae_a < (1 - tol) iae_b) and it settles no later
 /// (NaN = never settled, later than any number; two NaN are equal). "SMPC better" is the exact
 /// mirror of "MMPC better"; both can never hold at once. Requires finite IAEs and tol in [0, 1).
@@ -44,7 +44,7 @@ struct VerdictResult {
   VerdictInputs mmpc;
 };
 
-/// One follower of a `followers:` scenario (issue 6): its entries "<controller>/<follower>".
+/// One follower of a `followers:` scenario: its entries "<controller>/<follower>".
 struct FollowerComparison {
   std::string follower;
   std::vector<ComparisonRow> rows;  // its metrics in file order (union), then "completed"
@@ -67,7 +67,7 @@ struct Comparison {
   /// With followers: kTotalIaeRow and kLatestSettleRow per controller (nullopt where a follower
   /// lacks the metric or entry). Empty for a single-follower file.
   std::vector<ComparisonRow> totals;
-  /// The SPEC 6 verdict (MMPC vs SMPC). With followers it is made from the formation totals:
+  /// The verdict (MMPC vs SMPC). With followers it is made from the formation totals:
   /// IAE = the sum of the followers' iae_m_s, settle time = the latest follower's (NaN when one
   /// never settles); from_formation_totals tells which.
   std::optional<Verdict> verdict;        // nullopt: see no_verdict_reason

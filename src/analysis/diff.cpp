@@ -129,7 +129,7 @@ bool DiffReport::regression() const {
 DiffReport diff_results(const ResultFile& baseline, const ResultFile& candidate,
                         const DiffOptions& options) {
   // Entries are matched by their full name, so a follower entry "smpc/f1" of a `followers:` file
-  // (issue 6) is compared like any other; its datasets are its own (read_result_file keeps them
+  // is compared like any other; its datasets are its own (read_result_file keeps them
   // out of the formation entry "smpc"), and formation entries have no status_names.
   DiffReport report;
   const auto name_of = [](const ControllerResult& c) -> const std::string& { return c.controller; };

@@ -1,5 +1,5 @@
 #pragma once
-// `diff`: regression check of a candidate result file against a baseline (SPEC section 6).
+// `diff`: regression check of a candidate result file against a baseline (docs/testing.md).
 // Same controllers, same datasets with the same shapes and units, every value and every metric
 // within |a - b| <= atol + rtol |a| (a = baseline; NaN equals NaN), solve times excluded.
 

@@ -1,7 +1,7 @@
 #pragma once
-// Atomic replacement of an output file (SPEC section 6): the content is written to a temporary
-// sibling of the target, then renamed over it, so readers see the old file or the complete new
-// one, never a partial file. Throws IoError.
+// Atomic replacement of an output file (docs/result-format.md): the content is written to a
+// temporary sibling of the target, then renamed over it, so readers see the old file or the
+// complete new one, never a partial file. Throws IoError.
 
 #include <string>
 

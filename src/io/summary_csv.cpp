@@ -1,6 +1,6 @@
 #include "io/summary_csv.hpp"
 
-// --summary-csv (SPEC section 6). Columns:
+// --summary-csv (docs/result-format.md). Columns:
 //   scenario, controller, <each --set key in the order given>, completed,
 //   <each metric of the first controller, in its order>
 // Fields are quoted as RFC 4180 says (commas, quotes, line breaks); numbers are printed as the

@@ -1,7 +1,7 @@
 #pragma once
-// --summary-csv: one row per controller appended to a CSV file (SPEC section 6): scenario name,
-// controller, every --set given (one column per key), every metric. The header is written when
-// the file is new; appending to a file whose header differs is an InputError.
+// --summary-csv (docs/result-format.md): one row per controller appended to a CSV file: scenario
+// name, controller, every --set given (one column per key), every metric. The header is written
+// when the file is new; appending to a file whose header differs is an InputError.
 
 #include <string>
 #include <utility>

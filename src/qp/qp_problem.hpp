@@ -13,7 +13,8 @@
 
 namespace formation::qp {
 
-/// Outcome of a solve: a value, never an exception. 0 is optimal (SPEC section 7).
+/// Outcome of a solve: a value, never an exception. 0 is optimal. The names are the result
+/// file's solver/status_names (docs/result-format.md).
 enum class QpStatus : int {
   kOptimal = 0,
   kInfeasible = 1,        // the constraints admit no point (or lb > ub somewhere)
