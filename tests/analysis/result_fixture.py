@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Builds and checks result files for the compare/diff tests with h5py, a reader and writer
-independent of formation-sim's own (src/io/result_file.cpp).
+independent of formation-sim's own (src/io/result_writer.cpp, result_reader.cpp).
 
   result_fixture.py set-metrics FILE CONTROLLER NAME=VALUE...   overwrite metric attributes
   result_fixture.py perturb FILE CONTROLLER DATASET INDEX DELTA add DELTA to one value
