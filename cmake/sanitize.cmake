@@ -1,4 +1,4 @@
-# Reliability builds (README.md, "Reliability"), each in its own build folder:
+# Reliability builds (docs/testing.md), each in its own build folder:
 #   -DFORMATION_SANITIZE=ON   everything with AddressSanitizer + UndefinedBehaviorSanitizer
 #                             (gcc or clang); scripts/test runs the whole ctest in build-asan/.
 #   -DFORMATION_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang

@@ -42,6 +42,9 @@
 //
 // Allocation: setup() sizes every workspace; solve() uses only those (explicit loops, or Eigen
 // products whose operands are contiguous and whose destination is `noalias()`: no temporaries).
+//
+// The warm start (a guessed active set solved first, try_guess()) and the record of the final
+// active set for the next guess are in active_set_warm_start.cpp.
 
 #include "qp/active_set_solver.hpp"
 
