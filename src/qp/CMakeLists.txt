@@ -1,10 +1,11 @@
-# formation_qp (formation::qp): the dense QP of SPEC section 3 and its two backends,
+# formation_qp (formation::qp): the dense QP (docs/model.md) and its two backends,
 #   ActiveSetSolver   our Goldfarb-Idnani dual active-set method (default, allocation-free solve)
 #   NloptSlsqpSolver  the same QP through NLopt's SLSQP (slow reference backend)
 # plus KKT residuals for tests and debug checks.
 add_library(formation_qp
   qp_problem.cpp
   active_set_solver.cpp
+  active_set_warm_start.cpp
   nlopt_solver.cpp
   kkt.cpp)
 add_library(formation::qp ALIAS formation_qp)

@@ -1,4 +1,4 @@
-# Tests of formation::analysis and the compare/diff commands, and the golden regression.
+# Tests of the analysis (compare, diff) and the golden regression (docs/testing.md).
 formation_add_test(test_analysis
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis_test.cpp
     LIBS formation::analysis)
