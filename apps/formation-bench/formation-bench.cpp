@@ -39,6 +39,7 @@
 #include "io/result_file.hpp"
 #include "io/scenario_loader.hpp"
 #include "mpc/condensed_qp.hpp"
+#include "mpc/controller_factory.hpp"
 #include "qp/active_set_solver.hpp"
 #include "qp/nlopt_solver.hpp"
 #include "qp_instances.hpp"

@@ -17,6 +17,7 @@
 #include "model/relative.hpp"
 #include "model/unicycle.hpp"
 #include "mpc/controller.hpp"
+#include "mpc/controller_factory.hpp"
 #include "qp/active_set_solver.hpp"
 #include "qp/forwarding_solver.hpp"
 #include "qp/qp_problem.hpp"
@@ -99,11 +100,11 @@ inline RecordedRun record_run(const Scenario& scenario, ControllerKind kind) {
   }
   qp::QpSettings settings;
   settings.max_iterations = scenario.mpc.qp_max_iterations;
-  MpcController controller(controller_config(scenario, kind),
-                           std::make_unique<RecordingSolver>(
-                               std::make_unique<qp::ActiveSetSolver>(settings), &out.qps));
+  const std::unique_ptr<FormationController> controller = make_controller(
+      controller_config(scenario, kind),
+      std::make_unique<RecordingSolver>(std::make_unique<qp::ActiveSetSolver>(settings), &out.qps));
   out.qps.reserve(static_cast<std::size_t>(scenario.num_steps()));
-  fly_recorded(scenario, controller, out);
+  fly_recorded(scenario, *controller, out);
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include "progress.hpp"
 #include "signals.hpp"
 #include "sim/closed_loop.hpp"
+#include "sim/convexity_check.hpp"
 #include "sim/metrics.hpp"
 #include "sim/result_export.hpp"
 #include "summary_table.hpp"

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "mpc/condensed_qp.hpp"  // fill_input_terms: the bounds, rows and input penalties
+#include "mpc/tracking_cost.hpp"
 
 namespace formation {
 
@@ -106,18 +107,8 @@ void AffineCondensedQp::predict_outputs(const Eigen::VectorXd& u, Eigen::Matrix2
 
 double evaluate_cost_by_simulation(const AffinePrediction& p, const MpcSettings& mpc,
                                    const Eigen::VectorXd& u) {
-  const int n = static_cast<int>(p.reference_m.cols());
-  Eigen::Vector3d s = p.initial_state;
-  double cost = 0.0;
-  for (int m = 0; m < n; ++m) {
-    const LinearModel& model = model_of(p, m);
-    s = model.A * s + model.B * u.segment<2>(2 * m) + model.c;
-    const Eigen::Vector2d y_hat = s.head<2>() + p.correction_m;  // (38)
-    cost += (y_hat - p.reference_m.col(m)).squaredNorm();
-    const double dv = u(2 * m) - p.previous_speed_mps;
-    cost += mpc.lambda_speed * dv * dv + mpc.lambda_turn * u(2 * m + 1) * u(2 * m + 1);
-  }
-  return cost;
+  return simulated_cost(p.initial_state, p.correction_m, p.reference_m, p.previous_speed_mps, mpc,
+                        u, [&p](int m) -> const LinearModel& { return model_of(p, m); });
 }
 
 }  // namespace formation

@@ -1,6 +1,6 @@
 #pragma once
-// Condensing of the MPC problem of SPEC section 3 for general affine models, one per transition
-// (AMPC, issue 6): the same QP as CondensedQp in u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}),
+// Condensing of the MPC problem (docs/model.md) for general affine models, one per transition
+// (AMPC): the same QP as CondensedQp in u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}),
 // with the prediction
 //   s_{m+1} = A_m s_m + B_m u_m + c_m,  y_hat_i = (x_i, y_i) + e(k)     (37)-(38)
 // instead of the paper's local models that share A and c. Condensed:

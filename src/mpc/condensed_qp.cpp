@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <limits>
 
-#include "reference/model_set.hpp"
+#include "model/linear_model.hpp"
+#include "mpc/input_constraints.hpp"
+#include "mpc/tracking_cost.hpp"
 
 namespace formation {
 
@@ -42,29 +44,10 @@ void CondensedQp::fill_bounds_rows_constant(const PredictionProblem& p, const Mp
 
 double fill_input_terms(int horizon, double previous_speed_mps, const MpcSettings& mpc,
                         const LimitsSettings& limits, qp::QpProblem& qp) {
-  const int n = horizon;
-  const double v_prev = previous_speed_mps;
-  for (int m = 0; m < n; ++m) {
-    qp.H(2 * m, 2 * m) += 2.0 * mpc.lambda_speed;
-    qp.H(2 * m + 1, 2 * m + 1) += 2.0 * mpc.lambda_turn;
-    qp.g(2 * m) -= 2.0 * mpc.lambda_speed * v_prev;
-    qp.lb(2 * m) = limits.speed_min_mps;
-    qp.ub(2 * m) = limits.speed_max_mps;
-    qp.lb(2 * m + 1) = limits.turn_rate_min_rps;
-    qp.ub(2 * m + 1) = limits.turn_rate_max_rps;
-  }
-  // (40) for i = 0: |v_0 - v_prev| <= dv is a bound.
-  qp.lb(0) = std::max(qp.lb(0), v_prev - limits.speed_step_mps);
-  qp.ub(0) = std::min(qp.ub(0), v_prev + limits.speed_step_mps);
-  // (40) for i >= 1: -dv <= v_i - v_{i-1} <= dv. C's sparsity never changes; set it fully anyway.
-  qp.C.setZero();
-  for (int r = 0; r + 1 < n; ++r) {
-    qp.C(r, 2 * r) = -1.0;
-    qp.C(r, 2 * (r + 1)) = 1.0;
-    qp.cl(r) = -limits.speed_step_mps;
-    qp.cu(r) = limits.speed_step_mps;
-  }
-  return mpc.lambda_speed * n * v_prev * v_prev;  // sum_m lambda_speed v_prev^2 of (39)
+  const double constant = add_input_penalty(horizon, previous_speed_mps, mpc, qp);  // (39)
+  fill_input_box(horizon, previous_speed_mps, limits, qp.lb, qp.ub);                // (40)
+  fill_speed_step_rows(horizon, limits, qp.C, qp.cl, qp.cu);
+  return constant;
 }
 
 // Structure. A = I + a E_23 with a = v_l dt, so A^q = I + q a E_23, and A^q c = c (c has no psi
@@ -79,7 +62,7 @@ double fill_input_terms(int horizon, double previous_speed_mps, const MpcSetting
 // Fx(m) = sum_{j>=m} f_x(j), Fy(m) likewise, D(m) = sum_{j>=m} (j - m) f_y(j) = D(m+1) + Fy(m+1):
 //   (G'f)(v_m) = dt Fx(m),   (G'f)(w_m) = dt [ y^m Fx(m) - x^m Fy(m) + a D(m) ].
 // O(N^2) against the O(N^3) of the dense product (build_dense), with the same H and g to
-// round-off (tests/core/condensed_qp_test.cpp compares them).
+// round-off (tests/mpc/condensed_qp_test.cpp compares them).
 void CondensedQp::build(const PredictionProblem& p, const MpcSettings& mpc,
                         const LimitsSettings& limits, qp::QpProblem& qp) {
   const int n = horizon_;
@@ -176,19 +159,11 @@ void shift_active_set(const qp::QpActiveSet& current, qp::QpActiveSet& next) {
 
 double evaluate_cost_by_simulation(const PredictionProblem& p, const MpcSettings& mpc,
                                    const Eigen::VectorXd& u) {
-  const int n = static_cast<int>(p.reference_m.cols());
-  Eigen::Vector3d s = p.initial_state;
-  double cost = 0.0;
-  for (int m = 0; m < n; ++m) {
-    const LinearModel model =
-        local_model(p.linearization_points_m.col(m), p.leader_speed_mps, p.dt_s);
-    s = model.A * s + model.B * u.segment<2>(2 * m) + model.c;
-    const Eigen::Vector2d y_hat = s.head<2>() + p.correction_m;
-    cost += (y_hat - p.reference_m.col(m)).squaredNorm();
-    const double dv = u(2 * m) - p.previous_speed_mps;
-    cost += mpc.lambda_speed * dv * dv + mpc.lambda_turn * u(2 * m + 1) * u(2 * m + 1);
-  }
-  return cost;
+  return simulated_cost(p.initial_state, p.correction_m, p.reference_m, p.previous_speed_mps, mpc,
+                        u, [&p](int m) {
+                          return local_model(p.linearization_points_m.col(m), p.leader_speed_mps,
+                                             p.dt_s);
+                        });
 }
 
 }  // namespace formation

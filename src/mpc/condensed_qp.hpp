@@ -1,5 +1,5 @@
 #pragma once
-// Condensing of the MPC problem of SPEC section 3 into a dense QP in the 2N inputs
+// Condensing of the MPC problem (docs/model.md) of SMPC and MMPC into a dense QP in the 2N inputs
 // u = (v_0, omega_0, v_1, omega_1, ..., v_{N-1}, omega_{N-1}).
 //
 // Prediction (27)-(31) with transition m using the linearization point p_m = (x^m, y^m):
@@ -66,10 +66,10 @@ class CondensedQp {
   double constant_ = 0.0;
 };
 
-/// The input part of the QP of (39)-(40), shared by CondensedQp and AffineCondensedQp: adds
-/// 2 lambda_speed, 2 lambda_turn to H's diagonal and -2 lambda_speed v_prev to g's speeds (H and g
-/// already hold the output part), sets the bounds (v_0 also within v_prev +- dv) and the rows
-/// -dv <= v_m - v_{m-1} <= dv (C fully), and returns the constant sum_m lambda_speed v_prev^2.
+/// The input part of the QP of (39)-(40), shared by CondensedQp and AffineCondensedQp: the input
+/// terms of (39) (add_input_penalty, mpc/tracking_cost.hpp; H and g already hold the output part)
+/// and the bounds and rows of (40) (mpc/input_constraints.hpp); returns the constant
+/// sum_m lambda_speed v_prev^2.
 /// qp sized for 2 horizon variables and horizon - 1 rows. Allocation-free.
 double fill_input_terms(int horizon, double previous_speed_mps, const MpcSettings& mpc,
                         const LimitsSettings& limits, qp::QpProblem& qp);

@@ -10,114 +10,15 @@
 #include <string>
 
 #include "model/relative_step.hpp"
-#include "mpc/applied_command.hpp"
+#include "mpc/feedback_correction.hpp"
+#include "mpc/input_constraints.hpp"
 
 namespace formation {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// NLopt's outcome as a status (the ROUNDOFF_LIMITED refinement is in step()).
-qp::QpStatus map_nlopt_result(nlopt_result result) {
-  switch (result) {
-    case NLOPT_SUCCESS:
-    case NLOPT_FTOL_REACHED:
-    case NLOPT_XTOL_REACHED:
-      return qp::QpStatus::kOptimal;
-    case NLOPT_MAXEVAL_REACHED: return qp::QpStatus::kIterationLimit;
-    case NLOPT_MAXTIME_REACHED: return qp::QpStatus::kTimeLimit;
-    case NLOPT_ROUNDOFF_LIMITED: return qp::QpStatus::kRoundoffLimited;
-    default:  // FAILURE, INVALID_ARGS, OUT_OF_MEMORY, FORCED_STOP, STOPVAL (no stopval is set)
-      return qp::QpStatus::kSolverFailure;
-  }
-}
-
 }  // namespace
-
-// ---------------------------------------------------------------------------------------------
-// NmpcCost
-
-void NmpcCost::resize(int horizon) {
-  horizon_ = horizon;
-  problem_.reference_m.setZero(2, horizon);
-  states_.setZero(3, horizon + 1);
-  d_state_.setZero(3, 3 * horizon);
-  d_input_.setZero(3, 2 * horizon);
-  outputs_m_.setZero(2, horizon);
-}
-
-void NmpcCost::forward(const double* u) {
-  const NmpcProblem& p = problem_;
-  states_.col(0) = p.initial_state;
-  RelativeStepStateJacobian a;
-  RelativeStepInputJacobian b;
-  for (int i = 1; i <= horizon_; ++i) {
-    const RelativeState prev = states_.col(i - 1);
-    states_.col(i) =
-        relative_step(prev, u[2 * (i - 1)], u[2 * (i - 1) + 1], p.leader_speed_mps, p.dt_s, a, b);
-    d_state_.block<3, 3>(0, 3 * (i - 1)) = a;
-    d_input_.block<3, 2>(0, 2 * (i - 1)) = b;
-    outputs_m_.col(i - 1) = states_.col(i).head<2>() + p.correction_m;  // (37)-(38)
-  }
-}
-
-// J = sum_{i=1..N} ||y_hat_i - r_i||^2 + lambda_speed sum (v_m - v_prev)^2
-//     + lambda_turn sum omega_m^2                                                       (39)
-// Adjoint: p_N = dJ/ds_N = (2 rho_N, 0), p_{i-1} = A_i' p_i + (2 rho_{i-1}, 0) with
-// rho_i = y_hat_i - r_i, A_i = d s_i / d s_{i-1}; then dJ/du_{i-1} = B_i' p_i + the penalty terms.
-double NmpcCost::evaluate(const double* u, double* gradient) {
-  const NmpcProblem& p = problem_;
-  forward(u);
-  double cost = 0.0;
-  for (int i = 0; i < horizon_; ++i) {
-    cost += (outputs_m_.col(i) - p.reference_m.col(i)).squaredNorm();
-    const double dv = u[2 * i] - p.previous_speed_mps;
-    const double w = u[2 * i + 1];
-    cost += p.lambda_speed * dv * dv + p.lambda_turn * w * w;
-  }
-  if (gradient == nullptr) return cost;
-  Eigen::Vector3d adjoint = Eigen::Vector3d::Zero();
-  for (int i = horizon_; i >= 1; --i) {
-    // adjoint = dJ/ds_i (through s_i and every later state).
-    adjoint.head<2>() += 2.0 * (outputs_m_.col(i - 1) - p.reference_m.col(i - 1));
-    const Eigen::Vector2d du =
-        d_input_.block<3, 2>(0, 2 * (i - 1)).transpose() * adjoint;
-    gradient[2 * (i - 1)] = du(0) + 2.0 * p.lambda_speed * (u[2 * (i - 1)] - p.previous_speed_mps);
-    gradient[2 * (i - 1) + 1] = du(1) + 2.0 * p.lambda_turn * u[2 * (i - 1) + 1];
-    const Eigen::Vector3d next = d_state_.block<3, 3>(0, 3 * (i - 1)).transpose() * adjoint;
-    adjoint = next;
-  }
-  return cost;
-}
-
-double NmpcCost::evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* gradient) {
-  if (u.size() != 2 * horizon_ || (gradient != nullptr && gradient->size() != 2 * horizon_)) {
-    throw std::invalid_argument("NmpcCost::evaluate: expected 2N = " +
-                                std::to_string(2 * horizon_) + " inputs, got " +
-                                std::to_string(u.size()));
-  }
-  return evaluate(u.data(), gradient != nullptr ? gradient->data() : nullptr);
-}
-
-// Column m of G (outputs from u_m) is d y_hat_j / d u_m = [I 0] A_j ... A_{m+2} B_{m+1} for
-// j >= m+1: propagate S = B_{m+1} forward through the A's, summing the squared xy parts.
-void NmpcCost::gauss_newton_diagonal(const double* u, double* diagonal) {
-  forward(u);
-  for (int m = 0; m < horizon_; ++m) {
-    RelativeStepInputJacobian s = d_input_.block<3, 2>(0, 2 * m);
-    double gv = 0.0, gw = 0.0;
-    for (int j = m + 1; j <= horizon_; ++j) {
-      gv += s.col(0).head<2>().squaredNorm();
-      gw += s.col(1).head<2>().squaredNorm();
-      if (j < horizon_) {
-        const RelativeStepInputJacobian next = d_state_.block<3, 3>(0, 3 * j) * s;
-        s = next;
-      }
-    }
-    diagonal[2 * m] = 2.0 * (gv + problem_.lambda_speed);
-    diagonal[2 * m + 1] = 2.0 * (gw + problem_.lambda_turn);
-  }
-}
 
 // ---------------------------------------------------------------------------------------------
 // NmpcController
@@ -140,14 +41,8 @@ NmpcController::NmpcController(const ControllerConfig& config) : config_(config)
     v->setZero(2 * n);
   }
   scale_.setOnes();
-  plan_.setZero(2 * n);
+  memory_.resize(n);
   const LimitsSettings& lim = config.limits;
-  for (int m = 0; m < n; ++m) {
-    lb_(2 * m) = lim.speed_min_mps;
-    ub_(2 * m) = lim.speed_max_mps;
-    lb_(2 * m + 1) = lim.turn_rate_min_rps;
-    ub_(2 * m + 1) = lim.turn_rate_max_rps;
-  }
 
   opt_ = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(2 * n));
   if (opt_ == nullptr) throw std::runtime_error("NmpcController: nlopt_create failed");
@@ -187,11 +82,7 @@ NmpcController::~NmpcController() {
 void NmpcController::start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
                            double initial_turn_rate_rps) {
   reference_ = ExponentialReference(measured_position_m, config_.target_m, config_.reference.xi);
-  has_previous_ = false;
-  has_plan_ = false;
-  steps_since_plan_ = 0;
-  previous_speed_mps_ = initial_speed_mps;
-  previous_turn_rate_rps_ = initial_turn_rate_rps;
+  memory_.start(initial_speed_mps, initial_turn_rate_rps);
 }
 
 void NmpcController::retarget(int k, const Eigen::Vector2d& measured_position_m,
@@ -226,7 +117,8 @@ void NmpcController::speed_step_rows(unsigned count, double* result, unsigned n,
   const Eigen::VectorXd& d = self->scale_;
   if (grad != nullptr) std::fill(grad, grad + static_cast<size_t>(count) * n, 0.0);
   for (unsigned r = 0; 2 * r + 1 < count; ++r) {
-    const unsigned lo = 2 * r, hi = 2 * (r + 1);  // indices of v_r and v_{r+1}
+    const auto lo = static_cast<unsigned>(speed_step_earlier(static_cast<int>(r)));  // v_r
+    const auto hi = static_cast<unsigned>(speed_step_later(static_cast<int>(r)));    // v_{r+1}
     const double step = d(hi) * z[hi] - d(lo) * z[lo];
     result[2 * r] = step - dv;
     result[2 * r + 1] = -step - dv;
@@ -246,17 +138,17 @@ void NmpcController::speed_step_rows(unsigned count, double* result, unsigned n,
 void NmpcController::warm_start_point(int steps_ahead) {
   const int n = config_.mpc.horizon;
   for (int m = 0; m < n; ++m) {
-    if (has_plan_ && steps_ahead < n) {
+    if (memory_.has_plan && steps_ahead < n) {
       const int src = std::min(m + steps_ahead, n - 1);
-      start_u_(2 * m) = plan_(2 * src);
-      start_u_(2 * m + 1) = plan_(2 * src + 1);
+      start_u_(2 * m) = memory_.plan(2 * src);
+      start_u_(2 * m + 1) = memory_.plan(2 * src + 1);
     } else {
-      start_u_(2 * m) = previous_speed_mps_;
-      start_u_(2 * m + 1) = previous_turn_rate_rps_;
+      start_u_(2 * m) = memory_.previous_speed_mps;
+      start_u_(2 * m + 1) = memory_.previous_turn_rate_rps;
     }
   }
   const double dv = config_.limits.speed_step_mps;
-  double v_before = previous_speed_mps_;
+  double v_before = memory_.previous_speed_mps;
   for (int m = 0; m < n; ++m) {
     const double lo = std::max(lb_(2 * m), v_before - dv);
     const double hi = std::min(ub_(2 * m), v_before + dv);
@@ -268,15 +160,15 @@ void NmpcController::warm_start_point(int steps_ahead) {
 
 bool NmpcController::feasible(const Eigen::VectorXd& u, double tol) const {
   auto outside = [tol](double v, double lo, double up) {
-    return lo - v > tol * (1.0 + std::abs(lo)) || v - up > tol * (1.0 + std::abs(up));
+    return qp::outside_by_more_than(v, lo, up, tol);
   };
   if (!u.allFinite()) return false;
   for (int i = 0; i < u.size(); ++i) {
     if (outside(u(i), lb_(i), ub_(i))) return false;
   }
   const double dv = config_.limits.speed_step_mps;
-  for (int m = 1; m < config_.mpc.horizon; ++m) {
-    if (outside(u(2 * m) - u(2 * (m - 1)), -dv, dv)) return false;
+  for (int r = 0; r < num_speed_step_rows(config_.mpc.horizon); ++r) {
+    if (outside(u(speed_step_later(r)) - u(speed_step_earlier(r)), -dv, dv)) return false;
   }
   return true;
 }
@@ -295,8 +187,8 @@ double NmpcController::criticality() {
     kkt_qp_.lb(i) = std::min(lbz_(i) - z, 0.0);
     kkt_qp_.ub(i) = std::max(ubz_(i) - z, 0.0);
   }
-  for (int r = 0; r + 1 < n; ++r) {
-    const int lo = 2 * r, hi = 2 * (r + 1);
+  for (int r = 0; r < num_speed_step_rows(n); ++r) {
+    const int lo = speed_step_earlier(r), hi = speed_step_later(r);
     kkt_qp_.C(r, lo) = -scale_(lo);
     kkt_qp_.C(r, hi) = scale_(hi);
     const double step = u_(hi) - u_(lo);
@@ -315,30 +207,28 @@ StepResult NmpcController::step(int k, const RelativeState& measured, double lea
   const int n = config_.mpc.horizon;
   const LimitsSettings& lim = config_.limits;
 
-  // (37): e(k) = measured (x, y) - the exact one-step prediction from the previous measured
-  // state with the input actually applied (no correction inside it); e(0) = 0.
-  if (has_previous_) {
-    const RelativeState predicted = relative_step(previous_state_, previous_speed_mps_,
-                                                  previous_turn_rate_rps_,
-                                                  previous_leader_speed_mps_, dt);
-    result.correction_m = measured.head<2>() - predicted.head<2>();
-  }
+  // (37) with the exact one-step prediction (no correction inside it).
+  result.correction_m = feedback_correction(memory_, measured, [dt](const StepMemory& m) {
+    const RelativeState predicted = relative_step(m.previous_state, m.previous_speed_mps,
+                                                  m.previous_turn_rate_rps,
+                                                  m.previous_leader_speed_mps, dt);
+    return Eigen::Vector2d(predicted.head<2>());
+  });
 
   NmpcProblem& p = cost_.problem();
   p.initial_state = measured;
   p.correction_m = result.correction_m;
   p.leader_speed_mps = leader_speed_mps;
-  p.previous_speed_mps = previous_speed_mps_;
+  p.previous_speed_mps = memory_.previous_speed_mps;
   for (int i = 1; i <= n; ++i) p.reference_m.col(i - 1) = reference_.position((k + i) * dt);
 
-  // (40): v_0 within v_prev +- dv and the box; the other bounds are the box (set once).
-  lb_(0) = std::max(lim.speed_min_mps, previous_speed_mps_ - lim.speed_step_mps);
-  ub_(0) = std::min(lim.speed_max_mps, previous_speed_mps_ + lim.speed_step_mps);
+  // (40): the box, v_0 also within v_prev +- dv; the speed-step rows are NLopt's inequalities.
+  fill_input_box(n, memory_.previous_speed_mps, lim, lb_, ub_);
   ub_(0) = std::max(ub_(0), lb_(0));  // v_prev outside the box by more than dv: pin to the edge
 
-  // The last plan was made steps_since_plan_ + 1 steps ago (0 after a success at k-1): its move
+  // The last plan was made steps_since_plan + 1 steps ago (0 after a success at k-1): its move
   // with that index is due now.
-  warm_start_point(has_plan_ ? steps_since_plan_ + 1 : 0);
+  warm_start_point(memory_.has_plan ? memory_.steps_since_plan + 1 : 0);
 
   // Jacobi scaling from the Gauss-Newton diagonal at the start (floored: a zero lambda with a
   // vanishing sensitivity must not give an infinite scale).
@@ -367,7 +257,7 @@ StepResult NmpcController::step(int k, const RelativeState& measured, double lea
   last_criticality_ = kNaN;
 
   u_ = scale_.cwiseProduct(z_);  // NLopt's best feasible point (or its last one if none was)
-  result.status = map_nlopt_result(outcome);
+  result.status = qp::status_from_nlopt(outcome);
   if (result.status == qp::QpStatus::kRoundoffLimited &&
       feasible(u_, kFeasibilityCheckTol)) {
     // The returned point is NLopt's best feasible one, so never worse than the (feasible) start;
@@ -380,23 +270,14 @@ StepResult NmpcController::step(int k, const RelativeState& measured, double lea
   }
 
   if (qp::is_optimal(result.status)) {
-    plan_ = u_;
-    has_plan_ = true;
-    steps_since_plan_ = 0;
-    project_onto_limits(config_.limits, previous_speed_mps_, plan_(0), plan_(1), result);
-    result.objective = cost_.evaluate(plan_.data(), nullptr);  // J of (39), constants included
+    memory_.accept_plan(u_, config_.limits, result);
+    result.objective = cost_.evaluate(memory_.plan.data(), nullptr);  // J of (39), constants included
   } else {
-    if (has_plan_) ++steps_since_plan_;
-    fallback_command(config_.limits, config_.mpc.horizon, plan_, has_plan_, steps_since_plan_,
-                     previous_speed_mps_, previous_turn_rate_rps_, result);
+    memory_.fall_back(config_.limits, config_.mpc.horizon, result);
     result.objective = kNaN;
   }
 
-  has_previous_ = true;
-  previous_state_ = measured;
-  previous_leader_speed_mps_ = leader_speed_mps;
-  previous_speed_mps_ = result.speed_mps;
-  previous_turn_rate_rps_ = result.turn_rate_rps;
+  memory_.remember(measured, leader_speed_mps, result);
   return result;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Nonlinear MPC (issue 6, controller `nmpc`): the cost (39) and constraints (40) of SPEC section 3
-// with the exact sampled relative kinematics (model/relative_step.hpp) as the prediction instead
+// Nonlinear MPC (controller `nmpc`, docs/model.md): the cost (39) (mpc/nmpc_cost.hpp) and
+// constraints (40) (mpc/input_constraints.hpp) with the exact sampled relative kinematics (model/relative_step.hpp) as the prediction instead
 // of a linear model, minimized over u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}) with NLopt's
 // SLSQP (C API).
 //
@@ -16,9 +16,9 @@
 //   plan, v_prev and omega_prev held. Then made feasible for (40) by a forward clip.
 // - Stopping: maxeval = mpc.nmpc_max_iterations, maxtime = mpc.nmpc_max_time_s when > 0,
 //   xtol_rel = mpc.nmpc_tolerance (scaled variables), ftol_rel = kFtolRel.
-// - Status: see map_nlopt_result() in the .cpp and the class comment below.
-// - On a failed solve, the fallback of MpcController: the last successful plan's move due now,
-//   else the previous input, projected onto (40); objective NaN.
+// - Status: status_from_nlopt() (qp/nlopt_glue.hpp) and the class comment below.
+// - On a failed solve, the fallback of every controller (StepMemory::fall_back): the last
+//   successful plan's move due now, else the previous input, projected onto (40); objective NaN.
 
 #include <Eigen/Core>
 #include <limits>
@@ -26,64 +26,18 @@
 #include <vector>
 
 #include "model/relative.hpp"
-#include "mpc/formation_controller.hpp"
+#include "mpc/controller.hpp"
 #include "mpc/mpc_settings.hpp"
+#include "mpc/nmpc_cost.hpp"
+#include "mpc/step_memory.hpp"
 #include "qp/active_set_solver.hpp"
+#include "qp/nlopt_glue.hpp"
 #include "qp/qp_problem.hpp"
 #include "reference/reference.hpp"
 
 struct nlopt_opt_s;  // nlopt.h: typedef struct nlopt_opt_s* nlopt_opt
 
 namespace formation {
-
-/// What one NMPC step's cost depends on. Column i-1 of reference_m is r(t_k + i dt), i = 1..N.
-struct NmpcProblem {
-  RelativeState initial_state = RelativeState::Zero();  // s_0: measured (x, y, psi) at t_k
-  Eigen::Vector2d correction_m = Eigen::Vector2d::Zero();  // e(k) of (37)
-  double leader_speed_mps = 0.0;   // held over the horizon (14)
-  double dt_s = 0.2;
-  double previous_speed_mps = 0.0;  // v_prev of (39)-(40)
-  double lambda_speed = 1.0;        // (39)
-  double lambda_turn = 1000.0;
-  Eigen::Matrix2Xd reference_m;     // 2 x N
-};
-
-/// J of (39) on the nonlinear prediction, with its gradient. Sized once by resize(); evaluate()
-/// and gauss_newton_diagonal() are allocation-free. Copyable (tests evaluate copies).
-class NmpcCost {
- public:
-  NmpcCost() = default;
-  explicit NmpcCost(int horizon) { resize(horizon); }
-  /// Allocates for horizon N: 2N inputs; problem().reference_m becomes 2 x N.
-  void resize(int horizon);
-  int horizon() const { return horizon_; }
-
-  NmpcProblem& problem() { return problem_; }
-  const NmpcProblem& problem() const { return problem_; }
-
-  /// J(u) with every constant; gradient (2N, may be null) dJ/du by the adjoint recursion.
-  /// u and gradient: 2N doubles, u = (v_0, omega_0, v_1, ...).
-  double evaluate(const double* u, double* gradient);
-  double evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* gradient = nullptr);
-
-  /// Diagonal of the Gauss-Newton Hessian 2 (G'G + diag(lambda)) of J at u, G = d y_hat / d u
-  /// (forward sensitivities, O(N^2)). diagonal: 2N doubles.
-  void gauss_newton_diagonal(const double* u, double* diagonal);
-
-  /// Predicted corrected outputs y_hat_i (2 x N) of the last evaluate() call.
-  const Eigen::Matrix2Xd& predicted_outputs() const { return outputs_m_; }
-
- private:
-  /// s_1..s_N from u into states_, the step Jacobians into d_state_ / d_input_.
-  void forward(const double* u);
-
-  int horizon_ = 0;
-  NmpcProblem problem_;
-  Eigen::Matrix3Xd states_;     // 3 x (N+1): s_0..s_N
-  Eigen::Matrix3Xd d_state_;    // 3 x 3N: block i-1 = d s_i / d s_{i-1}
-  Eigen::Matrix3Xd d_input_;    // 3 x 2N: block i-1 = d s_i / d u_{i-1}
-  Eigen::Matrix2Xd outputs_m_;  // 2 x N: y_hat_i
-};
 
 /// NMPC controller (ControllerKind::kNmpc). Allocation: the constructor allocates every
 /// workspace and the nlopt_opt (with its constraints); step() allocates nothing of ours, but
@@ -124,7 +78,7 @@ class NmpcController final : public FormationController {
   const Eigen::VectorXd& first_transition_weights() const override { return no_weights_; }
 
   /// The whole plan of the last successful solve, u = (v_0, omega_0, ...).
-  const Eigen::VectorXd& plan() const { return plan_; }
+  const Eigen::VectorXd& plan() const override { return memory_.plan; }
   /// The cost of the last step (its problem data: s_0, e(k), v_l, v_prev, references).
   const NmpcCost& cost() const { return cost_; }
   /// The point NLopt returned at the last step (its best feasible point), applied or not.
@@ -144,11 +98,10 @@ class NmpcController final : public FormationController {
   /// residuals 10x those of the xtol stops. xtol_rel (mpc.nmpc_tolerance) alone ends every solve
   /// there (XTOL_REACHED: SLSQP's iterates stop moving).
   static constexpr double kFtolRel = 0.0;
-  /// NLopt's feasibility tolerance of the speed-step rows, relative (1 + dv), as in
-  /// qp/nlopt_solver.hpp.
-  static constexpr double kConstraintTol = 1e-10;
-  /// An "optimal" point outside (40) by more than this (1 + |side|) is kSolverFailure.
-  static constexpr double kFeasibilityCheckTol = 1e-6;
+  /// NLopt's feasibility tolerance of the speed-step rows, relative (1 + dv), and the check of
+  /// an "optimal" point against (40): the tolerances of qp/nlopt_glue.hpp.
+  static constexpr double kConstraintTol = qp::kNloptConstraintTol;
+  static constexpr double kFeasibilityCheckTol = qp::kNloptFeasibilityCheckTol;
   /// ROUNDOFF_LIMITED is accepted when ||d||_inf <= kKktTol in the scaled variables (unit
   /// Gauss-Newton curvature, so J is then within about 0.5 kKktTol^2 of a stationary value).
   /// The points SLSQP ends on with XTOL_REACHED measure up to ~1e-4 (median ~1e-8, p99 ~3e-6)
@@ -183,17 +136,8 @@ class NmpcController final : public FormationController {
   std::vector<CharacteristicPoint> no_points_;
   Eigen::VectorXd no_weights_;
 
-  // Feedback correction (37): the previous step's measured state, input and leader speed.
-  bool has_previous_ = false;
-  RelativeState previous_state_ = RelativeState::Zero();
-  double previous_leader_speed_mps_ = 0.0;
-  double previous_speed_mps_ = 0.0;  // v_prev of (39)-(40)
-  double previous_turn_rate_rps_ = 0.0;
-
-  // The last successful plan and how many steps ago it was made.
-  Eigen::VectorXd plan_;
-  bool has_plan_ = false;
-  int steps_since_plan_ = 0;
+  // The previous step (37), v_prev, and the last successful plan.
+  StepMemory memory_;
 };
 
 }  // namespace formation

@@ -7,6 +7,8 @@
 
 #include "qp/nlopt_solver.hpp"
 
+#include "qp/nlopt_glue.hpp"
+
 #include <nlopt.h>
 
 #include <algorithm>
@@ -24,23 +26,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 template <typename Derived>
 bool has_nan(const Eigen::DenseBase<Derived>& a) {
   return a.hasNaN();
-}
-
-QpStatus map_result(nlopt_result result) {
-  switch (result) {
-    case NLOPT_SUCCESS:
-    case NLOPT_FTOL_REACHED:
-    case NLOPT_XTOL_REACHED:
-    case NLOPT_STOPVAL_REACHED:
-      return QpStatus::kOptimal;
-    case NLOPT_ROUNDOFF_LIMITED:
-      return QpStatus::kRoundoffLimited;
-    case NLOPT_MAXEVAL_REACHED:
-    case NLOPT_MAXTIME_REACHED:
-      return QpStatus::kIterationLimit;
-    default:  // FAILURE, INVALID_ARGS, OUT_OF_MEMORY, FORCED_STOP
-      return QpStatus::kSolverFailure;
-  }
 }
 
 }  // namespace
@@ -252,14 +237,13 @@ QpStatus NloptSlsqpSolver::run(const QpProblem& problem, QpSolution& solution) {
   last_result_ = static_cast<int>(result);
   solution.x = scale_.cwiseProduct(z_);
   solution.iterations = evaluations_;
-  QpStatus status = map_result(result);
+  QpStatus status = status_from_nlopt(result);
   // NLopt may report success for a point it never made feasible (seen with redundant equality
   // rows): a point outside the constraints by more than kFeasibilityCheckTol (1 + |side|) is
   // not an optimum that may be applied, whatever NLopt says.
   if (status == QpStatus::kOptimal) {
     auto outside = [](double v, double lo, double up) {
-      return lo - v > kFeasibilityCheckTol * (1.0 + std::abs(lo)) ||
-             v - up > kFeasibilityCheckTol * (1.0 + std::abs(up));
+      return outside_by_more_than(v, lo, up, kFeasibilityCheckTol);
     };
     for (int i = 0; i < n; ++i) {
       if (outside(solution.x(i), problem.lb(i), problem.ub(i))) status = QpStatus::kSolverFailure;

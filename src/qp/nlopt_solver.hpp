@@ -1,16 +1,15 @@
 #pragma once
 // The QP of qp_problem.hpp through NLopt's SLSQP (NLOPT_LD_SLSQP, C API): the slow reference
-// backend of SPEC section 3 (`mpc.solver: nlopt`).
+// backend (`mpc.solver: nlopt`, docs/model.md).
 //
 // - Variables are Jacobi-scaled, x = D z with D = diag(1/sqrt(H_ii)): unscaled, SLSQP stops
-//   ROUNDOFF_LIMITED on about 30% of the MPC QPs (SPEC section 3).
+//   ROUNDOFF_LIMITED on about 30% of the MPC QPs.
 // - Bounds are NLopt bounds; each finite side of a general row is one vector inequality
 //   constraint (nlopt_add_inequality_mconstraint); rows with cl == cu are one equality.
 // - Start: the unconstrained minimizer -H^{-1} g projected onto the bounds.
 // - iterations = number of objective evaluations; max_iterations is NLopt's maxeval.
 // - Multipliers: NLopt does not return them, so y_bounds and y_rows are set to zero.
-// - Status: NLopt's result mapped as SUCCESS/FTOL/XTOL/STOPVAL -> kOptimal, ROUNDOFF_LIMITED ->
-//   kRoundoffLimited, MAXEVAL/MAXTIME -> kIterationLimit, other failures -> kSolverFailure; a
+// - Status: NLopt's result mapped by status_from_nlopt() (qp/nlopt_glue.hpp); a
 //   reported success whose point violates the constraints (beyond kFeasibilityCheckTol) is
 //   kSolverFailure too. lb > ub or cl > cu -> kInfeasible, H not positive definite or NaN ->
 //   kNumericalError, both before NLopt is called.
@@ -21,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include "qp/nlopt_glue.hpp"
 #include "qp/qp_problem.hpp"
 
 struct nlopt_opt_s;  // nlopt.h: typedef struct nlopt_opt_s* nlopt_opt
@@ -49,13 +49,9 @@ class NloptSlsqpSolver final : public QpSolver {
   // pair and needs fewer evaluations; NLopt also stops when f stagnates, see nlopt's slsqp.c.)
   static constexpr double kFtolRel = 1e-15;
   static constexpr double kXtolRel = 1e-13;
-  // A point counts as feasible for NLopt (which returns the best feasible point it evaluated)
-  // when every row side is violated by at most kConstraintTol (1 + |bound|). With tolerance 0,
-  // SLSQP's last iterates, off by round-off, count as infeasible and NLopt returns an early one.
-  static constexpr double kConstraintTol = 1e-10;
-  // A reported success whose x lies outside a bound or row by more than this (relative, in the
-  // original variables) is returned as kSolverFailure.
-  static constexpr double kFeasibilityCheckTol = 1e-6;
+  // The feasibility tolerances of qp/nlopt_glue.hpp.
+  static constexpr double kConstraintTol = kNloptConstraintTol;
+  static constexpr double kFeasibilityCheckTol = kNloptFeasibilityCheckTol;
 
  private:
   static double objective(unsigned n, const double* z, double* grad, void* data);

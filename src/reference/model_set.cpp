@@ -5,18 +5,6 @@
 
 namespace formation {
 
-LinearModel local_model(const Eigen::Vector2d& point_m, double leader_speed_mps, double dt_s) {
-  LinearModel m;
-  m.A.setIdentity();
-  m.A(1, 2) = leader_speed_mps * dt_s;  // y' = v_l sin(psi) ~ v_l psi
-  m.B << 1.0, point_m.y(),              // x' = v_w + omega_w y^j - v_l
-      0.0, -point_m.x(),                // y' = -omega_w x^j
-      0.0, 1.0;                         // psi' = omega_w (omega_l = 0 over the horizon, (14))
-  m.B *= dt_s;
-  m.c << -leader_speed_mps * dt_s, 0.0, 0.0;
-  return m;
-}
-
 ModelSet::ModelSet(const ExponentialReference& reference, int axis, double dt_s,
                    int first_grid_index, int last_grid_index, double e_max_m, int max_models)
     : reference_(reference), axis_(axis), dt_s_(dt_s), e_max_m_(e_max_m) {

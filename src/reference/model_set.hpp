@@ -1,20 +1,14 @@
 #pragma once
-// Characteristic points (17)-(25), local linear models (27)-(31) and the Takagi-Sugeno blending
-// weights (32)-(35), with the conventions of SPEC section 3.
+// Characteristic points (17)-(25) and the Takagi-Sugeno blending weights (32)-(35) that choose
+// among the local models (27)-(31) (model/linear_model.hpp); docs/model.md, Model set.
 
 #include <Eigen/Core>
 #include <vector>
 
-#include "model/linear_model.hpp"
+#include "model/linear_model.hpp"  // local_model(): the model of each characteristic point
 #include "reference/reference.hpp"
 
 namespace formation {
-
-/// The local model (27)-(31): the linearization at the characteristic point (x^j, y^j), psi = 0,
-/// v_w = v_l, omega_w = 0 (20). This is (30)-(31) in the follower-relative-to-leader convention of
-/// SPEC section 1 (signs of B(1,1) and A(2,3) flipped against the paper):
-/// A = [[1,0,0],[0,1,v_l dt],[0,0,1]], B = dt [[1, y^j],[0, -x^j],[0, 1]], c = [-v_l dt, 0, 0].
-LinearModel local_model(const Eigen::Vector2d& point_m, double leader_speed_mps, double dt_s);
 
 struct CharacteristicPoint {
   int grid_index = 0;           // t_j = grid_index * dt
@@ -32,7 +26,7 @@ class ModelSet {
   ModelSet(const ExponentialReference& reference, int axis, double dt_s, int last_grid_index,
            double e_max_m, int max_models)
       : ModelSet(reference, axis, dt_s, 0, last_grid_index, e_max_m, max_models) {}
-  /// The same with t_1 = first_grid_index dt: the set recomputed at a retargeting event (issue 6),
+  /// The same with t_1 = first_grid_index dt: the set recomputed at a retargeting event,
   /// whose reference restarts there.
   ModelSet(const ExponentialReference& reference, int axis, double dt_s, int first_grid_index,
            int last_grid_index, double e_max_m, int max_models);
@@ -49,7 +43,7 @@ class ModelSet {
   /// time region (largest t_j <= tau) gets weight 1. Allocation-free.
   Eigen::Vector2d blend(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const;
 
-  /// State scheduling (mpc.schedule: state, issue 6): the same exp form on the distance
+  /// State scheduling (mpc.schedule: state): the same exp form on the distance
   /// d_j = ||position - (x^j, y^j)|| of a predicted relative position from each point,
   /// w_j = exp(-(d_j/e_max)^2) when d_j <= e_max, else 0, normalized. Where every weight is zero,
   /// the nearest point gets weight 1. Returns the blended point. Allocation-free.

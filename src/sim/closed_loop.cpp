@@ -1,21 +1,17 @@
 #include "sim/closed_loop.hpp"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <memory>
-#include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "model/angles.hpp"
 #include "model/plant.hpp"
 #include "model/relative.hpp"
-#include "mpc/nmpc_controller.hpp"
-#include "qp/forwarding_solver.hpp"
+#include "sim/fault_injection.hpp"
 #include "sim/leader_program.hpp"
 #include "sim/sensors.hpp"
 
@@ -73,82 +69,7 @@ void widen_weights(ClosedLoopRecord& r, int num_steps, int old_cols, int new_col
 
 bool finite_pose(const Pose& p) { return p.position_m.allFinite() && std::isfinite(p.heading_rad); }
 
-// ---- Test-only fault injection (not a scenario key; valid input cannot produce these faults) ----
-//   FORMATION_FAULT_QP_INFEASIBLE_STEPS=[CONTROLLER:]K1,K2,...  the QP solve of those steps
-//       reports kInfeasible (the wrapped solver still runs), so SPEC section 3's fallback applies
-//   FORMATION_FAULT_NONFINITE_STEP=[CONTROLLER:]K  the command applied at step K becomes NaN
-// Without CONTROLLER the fault applies to every controller. Read once per run, before the loop.
-struct FaultPlan {
-  std::vector<int> infeasible_steps;  // sorted
-  int nonfinite_step = -1;
-};
-
-/// The steps of "[name:]k1,k2" when it applies to `kind` (empty otherwise or when malformed).
-std::vector<int> fault_steps(const char* env_name, ControllerKind kind) {
-  const char* raw = std::getenv(env_name);
-  if (raw == nullptr) return {};
-  std::string text(raw);
-  const auto colon = text.find(':');
-  if (colon != std::string::npos) {
-    if (text.substr(0, colon) != to_string(kind)) return {};
-    text = text.substr(colon + 1);
-  }
-  std::vector<int> steps;
-  std::istringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    char* end = nullptr;
-    const long k = std::strtol(item.c_str(), &end, 10);
-    if (end != item.c_str() && *end == '\0' && k >= 0 && k <= std::numeric_limits<int>::max()) {
-      steps.push_back(static_cast<int>(k));
-    }
-  }
-  std::sort(steps.begin(), steps.end());
-  return steps;
-}
-
-FaultPlan fault_plan(ControllerKind kind) {
-  FaultPlan plan;
-  plan.infeasible_steps = fault_steps("FORMATION_FAULT_QP_INFEASIBLE_STEPS", kind);
-  const std::vector<int> nonfinite = fault_steps("FORMATION_FAULT_NONFINITE_STEP", kind);
-  if (!nonfinite.empty()) plan.nonfinite_step = nonfinite.front();
-  return plan;
-}
-
-/// Wraps the configured backend; its solve number k (= control step k, one solve per step)
-/// reports kInfeasible when k is listed. Allocation-free in solve().
-class InfeasibleOnStepsSolver final : public qp::ForwardingSolver {
- public:
-  InfeasibleOnStepsSolver(std::unique_ptr<qp::QpSolver> inner, std::vector<int> steps)
-      : ForwardingSolver(std::move(inner)), steps_(std::move(steps)) {}
-  qp::QpStatus solve(const qp::QpProblem& problem, qp::QpSolution& solution) override {
-    const qp::QpStatus status = inner().solve(problem, solution);
-    const int k = calls_++;
-    if (std::binary_search(steps_.begin(), steps_.end(), k)) return qp::QpStatus::kInfeasible;
-    return status;
-  }
-
- private:
-  std::vector<int> steps_;
-  int calls_ = 0;
-};
-
-std::unique_ptr<FormationController> make_controller_with_faults(const ControllerConfig& config,
-                                                                const FaultPlan& faults) {
-  if (config.kind == ControllerKind::kNmpc || faults.infeasible_steps.empty()) {
-    return make_controller(config);  // NMPC solves no QP: the QP fault does not apply to it
-  }
-  return std::make_unique<MpcController>(
-      config, std::make_unique<InfeasibleOnStepsSolver>(make_qp_solver(config.mpc),
-                                                        faults.infeasible_steps));
-}
-
 }  // namespace
-
-std::unique_ptr<FormationController> make_controller(const ControllerConfig& config) {
-  if (config.kind == ControllerKind::kNmpc) return std::make_unique<NmpcController>(config);
-  return std::make_unique<MpcController>(config);
-}
 
 bool FormationRun::completed() const {
   for (const ClosedLoopRun& run : followers) {
@@ -231,7 +152,7 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
         run.num_models = has_model_set ? static_cast<int>(run.model_points.size()) : 1;
         size_record(rec, num_steps, has_model_set ? run.num_models : 0);
       }
-      // Retargeting events due at this sample (issue 6), before the step that first uses them.
+      // Retargeting events due at this sample, before the step that first uses them.
       while (next_event < scenario.events.size() && scenario.events[next_event].step <= k) {
         const FormationEvent& event = scenario.events[next_event++];
         if (k == num_steps) continue;  // no step left to fly it
@@ -343,71 +264,6 @@ FormationRun run_formation(const Scenario& scenario, ControllerKind kind,
     formation.followers.push_back(run_closed_loop(follower_scenario(scenario, i), kind, each));
   }
   return formation;
-}
-
-namespace {
-
-std::optional<ConvexityProblem> follower_convexity_problem(const Scenario& scenario) {
-  const InitialConditions ic = initial_conditions(scenario);
-  LeaderPositionSensor sensor(scenario.seed, scenario.sensors.leader_position_noise_m);
-  const Eigen::Vector2d q0 = relative_position(sensor.measure(ic.leader.position_m), ic.follower);
-
-  std::vector<Eigen::Vector2d> points = {scenario.target_m, q0};
-  const ExponentialReference reference(q0, scenario.target_m, scenario.reference.xi);
-  const int axis = choose_model_axis(scenario.mpc.model_axis, q0, scenario.target_m);
-  const ModelSet set(reference, axis, scenario.dt_s, scenario.num_steps() + scenario.mpc.horizon,
-                     scenario.mpc.e_max_m, scenario.mpc.max_models);
-  for (const CharacteristicPoint& p : set.points()) points.push_back(p.position_m);
-  std::vector<double> speeds = {scenario.leader.speed_mps};
-  for (const LeaderSegment& seg : scenario.leader.path) {
-    if (seg.speed_mps) speeds.push_back(*seg.speed_mps);
-  }
-
-  const int n = scenario.mpc.horizon;
-  CondensedQp condensed;
-  condensed.setup(n);
-  qp::QpProblem qp;
-  qp.resize(2 * n, n - 1);
-  PredictionProblem prediction;
-  prediction.initial_state.setZero();
-  prediction.correction_m.setZero();
-  prediction.dt_s = scenario.dt_s;
-  prediction.previous_speed_mps = scenario.follower.speed_mps;
-  prediction.reference_m.setZero(2, n);
-  for (const double speed : speeds) {
-    for (const Eigen::Vector2d& point : points) {
-      prediction.leader_speed_mps = speed;
-      prediction.linearization_points_m = point.replicate(1, n);
-      condensed.build(prediction, scenario.mpc, scenario.limits, qp);
-      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(qp.H, Eigen::EigenvaluesOnly);
-      const double smallest = eig.eigenvalues().minCoeff();
-      const double largest = eig.eigenvalues().maxCoeff();
-      if (!(smallest > 1e-10 * largest)) {
-        const std::string key =
-            scenario.mpc.lambda_turn == 0.0 ? "mpc.lambda_turn" : "mpc.lambda_speed";
-        std::ostringstream msg;
-        msg << key << ": expected a value that keeps every QP strictly convex, found "
-            << (scenario.mpc.lambda_turn == 0.0 ? scenario.mpc.lambda_turn
-                                                : scenario.mpc.lambda_speed)
-            << " (the QP Hessian at linearization point (" << point.x() << ", " << point.y()
-            << ") m with leader speed " << speed << " m/s has smallest eigenvalue " << smallest
-            << " against largest " << largest << ")";
-        return ConvexityProblem{key, msg.str()};
-      }
-    }
-  }
-  return std::nullopt;
-}
-
-}  // namespace
-
-std::optional<ConvexityProblem> strict_convexity_problem(const Scenario& scenario) {
-  if (scenario.mpc.lambda_speed > 0.0 && scenario.mpc.lambda_turn > 0.0) return std::nullopt;
-  if (!scenario.has_follower_list) return follower_convexity_problem(scenario);
-  for (int i = 0; i < static_cast<int>(scenario.followers.size()); ++i) {
-    if (auto problem = follower_convexity_problem(follower_scenario(scenario, i))) return problem;
-  }
-  return std::nullopt;
 }
 
 }  // namespace formation

@@ -1,6 +1,6 @@
 #pragma once
-// One controller flying the scenario's closed loop (SPEC section 2): exact plant (with the
-// optional autopilot lags and wind of issue 6), noisy leader position, one control step per
+// One controller flying the scenario's closed loop (docs/model.md): exact plant (with the
+// optional autopilot lags and wind), noisy leader position, one control step per
 // sample. Everything recorded at the sample times. A formation of several followers is one such
 // loop per follower: the followers do not interact, and all of them receive the same broadcast
 // of the leader's (noisy) position, so each follower's run equals the single-follower run of it.
@@ -89,18 +89,5 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
 /// after the other; progress counts the steps of all of them.
 FormationRun run_formation(const Scenario& scenario, ControllerKind kind,
                            const RunControl& control = {});
-
-/// The controller `kind` for one follower (MpcController or NmpcController).
-std::unique_ptr<FormationController> make_controller(const ControllerConfig& config);
-
-/// With a zero lambda the QP may stop being strictly convex. Checks the condensed Hessian at
-/// every linearization point the run can use (characteristic points, the SMPC point) and every
-/// leader speed of the program; when one is not positive definite, returns the offending key
-/// ("mpc.lambda_turn") and a message "KEY: expected ..., found ...".
-struct ConvexityProblem {
-  std::string key;
-  std::string message;
-};
-std::optional<ConvexityProblem> strict_convexity_problem(const Scenario& scenario);
 
 }  // namespace formation

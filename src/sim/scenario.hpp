@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/plant.hpp"
+#include "mpc/controller_kind.hpp"  // known_controller_names(): the names `controllers` takes
 #include "mpc/mpc_settings.hpp"
 
 namespace formation {
@@ -93,8 +94,5 @@ struct Scenario {
   /// Number of samples K = round(duration/dt).
   int num_steps() const;
 };
-
-/// Controller names the simulator knows, in their canonical order.
-const std::vector<std::string>& known_controller_names();
 
 }  // namespace formation

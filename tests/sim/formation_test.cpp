@@ -11,6 +11,7 @@
 #include "model/plant.hpp"
 #include "model/unicycle.hpp"
 #include "mpc/controller.hpp"
+#include "mpc/controller_factory.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/leader_program.hpp"
 
@@ -126,7 +127,7 @@ events: [{time: 10.1, target: [-70, 40]}]
 }
 
 // Zero lags and no wind: every recorded follower sample is exactly the ideal plant's chord step
-// (SPEC section 2) from the previous one with the applied command, and the leader is its program.
+// (docs/model.md) from the previous one with the applied command, and the leader is its program.
 TEST(Formation, LagsOfZeroReproduceTheIdealPlantExactly) {
   Scenario s = Load(std::string(kCommon) + R"(follower: {relative: [-100, -100]}
 formation: {target: [-50, -50]}
@@ -199,12 +200,14 @@ TEST(Formation, AmpcEqualsSmpcWhenLinearizedAtTheSamePoint) {
   config.num_steps = 200;
   config.target_m = {-50.0, -50.0};
   config.kind = ControllerKind::kSmpc;
-  MpcController smpc(config);
+  const std::unique_ptr<FormationController> smpc_owner = make_controller(config);
   config.kind = ControllerKind::kAmpc;
-  MpcController ampc(config);
+  const std::unique_ptr<FormationController> ampc_owner = make_controller(config);
+  FormationController& smpc = *smpc_owner;
+  FormationController& ampc = *ampc_owner;
   const double leader_speed = 40.0;
   // The reference starts elsewhere, so the cost is not trivial; the state sits at the SMPC point.
-  for (MpcController* c : {&smpc, &ampc}) c->start({-56.0, -53.0}, leader_speed, 0.0);
+  for (FormationController* c : {&smpc, &ampc}) c->start({-56.0, -53.0}, leader_speed, 0.0);
   const RelativeState at_point(-50.0, -50.0, 0.0);
   const StepResult a = smpc.step(0, at_point, leader_speed);
   const StepResult b = ampc.step(0, at_point, leader_speed);
@@ -231,11 +234,13 @@ TEST(Formation, StateScheduleWeightsTheModelsNearThePredictedPosition) {
   config.num_steps = 500;
   config.target_m = {-60.0, 30.0};
   config.mpc.schedule = Schedule::kState;
-  MpcController by_state(config);
+  const std::unique_ptr<FormationController> by_state_owner = make_controller(config);
   config.mpc.schedule = Schedule::kTime;
-  MpcController by_time(config);
+  const std::unique_ptr<FormationController> by_time_owner = make_controller(config);
+  FormationController& by_state = *by_state_owner;
+  FormationController& by_time = *by_time_owner;
   const Eigen::Vector2d start(-300.0, -100.0);
-  for (MpcController* c : {&by_state, &by_time}) c->start(start, 40.0, 0.0);
+  for (FormationController* c : {&by_state, &by_time}) c->start(start, 40.0, 0.0);
   // At k = 150 (30 s) the reference is within centimetres of the target; the aircraft is still
   // at its start.
   const RelativeState behind(start.x(), start.y(), 0.0);

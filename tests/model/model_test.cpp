@@ -1,6 +1,6 @@
 // Plant and relative-state tests. Truths: a fine RK4 integration of (4); geometry (a full circle
 // closes); the definition of the relative state inverted by hand; a central finite difference of
-// the world-frame motion for the relative kinematics of SPEC section 1.
+// the world-frame motion for the relative kinematics of docs/model.md.
 
 #include <gtest/gtest.h>
 

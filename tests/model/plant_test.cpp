@@ -1,4 +1,4 @@
-// Follower plant with autopilot lags and wind (issue 6). Truths: the ideal chord form
+// Follower plant with autopilot lags and wind (docs/model.md). Truths: the ideal chord form
 // (propagate_exact) bit for bit when no lag is active; a fine RK4 integration of the 5-state ODE
 // (x, y, phi, v, omega); an analytic series of the position integral (below); the closed-form
 // exponentials of the lag states; vector arithmetic for the wind helpers.
@@ -27,7 +27,7 @@ constexpr double kRk4PositionTolM = 1e-8;      // the brief's bound against RK4
 constexpr double kSeriesPositionTolM = 1e-10;  // quadrature against the analytic series
 constexpr double kRoundOffTol = 1e-12;         // relative, for closed forms written differently
 
-class Uniform {  // the project's portable draw (SPEC section 2), scaled to [lo, hi)
+class Uniform {  // the project's portable draw (docs/model.md), scaled to [lo, hi)
  public:
   explicit Uniform(std::uint64_t seed) : g_(seed) {}
   double operator()(double lo, double hi) { return lo + (hi - lo) * std::ldexp(double(g_()), -64); }

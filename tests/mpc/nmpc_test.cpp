@@ -6,7 +6,7 @@
 //   active constraints of (40) identified from the plan, and nonnegative multipliers found by an
 //   exhaustive nonnegative least squares over the active set;
 // - the feedback correction (37) against the model it uses, the reference against
-//   ExponentialReference with its start time, the fallback against MpcController's rule;
+//   ExponentialReference with its start time, the fallback against StepMemory::fall_back's rule;
 // - near the finished formation, the linear SMPC's first move.
 // A closed-loop run on the paper's turn scenario prints the solve times and evaluations.
 
@@ -24,6 +24,8 @@
 #include "model/relative_step.hpp"
 #include "model/unicycle.hpp"
 #include "mpc/controller.hpp"
+#include "mpc/controller_factory.hpp"
+#include "mpc/model_set_controller.hpp"
 #include "mpc/nmpc_controller.hpp"
 
 namespace formation {
@@ -41,7 +43,7 @@ constexpr double kStationarityRelTol = 3e-5;  // residual / gradient scale
 constexpr double kPrimalTol = 1e-9;          // feasibility of the plan for (40)
 constexpr double kActiveTol = 1e-7;          // a constraint within this (1 + |side|) is active
 
-// The paper's turn scenario (SPEC section 2), the controller's part.
+// The paper's turn scenario (docs/results.md), the controller's part.
 ControllerConfig paper_turn_config() {
   ControllerConfig c;
   c.kind = ControllerKind::kNmpc;
@@ -494,7 +496,7 @@ TEST(Nmpc, FailureHoldsThePreviousInputWithoutAPlan) {
 TEST(Nmpc, FailureAppliesThePreviousPlansDueMoveProjected) {
   // An evaluation cap that some steps meet and others do not: on every failure the command is
   // the last successful plan's move due now (its index = steps since that plan), else the
-  // previous input, clamped onto (40) around the previous speed (MpcController's rule).
+  // previous input, clamped onto (40) around the previous speed (StepMemory::fall_back's rule).
   ControllerConfig config = paper_turn_config();
   config.mpc.nmpc_max_iterations = 12;
   NmpcController nmpc(config);
@@ -563,7 +565,7 @@ TEST(Nmpc, FirstMoveNearTheFormationAgreesWithSmpc) {
   for (const RelativeState& s : {RelativeState(-50.4, -49.7, 0.002), RelativeState(-49.8, -50.3, -0.001),
                                  RelativeState(-51.0, -50.0, 0.0)}) {
     NmpcController nmpc(config);
-    MpcController smpc(smpc_config);
+    ModelSetController smpc(smpc_config, make_qp_solver(smpc_config.mpc));
     nmpc.start(s.head<2>(), 40.1, 0.0);
     smpc.start(s.head<2>(), 40.1, 0.0);
     const StepResult a = nmpc.step(0, s, 40.0);

@@ -1,6 +1,6 @@
 // Closed loops on the shipped paper scenarios. Truths: the paper's requirement (formation within
 // 40 s), the constraints (40) checked on every applied command, bit-for-bit repeatability with the
-// same seed, the second QP backend on the same step, and the paired noise of SPEC section 2.
+// same seed, the second QP backend on the same step, and the paired noise of docs/model.md.
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,9 @@
 
 #include "io/scenario_loader.hpp"
 #include "qp/active_set_solver.hpp"
+#include "mpc/controller_factory.hpp"
 #include "sim/closed_loop.hpp"
+#include "sim/convexity_check.hpp"
 #include "sim/metrics.hpp"
 #include "sim/sensors.hpp"
 
@@ -84,7 +86,7 @@ TEST(ClosedLoop, ControllersSeeTheSameNoiseAndTheMeasuredStart) {
   EXPECT_EQ(smpc.record.measured_x_m[0], mmpc.record.measured_x_m[0]);
   EXPECT_EQ(mmpc.record.reference_x_m[0], mmpc.record.measured_x_m[0]);
   EXPECT_EQ(mmpc.record.reference_y_m[0], mmpc.record.measured_y_m[0]);
-  // The measurement error is the noise of SPEC section 2, redrawn here independently.
+  // The measurement error is the noise of docs/model.md, redrawn here independently.
   std::mt19937_64 g(s.seed);
   const double nx = 0.5 * (2.0 * std::ldexp(static_cast<double>(g()), -64) - 1.0);
   const double ny = 0.5 * (2.0 * std::ldexp(static_cast<double>(g()), -64) - 1.0);
@@ -104,7 +106,7 @@ TEST(ClosedLoop, NloptBackendAgreesWithActiveSetOnTheSameSteps) {
   s.mpc.solver = SolverKind::kNlopt;
   const ClosedLoopRun nlopt = run_closed_loop(s, ControllerKind::kMmpc);
   ASSERT_TRUE(nlopt.completed);
-  // Same state at k = 0, so the first QP is identical: the first moves agree (SPEC section 3).
+  // Same state at k = 0, so the first QP is identical: the first moves agree.
   ASSERT_EQ(nlopt.record.status[0], 0.0);
   EXPECT_NEAR(nlopt.record.command_speed_mps[0], active.record.command_speed_mps[0], 1e-5);
   EXPECT_NEAR(nlopt.record.command_turn_rate_rps[0], active.record.command_turn_rate_rps[0], 1e-5);
@@ -163,7 +165,7 @@ class FailingSolver : public qp::QpSolver {
   int calls_ = 0;
 };
 
-// SPEC section 3's fallback: on a failed solve the previous plan's next move, projected onto
+// The fallback (docs/model.md, Fallback): on a failed solve the previous plan's next move, projected onto
 // (40), is applied (the previous input when there is no plan); the status is recorded.
 TEST(Fallback, FailedSolveAppliesThePreviousPlansNextMove) {
   ControllerConfig config;
@@ -172,8 +174,9 @@ TEST(Fallback, FailedSolveAppliesThePreviousPlansNextMove) {
   config.target_m = {-60.0, 30.0};
   // Step 0 fails with no plan yet; steps 6..11 fail in a row, outliving the 5-step plan.
   const std::vector<int> failing = {0, 6, 7, 8, 9, 10, 11, 20};
-  MpcController controller(config,
-                           std::make_unique<FailingSolver>(failing, qp::QpStatus::kInfeasible));
+  const std::unique_ptr<FormationController> owner =
+      make_controller(config, std::make_unique<FailingSolver>(failing, qp::QpStatus::kInfeasible));
+  FormationController& controller = *owner;
   controller.start({-141.4, 0.0}, 40.0, 0.0);
   RelativeState s(-141.4, 0.0, 0.0);
   Eigen::VectorXd last_plan;  // of the last optimal step, made `since` steps ago

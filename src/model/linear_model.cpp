@@ -1,8 +1,28 @@
-#include "model/linearization.hpp"
+#include "model/linear_model.hpp"
 
 #include <cmath>
 
 namespace formation {
+
+LinearModel local_model(const Eigen::Vector2d& point_m, double leader_speed_mps, double dt_s) {
+  LinearModel m;
+  m.A.setIdentity();
+  m.A(1, 2) = leader_speed_mps * dt_s;  // y' = v_l sin(psi) ~ v_l psi
+  m.B << 1.0, point_m.y(),              // x' = v_w + omega_w y^j - v_l
+      0.0, -point_m.x(),                // y' = -omega_w x^j
+      0.0, 1.0;                         // psi' = omega_w (omega_l = 0 over the horizon, (14))
+  m.B *= dt_s;
+  m.c << -leader_speed_mps * dt_s, 0.0, 0.0;
+  return m;
+}
+
+Eigen::Vector2d local_model_position_step(const RelativeState& s, const Eigen::Vector2d& point_m,
+                                          double speed_mps, double turn_rate_rps,
+                                          double leader_speed_mps, double dt_s) {
+  const double a = leader_speed_mps * dt_s;
+  return Eigen::Vector2d(s(0) + dt_s * (speed_mps + point_m.y() * turn_rate_rps) - a,
+                         s(1) + a * s(2) - dt_s * point_m.x() * turn_rate_rps);
+}
 
 LinearModel linearize_relative_kinematics(const RelativeState& s0, double speed_mps,
                                           double turn_rate_rps, double leader_speed_mps,

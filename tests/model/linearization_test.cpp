@@ -11,9 +11,8 @@
 #include <vector>
 
 #include "model/angles.hpp"
-#include "model/linearization.hpp"
+#include "model/linear_model.hpp"
 #include "model/relative.hpp"
-#include "reference/model_set.hpp"
 
 namespace formation {
 namespace {

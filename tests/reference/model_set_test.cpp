@@ -6,8 +6,9 @@
 
 #include <cmath>
 
+#include "model/linear_model.hpp"
 #include "model/relative.hpp"
-#include "mpc/controller.hpp"
+#include "mpc/model_set_controller.hpp"  // choose_model_axis
 #include "reference/model_set.hpp"
 #include "reference/reference.hpp"
 
@@ -92,7 +93,7 @@ TEST(ModelSet, WeightsExpFormZeroOutsideNormalizedAndFallback) {
   EXPECT_EQ(fallback.x(), sparse.points()[1].position_m.x());
 }
 
-// State scheduling (issue 6): the same exp form on the distance of a predicted position from
+// State scheduling (mpc.schedule: state): the same exp form on the distance of a predicted position from
 // each point. The set of the test above has points (100, 7), (25, 7), (3.125, 7), (~0, 7).
 TEST(ModelSet, StateWeightsFromTheDistanceToEachPoint) {
   const ExponentialReference r({100.0, 7.0}, {0.0, 7.0}, 0.5);

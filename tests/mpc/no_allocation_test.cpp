@@ -1,8 +1,9 @@
-// "The step never allocates", checked two ways around MpcController::step, after start():
+// "The step never allocates", checked two ways around the QP controllers' step() (SMPC, MMPC,
+// AMPC as make_controller builds them), after start():
 // every malloc in the process is counted (this executable interposes glibc's malloc family, so
 // Eigen's aligned_malloc and operator new are counted too), and Eigen's own guard is armed
 // (Eigen::internal::set_is_malloc_allowed(false)): this binary compiles the controller's sources
-// itself with EIGEN_RUNTIME_NO_MALLOC and assertions on (tests/core/CMakeLists.txt).
+// itself with EIGEN_RUNTIME_NO_MALLOC and assertions on (tests/mpc/CMakeLists.txt).
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include <cstdlib>
 
 #include "mpc/controller.hpp"
+#include "mpc/controller_factory.hpp"
 #include "qp/active_set_solver.hpp"
 
 extern "C" {
@@ -86,7 +88,8 @@ TEST_P(NoAllocation, ControlStepAfterStart) {
   // The default backend, held here too so the test can see which path each solve took.
   auto backend = std::make_unique<qp::ActiveSetSolver>();
   const qp::ActiveSetSolver* solver = backend.get();
-  MpcController controller(config, std::move(backend));
+  const std::unique_ptr<FormationController> owner = make_controller(config, std::move(backend));
+  FormationController& controller = *owner;
   controller.start({-100.0, -100.0}, 40.0, 0.0);
   RelativeState s(-100.0, -100.0, 0.0);
   // The counter works: a deliberate allocation is seen.
@@ -126,7 +129,7 @@ INSTANTIATE_TEST_SUITE_P(
                                          ControllerKind::kAmpc),
                        ::testing::Values(5, 20, 40), ::testing::Values(Schedule::kTime)),
     param_name);
-// MMPC scheduled by the predicted state (issue 6).
+// MMPC scheduled by the predicted state.
 INSTANTIATE_TEST_SUITE_P(
     StateSchedule, NoAllocation,
     ::testing::Combine(::testing::Values(ControllerKind::kMmpc), ::testing::Values(5, 40),

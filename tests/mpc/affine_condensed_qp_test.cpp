@@ -13,7 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/linearization.hpp"
+#include "model/linear_model.hpp"
 #include "mpc/affine_condensed_qp.hpp"
 #include "mpc/condensed_qp.hpp"
 #include "random_prediction.hpp"

@@ -1,4 +1,4 @@
-// Metrics of SPEC section 4 on hand-built records with hand-computed answers.
+// Metrics (docs/result-format.md) on hand-built records with hand-computed answers.
 
 #include <gtest/gtest.h>
 
@@ -69,7 +69,7 @@ TEST(Metrics, SettleIaeOvershootSeparation) {
   EXPECT_EQ(compute_metrics(s, run_with_errors({-51, -50, -49.5})).settle_time_s, 0.0);
 }
 
-// A retargeting event (issue 6): errors against the target in force at each sample; overshoot on
+// A retargeting event: errors against the target in force at each sample; overshoot on
 // the last leg only, from the true position where it began.
 TEST(Metrics, ErrorsFollowTheTargetInForceAndOvershootTheLastLeg) {
   Scenario s;

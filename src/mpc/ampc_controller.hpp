@@ -1,0 +1,55 @@
+#pragma once
+// AMPC (controller `ampc`, docs/model.md): every step one affine model of the relative kinematics,
+// linearized at the measured state and the previous input (linearize_relative_kinematics,
+// model/linear_model.hpp), used for the whole horizon; condensed with AffineCondensedQp and solved
+// as one QP (mpc/qp_step.hpp), with the cost (39) and constraints (40) of SMPC and MMPC.
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "model/linear_model.hpp"
+#include "model/relative.hpp"
+#include "mpc/affine_condensed_qp.hpp"
+#include "mpc/controller.hpp"
+#include "mpc/qp_step.hpp"
+#include "mpc/step_memory.hpp"
+#include "qp/qp_problem.hpp"
+#include "reference/reference.hpp"
+
+namespace formation {
+
+class AmpcController final : public FormationController {
+ public:
+  /// config.kind kAmpc (std::invalid_argument otherwise), with the QP backend `solver`.
+  /// Allocates every workspace (QP, condensing, solver).
+  AmpcController(const ControllerConfig& config, std::unique_ptr<qp::QpSolver> solver);
+
+  void start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
+             double initial_turn_rate_rps) override;
+  void retarget(int k, const Eigen::Vector2d& measured_position_m,
+                const Eigen::Vector2d& target_m) override;
+  /// Control step k at t_k = k dt with the measured (x, y, psi). Allocation-free.
+  StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
+
+  ControllerKind kind() const override { return ControllerKind::kAmpc; }
+  Eigen::Vector2d reference_position(double t_s) const override { return reference_.position(t_s); }
+  const ExponentialReference& reference() const { return reference_; }
+  /// No model set: empty.
+  const std::vector<CharacteristicPoint>& model_points() const override { return no_points_; }
+  const Eigen::VectorXd& first_transition_weights() const override { return no_weights_; }
+  const Eigen::VectorXd& plan() const override { return memory_.plan; }
+
+ private:
+  ControllerConfig config_;
+  ExponentialReference reference_;
+  AffineCondensedQp affine_condensed_;
+  AffinePrediction affine_prediction_;  // one model for every transition
+  QpStep qp_step_;
+  StepMemory memory_;
+  LinearModel previous_model_{};  // the model of the last step, for (37)
+  std::vector<CharacteristicPoint> no_points_;
+  Eigen::VectorXd no_weights_;
+};
+
+}  // namespace formation

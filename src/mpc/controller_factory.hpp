@@ -1,0 +1,25 @@
+#pragma once
+// Building the controller a ControllerConfig names (docs/model.md): ModelSetController (SMPC,
+// MMPC), AmpcController (AMPC) or NmpcController (NMPC), and the QP backend `mpc.solver` names.
+
+#include <memory>
+
+#include "mpc/controller.hpp"
+#include "mpc/mpc_settings.hpp"
+#include "qp/qp_problem.hpp"
+
+namespace formation {
+
+/// The QP backend `mpc.solver` names, with `mpc.qp_max_iterations` as its cap.
+std::unique_ptr<qp::QpSolver> make_qp_solver(const MpcSettings& mpc);
+
+/// The controller `config.kind` for one follower, with the QP backend make_qp_solver(config.mpc)
+/// where it solves QPs.
+std::unique_ptr<FormationController> make_controller(const ControllerConfig& config);
+
+/// A QP controller (SMPC, MMPC or AMPC) with a QP backend of the caller's (fault injection in
+/// tests, recording backends). std::invalid_argument for NMPC, which solves no QP.
+std::unique_ptr<FormationController> make_controller(const ControllerConfig& config,
+                                                     std::unique_ptr<qp::QpSolver> solver);
+
+}  // namespace formation

@@ -1,0 +1,19 @@
+#pragma once
+// The controllers a scenario can name (`controllers:`, docs/scenario-format.md) and the result
+// groups they write: the one list of their names.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace formation {
+
+enum class ControllerKind { kSmpc, kMmpc, kAmpc, kNmpc };
+
+/// "smpc", "mmpc", "ampc", "nmpc".
+const char* to_string(ControllerKind kind);
+std::optional<ControllerKind> controller_kind_from_name(const std::string& name);
+/// Every name, in the order above.
+const std::vector<std::string>& known_controller_names();
+
+}  // namespace formation

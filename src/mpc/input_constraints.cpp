@@ -1,0 +1,40 @@
+#include "mpc/input_constraints.hpp"
+
+#include <algorithm>
+
+namespace formation {
+
+SpeedInterval first_speed_interval(const LimitsSettings& limits, double previous_speed_mps) {
+  SpeedInterval v;
+  v.lo_mps = std::max(limits.speed_min_mps, previous_speed_mps - limits.speed_step_mps);
+  v.hi_mps = std::min(limits.speed_max_mps, previous_speed_mps + limits.speed_step_mps);
+  return v;
+}
+
+void fill_input_box(int horizon, double previous_speed_mps, const LimitsSettings& limits,
+                    Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub) {
+  for (int m = 0; m < horizon; ++m) {
+    lb(2 * m) = limits.speed_min_mps;
+    ub(2 * m) = limits.speed_max_mps;
+    lb(2 * m + 1) = limits.turn_rate_min_rps;
+    ub(2 * m + 1) = limits.turn_rate_max_rps;
+  }
+  // (40) for i = 0: |v_0 - v_prev| <= dv is a bound.
+  const SpeedInterval first = first_speed_interval(limits, previous_speed_mps);
+  lb(0) = first.lo_mps;
+  ub(0) = first.hi_mps;
+}
+
+void fill_speed_step_rows(int horizon, const LimitsSettings& limits, Eigen::Ref<Eigen::MatrixXd> C,
+                          Eigen::Ref<Eigen::VectorXd> cl, Eigen::Ref<Eigen::VectorXd> cu) {
+  // C's sparsity never changes; set it fully anyway.
+  C.setZero();
+  for (int r = 0; r < num_speed_step_rows(horizon); ++r) {
+    C(r, speed_step_earlier(r)) = -1.0;
+    C(r, speed_step_later(r)) = 1.0;
+    cl(r) = -limits.speed_step_mps;
+    cu(r) = limits.speed_step_mps;
+  }
+}
+
+}  // namespace formation
