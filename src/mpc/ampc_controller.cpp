@@ -9,7 +9,7 @@ namespace formation {
 
 AmpcController::AmpcController(const ControllerConfig& config,
                                std::unique_ptr<qp::QpSolver> solver)
-    : config_(config), qp_step_(std::move(solver)) {
+    : ControllerBase(config), qp_step_(std::move(solver)) {
   if (config.kind != ControllerKind::kAmpc) {
     throw std::invalid_argument(std::string("AmpcController: config.kind must be ampc, got ") +
                                 to_string(config.kind));
@@ -20,21 +20,6 @@ AmpcController::AmpcController(const ControllerConfig& config,
   affine_prediction_.dt_s = config.dt_s;
   qp_step_.setup(n);
   memory_.resize(n);
-}
-
-void AmpcController::start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
-                           double initial_turn_rate_rps) {
-  retarget(0, measured_position_m, config_.target_m);
-  qp_step_.clear_warm_start();  // a new run starts cold
-  memory_.start(initial_speed_mps, initial_turn_rate_rps);
-}
-
-void AmpcController::retarget(int k, const Eigen::Vector2d& measured_position_m,
-                              const Eigen::Vector2d& target_m) {
-  // The reference (16) restarts at t_k from the measured position; the memory stays.
-  config_.target_m = target_m;
-  reference_ = ExponentialReference(measured_position_m, target_m, config_.reference.xi,
-                                    k * config_.dt_s);
 }
 
 StepResult AmpcController::step(int k, const RelativeState& measured, double leader_speed_mps) {

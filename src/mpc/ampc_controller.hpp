@@ -12,6 +12,7 @@
 #include "model/relative.hpp"
 #include "mpc/affine_condensed_qp.hpp"
 #include "mpc/controller.hpp"
+#include "mpc/controller_base.hpp"
 #include "mpc/qp_step.hpp"
 #include "mpc/step_memory.hpp"
 #include "qp/qp_problem.hpp"
@@ -19,34 +20,25 @@
 
 namespace formation {
 
-class AmpcController final : public FormationController {
+class AmpcController final : public ControllerBase {
  public:
   /// config.kind kAmpc (std::invalid_argument otherwise), with the QP backend `solver`.
   /// Allocates every workspace (QP, condensing, solver).
   AmpcController(const ControllerConfig& config, std::unique_ptr<qp::QpSolver> solver);
 
-  void start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
-             double initial_turn_rate_rps) override;
-  void retarget(int k, const Eigen::Vector2d& measured_position_m,
-                const Eigen::Vector2d& target_m) override;
   /// Control step k at t_k = k dt with the measured (x, y, psi). Allocation-free.
   StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
 
-  ControllerKind kind() const override { return ControllerKind::kAmpc; }
-  Eigen::Vector2d reference_position(double t_s) const override { return reference_.position(t_s); }
-  const ExponentialReference& reference() const { return reference_; }
   /// No model set: empty.
   const std::vector<CharacteristicPoint>& model_points() const override { return no_points_; }
   const Eigen::VectorXd& first_transition_weights() const override { return no_weights_; }
-  const Eigen::VectorXd& plan() const override { return memory_.plan; }
 
  private:
-  ControllerConfig config_;
-  ExponentialReference reference_;
+  void on_start() override { qp_step_.clear_warm_start(); }  // a new run starts cold
+
   AffineCondensedQp affine_condensed_;
   AffinePrediction affine_prediction_;  // one model for every transition
   QpStep qp_step_;
-  StepMemory memory_;
   LinearModel previous_model_{};  // the model of the last step, for (37)
   std::vector<CharacteristicPoint> no_points_;
   Eigen::VectorXd no_weights_;

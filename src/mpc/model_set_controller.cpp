@@ -23,7 +23,7 @@ int choose_model_axis(ModelAxis setting, const Eigen::Vector2d& initial_m,
 
 ModelSetController::ModelSetController(const ControllerConfig& config,
                                        std::unique_ptr<qp::QpSolver> solver)
-    : config_(config), qp_step_(std::move(solver)) {
+    : ControllerBase(config), qp_step_(std::move(solver)) {
   if (config.kind != ControllerKind::kSmpc && config.kind != ControllerKind::kMmpc) {
     throw std::invalid_argument(
         std::string("ModelSetController: config.kind must be smpc or mmpc, got ") +
@@ -41,23 +41,9 @@ ModelSetController::ModelSetController(const ControllerConfig& config,
   scheduled_positions_m_.setZero(2, n);
 }
 
-void ModelSetController::start(const Eigen::Vector2d& measured_position_m,
-                               double initial_speed_mps, double initial_turn_rate_rps) {
-  begin_leg(0, measured_position_m, config_.target_m);
-  qp_step_.clear_warm_start();  // a new run starts cold
-  memory_.start(initial_speed_mps, initial_turn_rate_rps);
-}
-
-void ModelSetController::retarget(int k, const Eigen::Vector2d& measured_position_m,
-                                  const Eigen::Vector2d& target_m) {
-  begin_leg(k, measured_position_m, target_m);
-}
-
 void ModelSetController::begin_leg(int k, const Eigen::Vector2d& measured_position_m,
                                    const Eigen::Vector2d& target_m) {
-  config_.target_m = target_m;
-  reference_ = ExponentialReference(measured_position_m, target_m, config_.reference.xi,
-                                    k * config_.dt_s);
+  ControllerBase::begin_leg(k, measured_position_m, target_m);
   if (config_.kind == ControllerKind::kMmpc) {
     const int axis = choose_model_axis(config_.mpc.model_axis, measured_position_m, target_m);
     model_set_ = ModelSet(reference_, axis, config_.dt_s, k, config_.num_steps + config_.mpc.horizon,

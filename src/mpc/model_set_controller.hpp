@@ -11,6 +11,7 @@
 #include "model/relative.hpp"
 #include "mpc/condensed_qp.hpp"
 #include "mpc/controller.hpp"
+#include "mpc/controller_base.hpp"
 #include "mpc/mpc_settings.hpp"
 #include "mpc/qp_step.hpp"
 #include "mpc/step_memory.hpp"
@@ -25,44 +26,33 @@ namespace formation {
 int choose_model_axis(ModelAxis setting, const Eigen::Vector2d& initial_m,
                       const Eigen::Vector2d& target_m);
 
-class ModelSetController final : public FormationController {
+class ModelSetController final : public ControllerBase {
  public:
   /// config.kind kSmpc or kMmpc (std::invalid_argument otherwise), with the QP backend `solver`.
   /// Allocates every workspace (QP, condensing, solver).
   ModelSetController(const ControllerConfig& config, std::unique_ptr<qp::QpSolver> solver);
 
-  /// At t = 0, with the first measured relative position: builds the reference (16) and, for
-  /// MMPC, the characteristic points. May allocate. `initial_speed_mps` is v_prev at k = 0.
-  void start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
-             double initial_turn_rate_rps) override;
-  void retarget(int k, const Eigen::Vector2d& measured_position_m,
-                const Eigen::Vector2d& target_m) override;
-
   /// Control step k at t_k = k dt with the measured (x, y, psi). Allocation-free.
   StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
 
-  ControllerKind kind() const override { return config_.kind; }
-  Eigen::Vector2d reference_position(double t_s) const override { return reference_.position(t_s); }
   const std::vector<CharacteristicPoint>& model_points() const override;
-  const ExponentialReference& reference() const { return reference_; }
   const ModelSet& model_set() const { return model_set_; }  // MMPC only
   int num_models() const { return config_.kind == ControllerKind::kMmpc ? model_set_.size() : 1; }
   /// Normalized weights of the first transition of the last step (size num_models()).
   const Eigen::VectorXd& first_transition_weights() const override { return first_weights_; }
-  const Eigen::VectorXd& plan() const override { return memory_.plan; }
 
  private:
-  /// From sample k (0 at start, an event's sample at retarget): the reference (16) from the
-  /// measured position towards `target_m`, and MMPC's characteristic points or SMPC's point.
-  void begin_leg(int k, const Eigen::Vector2d& measured_position_m, const Eigen::Vector2d& target_m);
+  /// The reference (16) of the leg (ControllerBase), and MMPC's characteristic points or SMPC's
+  /// point from there.
+  void begin_leg(int k, const Eigen::Vector2d& measured_position_m,
+                 const Eigen::Vector2d& target_m) override;
+  void on_start() override { qp_step_.clear_warm_start(); }  // a new run starts cold
   Eigen::Vector2d linearization_point(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const;
   /// mpc.schedule = state: the relative positions the step predicts, column m at the end of
   /// transition m, from the measured state with the previous plan shifted one sample (the
   /// previous input held where there is none), by the exact one-sample map.
   void predict_positions_for_schedule(const RelativeState& measured, double leader_speed_mps);
 
-  ControllerConfig config_;
-  ExponentialReference reference_;
   ModelSet model_set_;
   Eigen::Vector2d smpc_point_m_ = Eigen::Vector2d::Zero();
   CondensedQp condensed_;
@@ -71,7 +61,6 @@ class ModelSetController final : public FormationController {
   Eigen::Matrix2Xd scheduled_positions_m_;  // state schedule: 2 x N predicted positions
   Eigen::VectorXd weights_scratch_;
   Eigen::VectorXd first_weights_;
-  StepMemory memory_;
   Eigen::Vector2d previous_point_m_ = Eigen::Vector2d::Zero();  // (37): the previous first model
 };
 

@@ -23,7 +23,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // ---------------------------------------------------------------------------------------------
 // NmpcController
 
-NmpcController::NmpcController(const ControllerConfig& config) : config_(config) {
+NmpcController::NmpcController(const ControllerConfig& config) : ControllerBase(config) {
   if (config.kind != ControllerKind::kNmpc) {
     throw std::invalid_argument(std::string("NmpcController: config.kind must be nmpc, got ") +
                                 to_string(config.kind));
@@ -77,21 +77,6 @@ NmpcController::NmpcController(const ControllerConfig& config) : config_(config)
 
 NmpcController::~NmpcController() {
   if (opt_ != nullptr) nlopt_destroy(opt_);
-}
-
-void NmpcController::start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
-                           double initial_turn_rate_rps) {
-  reference_ = ExponentialReference(measured_position_m, config_.target_m, config_.reference.xi);
-  memory_.start(initial_speed_mps, initial_turn_rate_rps);
-}
-
-void NmpcController::retarget(int k, const Eigen::Vector2d& measured_position_m,
-                              const Eigen::Vector2d& target_m) {
-  // The reference (16) restarts at t_k from the measured position; v_prev, the plan and the
-  // correction's memory stay.
-  config_.target_m = target_m;
-  reference_ = ExponentialReference(measured_position_m, target_m, config_.reference.xi,
-                                    k * config_.dt_s);
 }
 
 double NmpcController::objective(unsigned n, const double* z, double* grad, void* data) {

@@ -27,6 +27,7 @@
 
 #include "model/relative.hpp"
 #include "mpc/controller.hpp"
+#include "mpc/controller_base.hpp"
 #include "mpc/mpc_settings.hpp"
 #include "mpc/nmpc_cost.hpp"
 #include "mpc/step_memory.hpp"
@@ -55,7 +56,7 @@ namespace formation {
 /// d = P(z - grad_z J) - z onto (40), in the scaled variables, has ||d||_inf <= kKktTol (computed
 /// exactly, as the QP min 0.5||d||^2 + grad_z' d over the shifted constraints, with our active-set
 /// solver). d = 0 is exactly the KKT conditions of (39)-(40).
-class NmpcController final : public FormationController {
+class NmpcController final : public ControllerBase {
  public:
   /// config.kind must be kNmpc and config.mpc.horizon >= 1 (std::invalid_argument otherwise).
   explicit NmpcController(const ControllerConfig& config);
@@ -63,22 +64,13 @@ class NmpcController final : public FormationController {
   NmpcController(const NmpcController&) = delete;
   NmpcController& operator=(const NmpcController&) = delete;
 
-  ControllerKind kind() const override { return config_.kind; }
-  void start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
-             double initial_turn_rate_rps) override;
-  void retarget(int k, const Eigen::Vector2d& measured_position_m,
-                const Eigen::Vector2d& target_m) override;
   /// Control step k at t_k = k dt. Nothing of ours allocates (NLopt does, see above).
   StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
 
-  Eigen::Vector2d reference_position(double t_s) const override { return reference_.position(t_s); }
-  const ExponentialReference& reference() const { return reference_; }
   /// No model set: empty.
   const std::vector<CharacteristicPoint>& model_points() const override { return no_points_; }
   const Eigen::VectorXd& first_transition_weights() const override { return no_weights_; }
 
-  /// The whole plan of the last successful solve, u = (v_0, omega_0, ...).
-  const Eigen::VectorXd& plan() const override { return memory_.plan; }
   /// The cost of the last step (its problem data: s_0, e(k), v_l, v_prev, references).
   const NmpcCost& cost() const { return cost_; }
   /// The point NLopt returned at the last step (its best feasible point), applied or not.
@@ -117,8 +109,6 @@ class NmpcController final : public FormationController {
   bool feasible(const Eigen::VectorXd& u, double tol) const;
   double criticality();
 
-  ControllerConfig config_;
-  ExponentialReference reference_;
   NmpcCost cost_;
   nlopt_opt_s* opt_ = nullptr;
   int evaluations_ = 0;
@@ -135,9 +125,6 @@ class NmpcController final : public FormationController {
 
   std::vector<CharacteristicPoint> no_points_;
   Eigen::VectorXd no_weights_;
-
-  // The previous step (37), v_prev, and the last successful plan.
-  StepMemory memory_;
 };
 
 }  // namespace formation

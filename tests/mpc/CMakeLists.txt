@@ -16,7 +16,8 @@ if(NOT FORMATION_SANITIZE)
             ${src}/reference/reference.cpp ${src}/reference/model_set.cpp
             ${src}/qp/qp_problem.cpp ${src}/qp/active_set_solver.cpp ${src}/qp/nlopt_solver.cpp
             ${src}/qp/nlopt_glue.cpp
-            ${src}/mpc/controller_kind.cpp ${src}/mpc/controller_factory.cpp
+            ${src}/mpc/controller_kind.cpp ${src}/mpc/controller_base.cpp
+            ${src}/mpc/controller_factory.cpp
             ${src}/mpc/step_memory.cpp ${src}/mpc/input_constraints.cpp
             ${src}/mpc/tracking_cost.cpp ${src}/mpc/condensed_qp.cpp
             ${src}/mpc/affine_condensed_qp.cpp ${src}/mpc/qp_step.cpp
