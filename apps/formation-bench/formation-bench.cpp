@@ -1,5 +1,5 @@
-// formation-bench: the QP and the control step against the targets of issue 4 (Google
-// Benchmark). Every QP figure is setup + solve (the Hessian changes every step), per instance,
+// formation-bench: the QP and the control step against the targets of docs/performance.md
+// (Google Benchmark). Every QP figure is setup + solve (the Hessian changes every step), per instance,
 // on QPs recorded along the paper scenarios' closed loops (both controllers, leader-position
 // noise 0.5 m, seeds 1..3; seed 1 only at N = 40), solved in trajectory order.
 //
@@ -8,7 +8,7 @@
 //   Nlopt/N        the same instances through NloptSlsqpSolver (every k-th instance, see below)
 //   Cholesky/N     Eigen LLT of H and a solve for g: the in-run yardstick
 //   Condense/...   structured O(N^2) condensing against the dense Gamma'Gamma product
-//   ControlStep/kind/N  one control step of every controller of issue 6 (FormationController::
+//   ControlStep/kind/N  one control step of every controller (FormationController::
 //                       step, as make_controller builds it), replaying the recorded paper-turn run
 //                       (seed 1, noise 0.5 m) of that controller; SMPC's is the in-run baseline.
 //                       kind: smpc, mmpc (time schedule), mmpc_state (mpc.schedule: state), ampc,

@@ -4,8 +4,8 @@
 //
 // A RecordingSolver wraps the controller's backend, copies every QpProblem it is asked to solve
 // and delegates (warm start included), so the controller itself is unchanged. The loop below is
-// run_closed_loop's (SPEC section 2: exact plant, noisy leader position, one step per sample)
-// without the recording of trajectories, and without issue 6's autopilot lags, wind and
+// run_closed_loop's (docs/model.md: exact plant, noisy leader position, one step per sample)
+// without the recording of trajectories, and without the autopilot lags, wind and
 // formation events (the paper scenarios have none). NMPC solves no QP: its recorded run holds
 // the step inputs and commands only.
 

@@ -105,21 +105,19 @@ void CondensedQp::build(const PredictionProblem& p, const MpcSettings& mpc,
 
 void CondensedQp::build_dense(const PredictionProblem& p, const MpcSettings& mpc,
                               const LimitsSettings& limits, qp::QpProblem& qp) {
-  const int n = horizon_;
-  fill_free_response(p);
-  const double dt = p.dt_s;
-  const double a = a_;
+  fill_free_response(p);  // also dt_s_ and a_ = v_l dt
+  const Eigen::Matrix2Xd& pts = p.linearization_points_m;
   // Output rows of A^q B(p_m): x: dt [1, y^m];  y: dt [0, -x^m + q a].
-  for (int i = 1; i <= n; ++i) {  // output y_hat_i, rows 2(i-1) (x) and 2(i-1)+1 (y)
+  for (int i = 1; i <= horizon_; ++i) {  // output y_hat_i, rows 2(i-1) (x) and 2(i-1)+1 (y)
     const int rx = 2 * (i - 1), ry = rx + 1;
-    for (int m = 0; m < n; ++m) {
+    for (int m = 0; m < horizon_; ++m) {
       const int cv = 2 * m, cw = cv + 1;
       if (m < i) {
         const int q = i - 1 - m;  // powers of A between transition m and output i
-        gamma_(rx, cv) = dt;
-        gamma_(rx, cw) = dt * p.linearization_points_m(1, m);
+        gamma_(rx, cv) = dt_s_;
+        gamma_(rx, cw) = dt_s_ * pts(1, m);
         gamma_(ry, cv) = 0.0;
-        gamma_(ry, cw) = dt * (-p.linearization_points_m(0, m) + q * a);
+        gamma_(ry, cw) = dt_s_ * (-pts(0, m) + q * a_);
       } else {
         gamma_(rx, cv) = gamma_(rx, cw) = gamma_(ry, cv) = gamma_(ry, cw) = 0.0;
       }

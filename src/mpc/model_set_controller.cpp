@@ -46,8 +46,9 @@ void ModelSetController::begin_leg(int k, const Eigen::Vector2d& measured_positi
   ControllerBase::begin_leg(k, measured_position_m, target_m);
   if (config_.kind == ControllerKind::kMmpc) {
     const int axis = choose_model_axis(config_.mpc.model_axis, measured_position_m, target_m);
-    model_set_ = ModelSet(reference_, axis, config_.dt_s, k, config_.num_steps + config_.mpc.horizon,
-                          config_.mpc.e_max_m, config_.mpc.max_models);
+    const int last_grid_index = config_.num_steps + config_.mpc.horizon;
+    model_set_ = ModelSet(reference_, axis, config_.dt_s, k, last_grid_index, config_.mpc.e_max_m,
+                          config_.mpc.max_models);
     weights_scratch_.setZero(model_set_.size());
     first_weights_.setZero(model_set_.size());
   } else {
@@ -108,8 +109,9 @@ StepResult ModelSetController::step(int k, const RelativeState& measured,
     Eigen::Ref<Eigen::VectorXd> weights = m == 0 ? Eigen::Ref<Eigen::VectorXd>(first_weights_)
                                                  : Eigen::Ref<Eigen::VectorXd>(weights_scratch_);
     prediction_.linearization_points_m.col(m) =
-        by_state ? Eigen::Vector2d(model_set_.blend_by_position(scheduled_positions_m_.col(m), weights))
-                 : linearization_point(grid_index, weights);
+        by_state
+            ? Eigen::Vector2d(model_set_.blend_by_position(scheduled_positions_m_.col(m), weights))
+            : linearization_point(grid_index, weights);
     prediction_.reference_m.col(m) = reference_.position(grid_index * dt);
   }
   condensed_.build(prediction_, config_.mpc, config_.limits, qp_step_.problem());

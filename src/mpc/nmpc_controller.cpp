@@ -256,7 +256,7 @@ StepResult NmpcController::step(int k, const RelativeState& measured, double lea
 
   if (qp::is_optimal(result.status)) {
     memory_.accept_plan(u_, config_.limits, result);
-    result.objective = cost_.evaluate(memory_.plan.data(), nullptr);  // J of (39), constants included
+    result.objective = cost_.evaluate(memory_.plan.data(), nullptr);  // J of (39), with constants
   } else {
     memory_.fall_back(config_.limits, config_.mpc.horizon, result);
     result.objective = kNaN;

@@ -1,7 +1,7 @@
 #pragma once
 // Nonlinear MPC (controller `nmpc`, docs/model.md): the cost (39) (mpc/nmpc_cost.hpp) and
-// constraints (40) (mpc/input_constraints.hpp) with the exact sampled relative kinematics (model/relative_step.hpp) as the prediction instead
-// of a linear model, minimized over u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}) with NLopt's
+// constraints (40) (mpc/input_constraints.hpp) with the exact sampled relative kinematics
+// (model/relative_step.hpp) as the prediction instead of a linear model, minimized over u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}) with NLopt's
 // SLSQP (C API).
 //
 // - Prediction: s_0 = the measured (x, y, psi), s_{i} = relative_step(s_{i-1}, v_{i-1},

@@ -54,7 +54,8 @@ double NmpcCost::evaluate(const double* u, double* gradient) {
         d_input_.block<3, 2>(0, 2 * (i - 1)).transpose() * adjoint;
     gradient[2 * (i - 1)] =
         du(0) + input_penalty_speed_gradient(u[2 * (i - 1)], p.previous_speed_mps, p.lambda_speed);
-    gradient[2 * (i - 1) + 1] = du(1) + input_penalty_turn_gradient(u[2 * (i - 1) + 1], p.lambda_turn);
+    gradient[2 * (i - 1) + 1] =
+        du(1) + input_penalty_turn_gradient(u[2 * (i - 1) + 1], p.lambda_turn);
     const Eigen::Vector3d next = d_state_.block<3, 3>(0, 3 * (i - 1)).transpose() * adjoint;
     adjoint = next;
   }

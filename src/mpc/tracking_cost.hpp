@@ -1,7 +1,8 @@
 #pragma once
 // The cost (39) (docs/model.md, Cost): over the outputs y_hat_i = (x_i, y_i) + e(k), i = 1..N,
 // and the moves u_m = (v_m, omega_m), m = 0..N-1,
-//   J = sum_i ||y_hat_i - r_i||^2 + sum_m [ lambda_speed (v_m - v_prev)^2 + lambda_turn omega_m^2 ].
+//   J = sum_i ||y_hat_i - r_i||^2
+//       + sum_m [ lambda_speed (v_m - v_prev)^2 + lambda_turn omega_m^2 ].
 // Its terms are defined here once. The direct evaluations (NMPC's cost, the condensings' test
 // simulations) sum tracking_term() and input_penalty(); the condensed QPs take the quadratic form
 // of the input terms from add_input_penalty() (the output part is their condensing), and tests

@@ -93,8 +93,8 @@ TEST(ModelSet, WeightsExpFormZeroOutsideNormalizedAndFallback) {
   EXPECT_EQ(fallback.x(), sparse.points()[1].position_m.x());
 }
 
-// State scheduling (mpc.schedule: state): the same exp form on the distance of a predicted position from
-// each point. The set of the test above has points (100, 7), (25, 7), (3.125, 7), (~0, 7).
+// State scheduling (mpc.schedule: state): the same exp form on the distance of a predicted
+// position from each point. The set of the test above has points (100, 7), (25, 7), (3.125, 7), (~0, 7).
 TEST(ModelSet, StateWeightsFromTheDistanceToEachPoint) {
   const ExponentialReference r({100.0, 7.0}, {0.0, 7.0}, 0.5);
   const ModelSet set(r, 0, 1.0, 20, 20.0, 64);

@@ -165,8 +165,9 @@ class FailingSolver : public qp::QpSolver {
   int calls_ = 0;
 };
 
-// The fallback (docs/model.md, Fallback): on a failed solve the previous plan's next move, projected onto
-// (40), is applied (the previous input when there is no plan); the status is recorded.
+// The fallback (docs/model.md, Fallback): on a failed solve the previous plan's next move,
+// projected onto (40), is applied (the previous input when there is no plan); the status is
+// recorded.
 TEST(Fallback, FailedSolveAppliesThePreviousPlansNextMove) {
   ControllerConfig config;
   config.kind = ControllerKind::kMmpc;
