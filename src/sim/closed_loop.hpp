@@ -7,8 +7,6 @@
 
 #include <atomic>
 #include <functional>
-#include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
