@@ -29,9 +29,6 @@ class AmpcController final : public ControllerBase {
   /// Control step k at t_k = k dt with the measured (x, y, psi). Allocation-free.
   StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
 
-  /// No model set: empty.
-  const std::vector<CharacteristicPoint>& model_points() const override { return no_points_; }
-  const Eigen::VectorXd& first_transition_weights() const override { return no_weights_; }
 
  private:
   void on_start() override { qp_step_.clear_warm_start(); }  // a new run starts cold
@@ -40,8 +37,6 @@ class AmpcController final : public ControllerBase {
   AffinePrediction affine_prediction_;  // one model for every transition
   QpStep qp_step_;
   LinearModel previous_model_{};  // the model of the last step, for (37)
-  std::vector<CharacteristicPoint> no_points_;
-  Eigen::VectorXd no_weights_;
 };
 
 }  // namespace formation

@@ -1,13 +1,15 @@
 #pragma once
 // What every controller does alike around its own step: the configuration, the reference (16) of
 // the leg in force (restarted at a formation event), the step memory (mpc/step_memory.hpp), and
-// start / retarget / plan / reference_position of the interface. ModelSetController,
+// start / retarget / plan / reference_position of the interface (and no model set). ModelSetController,
 // AmpcController and NmpcController derive from it and add their prediction and solve.
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "mpc/controller.hpp"
 #include "mpc/step_memory.hpp"
+#include "reference/model_set.hpp"
 #include "reference/reference.hpp"
 
 namespace formation {
@@ -30,6 +32,9 @@ class ControllerBase : public FormationController {
   Eigen::Vector2d reference_position(double t_s) const override { return reference_.position(t_s); }
   const ExponentialReference& reference() const { return reference_; }
   const Eigen::VectorXd& plan() const override { return memory_.plan; }
+  /// No model set (AMPC, NMPC): empty. ModelSetController overrides both.
+  const std::vector<CharacteristicPoint>& model_points() const override { return no_points_; }
+  const Eigen::VectorXd& first_transition_weights() const override { return no_weights_; }
 
  protected:
   /// From sample k: the target becomes target_m and the reference (16) restarts at t_k = k dt
@@ -43,6 +48,10 @@ class ControllerBase : public FormationController {
   ControllerConfig config_;
   ExponentialReference reference_;
   StepMemory memory_;
+
+ private:
+  std::vector<CharacteristicPoint> no_points_;
+  Eigen::VectorXd no_weights_;
 };
 
 }  // namespace formation

@@ -57,8 +57,8 @@ void ModelSetController::begin_leg(int k, const Eigen::Vector2d& measured_positi
 }
 
 const std::vector<CharacteristicPoint>& ModelSetController::model_points() const {
-  static const std::vector<CharacteristicPoint> none;
-  return config_.kind == ControllerKind::kMmpc ? model_set_.points() : none;
+  return config_.kind == ControllerKind::kMmpc ? model_set_.points()
+                                               : ControllerBase::model_points();  // SMPC: none
 }
 
 Eigen::Vector2d ModelSetController::linearization_point(int grid_index,

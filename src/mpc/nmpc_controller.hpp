@@ -67,9 +67,6 @@ class NmpcController final : public ControllerBase {
   /// Control step k at t_k = k dt. Nothing of ours allocates (NLopt does, see above).
   StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
 
-  /// No model set: empty.
-  const std::vector<CharacteristicPoint>& model_points() const override { return no_points_; }
-  const Eigen::VectorXd& first_transition_weights() const override { return no_weights_; }
 
   /// The cost of the last step (its problem data: s_0, e(k), v_l, v_prev, references).
   const NmpcCost& cost() const { return cost_; }
@@ -122,9 +119,6 @@ class NmpcController final : public ControllerBase {
   qp::QpProblem kkt_qp_;
   qp::QpSolution kkt_solution_;
   std::unique_ptr<qp::ActiveSetSolver> kkt_solver_;
-
-  std::vector<CharacteristicPoint> no_points_;
-  Eigen::VectorXd no_weights_;
 };
 
 }  // namespace formation
