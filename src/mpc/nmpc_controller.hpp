@@ -1,7 +1,7 @@
 #pragma once
-// Nonlinear MPC (issue 6, controller `nmpc`): the cost (39) and constraints (40) of SPEC section 3
-// with the exact sampled relative kinematics (model/relative_step.hpp) as the prediction instead
-// of a linear model, minimized over u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}) with NLopt's
+// Nonlinear MPC (controller `nmpc`, docs/model.md): the cost (39) (mpc/nmpc_cost.hpp) and
+// constraints (40) (mpc/input_constraints.hpp) with the exact sampled relative kinematics
+// (model/relative_step.hpp) as the prediction instead of a linear model, minimized over u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}) with NLopt's
 // SLSQP (C API).
 //
 // - Prediction: s_0 = the measured (x, y, psi), s_{i} = relative_step(s_{i-1}, v_{i-1},
@@ -16,9 +16,9 @@
 //   plan, v_prev and omega_prev held. Then made feasible for (40) by a forward clip.
 // - Stopping: maxeval = mpc.nmpc_max_iterations, maxtime = mpc.nmpc_max_time_s when > 0,
 //   xtol_rel = mpc.nmpc_tolerance (scaled variables), ftol_rel = kFtolRel.
-// - Status: see map_nlopt_result() in the .cpp and the class comment below.
-// - On a failed solve, the fallback of MpcController: the last successful plan's move due now,
-//   else the previous input, projected onto (40); objective NaN.
+// - Status: status_from_nlopt() (qp/nlopt_glue.hpp) and the class comment below.
+// - On a failed solve, the fallback of every controller (StepMemory::fall_back): the last
+//   successful plan's move due now, else the previous input, projected onto (40); objective NaN.
 
 #include <Eigen/Core>
 #include <limits>
@@ -26,64 +26,19 @@
 #include <vector>
 
 #include "model/relative.hpp"
-#include "mpc/formation_controller.hpp"
+#include "mpc/controller.hpp"
+#include "mpc/controller_base.hpp"
 #include "mpc/mpc_settings.hpp"
+#include "mpc/nmpc_cost.hpp"
+#include "mpc/step_memory.hpp"
 #include "qp/active_set_solver.hpp"
+#include "qp/nlopt_glue.hpp"
 #include "qp/qp_problem.hpp"
 #include "reference/reference.hpp"
 
 struct nlopt_opt_s;  // nlopt.h: typedef struct nlopt_opt_s* nlopt_opt
 
 namespace formation {
-
-/// What one NMPC step's cost depends on. Column i-1 of reference_m is r(t_k + i dt), i = 1..N.
-struct NmpcProblem {
-  RelativeState initial_state = RelativeState::Zero();  // s_0: measured (x, y, psi) at t_k
-  Eigen::Vector2d correction_m = Eigen::Vector2d::Zero();  // e(k) of (37)
-  double leader_speed_mps = 0.0;   // held over the horizon (14)
-  double dt_s = 0.2;
-  double previous_speed_mps = 0.0;  // v_prev of (39)-(40)
-  double lambda_speed = 1.0;        // (39)
-  double lambda_turn = 1000.0;
-  Eigen::Matrix2Xd reference_m;     // 2 x N
-};
-
-/// J of (39) on the nonlinear prediction, with its gradient. Sized once by resize(); evaluate()
-/// and gauss_newton_diagonal() are allocation-free. Copyable (tests evaluate copies).
-class NmpcCost {
- public:
-  NmpcCost() = default;
-  explicit NmpcCost(int horizon) { resize(horizon); }
-  /// Allocates for horizon N: 2N inputs; problem().reference_m becomes 2 x N.
-  void resize(int horizon);
-  int horizon() const { return horizon_; }
-
-  NmpcProblem& problem() { return problem_; }
-  const NmpcProblem& problem() const { return problem_; }
-
-  /// J(u) with every constant; gradient (2N, may be null) dJ/du by the adjoint recursion.
-  /// u and gradient: 2N doubles, u = (v_0, omega_0, v_1, ...).
-  double evaluate(const double* u, double* gradient);
-  double evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* gradient = nullptr);
-
-  /// Diagonal of the Gauss-Newton Hessian 2 (G'G + diag(lambda)) of J at u, G = d y_hat / d u
-  /// (forward sensitivities, O(N^2)). diagonal: 2N doubles.
-  void gauss_newton_diagonal(const double* u, double* diagonal);
-
-  /// Predicted corrected outputs y_hat_i (2 x N) of the last evaluate() call.
-  const Eigen::Matrix2Xd& predicted_outputs() const { return outputs_m_; }
-
- private:
-  /// s_1..s_N from u into states_, the step Jacobians into d_state_ / d_input_.
-  void forward(const double* u);
-
-  int horizon_ = 0;
-  NmpcProblem problem_;
-  Eigen::Matrix3Xd states_;     // 3 x (N+1): s_0..s_N
-  Eigen::Matrix3Xd d_state_;    // 3 x 3N: block i-1 = d s_i / d s_{i-1}
-  Eigen::Matrix3Xd d_input_;    // 3 x 2N: block i-1 = d s_i / d u_{i-1}
-  Eigen::Matrix2Xd outputs_m_;  // 2 x N: y_hat_i
-};
 
 /// NMPC controller (ControllerKind::kNmpc). Allocation: the constructor allocates every
 /// workspace and the nlopt_opt (with its constraints); step() allocates nothing of ours, but
@@ -101,7 +56,7 @@ class NmpcCost {
 /// d = P(z - grad_z J) - z onto (40), in the scaled variables, has ||d||_inf <= kKktTol (computed
 /// exactly, as the QP min 0.5||d||^2 + grad_z' d over the shifted constraints, with our active-set
 /// solver). d = 0 is exactly the KKT conditions of (39)-(40).
-class NmpcController final : public FormationController {
+class NmpcController final : public ControllerBase {
  public:
   /// config.kind must be kNmpc and config.mpc.horizon >= 1 (std::invalid_argument otherwise).
   explicit NmpcController(const ControllerConfig& config);
@@ -109,22 +64,10 @@ class NmpcController final : public FormationController {
   NmpcController(const NmpcController&) = delete;
   NmpcController& operator=(const NmpcController&) = delete;
 
-  ControllerKind kind() const override { return config_.kind; }
-  void start(const Eigen::Vector2d& measured_position_m, double initial_speed_mps,
-             double initial_turn_rate_rps) override;
-  void retarget(int k, const Eigen::Vector2d& measured_position_m,
-                const Eigen::Vector2d& target_m) override;
   /// Control step k at t_k = k dt. Nothing of ours allocates (NLopt does, see above).
   StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
 
-  Eigen::Vector2d reference_position(double t_s) const override { return reference_.position(t_s); }
-  const ExponentialReference& reference() const { return reference_; }
-  /// No model set: empty.
-  const std::vector<CharacteristicPoint>& model_points() const override { return no_points_; }
-  const Eigen::VectorXd& first_transition_weights() const override { return no_weights_; }
 
-  /// The whole plan of the last successful solve, u = (v_0, omega_0, ...).
-  const Eigen::VectorXd& plan() const { return plan_; }
   /// The cost of the last step (its problem data: s_0, e(k), v_l, v_prev, references).
   const NmpcCost& cost() const { return cost_; }
   /// The point NLopt returned at the last step (its best feasible point), applied or not.
@@ -144,11 +87,10 @@ class NmpcController final : public FormationController {
   /// residuals 10x those of the xtol stops. xtol_rel (mpc.nmpc_tolerance) alone ends every solve
   /// there (XTOL_REACHED: SLSQP's iterates stop moving).
   static constexpr double kFtolRel = 0.0;
-  /// NLopt's feasibility tolerance of the speed-step rows, relative (1 + dv), as in
-  /// qp/nlopt_solver.hpp.
-  static constexpr double kConstraintTol = 1e-10;
-  /// An "optimal" point outside (40) by more than this (1 + |side|) is kSolverFailure.
-  static constexpr double kFeasibilityCheckTol = 1e-6;
+  /// NLopt's feasibility tolerance of the speed-step rows, relative (1 + dv), and the check of
+  /// an "optimal" point against (40): the tolerances of qp/nlopt_glue.hpp.
+  static constexpr double kConstraintTol = qp::kNloptConstraintTol;
+  static constexpr double kFeasibilityCheckTol = qp::kNloptFeasibilityCheckTol;
   /// ROUNDOFF_LIMITED is accepted when ||d||_inf <= kKktTol in the scaled variables (unit
   /// Gauss-Newton curvature, so J is then within about 0.5 kKktTol^2 of a stationary value).
   /// The points SLSQP ends on with XTOL_REACHED measure up to ~1e-4 (median ~1e-8, p99 ~3e-6)
@@ -164,8 +106,6 @@ class NmpcController final : public FormationController {
   bool feasible(const Eigen::VectorXd& u, double tol) const;
   double criticality();
 
-  ControllerConfig config_;
-  ExponentialReference reference_;
   NmpcCost cost_;
   nlopt_opt_s* opt_ = nullptr;
   int evaluations_ = 0;
@@ -179,21 +119,6 @@ class NmpcController final : public FormationController {
   qp::QpProblem kkt_qp_;
   qp::QpSolution kkt_solution_;
   std::unique_ptr<qp::ActiveSetSolver> kkt_solver_;
-
-  std::vector<CharacteristicPoint> no_points_;
-  Eigen::VectorXd no_weights_;
-
-  // Feedback correction (37): the previous step's measured state, input and leader speed.
-  bool has_previous_ = false;
-  RelativeState previous_state_ = RelativeState::Zero();
-  double previous_leader_speed_mps_ = 0.0;
-  double previous_speed_mps_ = 0.0;  // v_prev of (39)-(40)
-  double previous_turn_rate_rps_ = 0.0;
-
-  // The last successful plan and how many steps ago it was made.
-  Eigen::VectorXd plan_;
-  bool has_plan_ = false;
-  int steps_since_plan_ = 0;
 };
 
 }  // namespace formation

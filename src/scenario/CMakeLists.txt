@@ -3,8 +3,8 @@
 add_library(formation_scenario scenario.cpp)
 add_library(formation::scenario ALIAS formation_scenario)
 target_include_directories(formation_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
-# scenario.hpp holds the plant's and the controllers' settings (model/plant.hpp,
-# mpc/mpc_settings.hpp) and Eigen vectors.
+# scenario.hpp holds the plant's and the controllers' settings and names (model/plant.hpp,
+# mpc/mpc_settings.hpp, mpc/controller_kind.hpp) and Eigen vectors.
 target_link_libraries(formation_scenario PUBLIC formation::mpc formation::model Eigen3::Eigen
                       PRIVATE formation_warnings)
 target_compile_features(formation_scenario PUBLIC cxx_std_17)

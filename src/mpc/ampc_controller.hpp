@@ -1,0 +1,42 @@
+#pragma once
+// AMPC (controller `ampc`, docs/model.md): every step one affine model of the relative kinematics,
+// linearized at the measured state and the previous input (linearize_relative_kinematics,
+// model/linear_model.hpp), used for the whole horizon; condensed with AffineCondensedQp and solved
+// as one QP (mpc/qp_step.hpp), with the cost (39) and constraints (40) of SMPC and MMPC.
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "model/linear_model.hpp"
+#include "model/relative.hpp"
+#include "mpc/affine_condensed_qp.hpp"
+#include "mpc/controller.hpp"
+#include "mpc/controller_base.hpp"
+#include "mpc/qp_step.hpp"
+#include "mpc/step_memory.hpp"
+#include "qp/qp_problem.hpp"
+#include "reference/reference.hpp"
+
+namespace formation {
+
+class AmpcController final : public ControllerBase {
+ public:
+  /// config.kind kAmpc (std::invalid_argument otherwise), with the QP backend `solver`.
+  /// Allocates every workspace (QP, condensing, solver).
+  AmpcController(const ControllerConfig& config, std::unique_ptr<qp::QpSolver> solver);
+
+  /// Control step k at t_k = k dt with the measured (x, y, psi). Allocation-free.
+  StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
+
+
+ private:
+  void on_start() override { qp_step_.clear_warm_start(); }  // a new run starts cold
+
+  AffineCondensedQp affine_condensed_;
+  AffinePrediction affine_prediction_;  // one model for every transition
+  QpStep qp_step_;
+  LinearModel previous_model_{};  // the model of the last step, for (37)
+};
+
+}  // namespace formation
