@@ -1,9 +1,12 @@
-# scenario_io: scenario YAML loading (SPEC section 5): a source-located YAML tree built from
-# yaml-cpp's event stream (yaml_tree), the schema and its validation (scenario_schema), include
-# resolution and --set overrides (scenario_loader), and the resolved-YAML printer.
+# scenario_io: scenario YAML loading (docs/scenario-format.md): a source-located YAML tree built
+# from yaml-cpp's event stream (yaml_tree), typed values (scenario_values), the one schema table
+# (scenario_schema), reading it into a validated Scenario (scenario_reader), include resolution and
+# --set overrides (scenario_loader), and the resolved-YAML printer (scenario_printer).
 add_library(formation_scenario_io
     ${CMAKE_CURRENT_LIST_DIR}/yaml_tree.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/scenario_values.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scenario_schema.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/scenario_reader.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scenario_loader.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scenario_printer.cpp)
 add_library(formation::scenario_io ALIAS formation_scenario_io)

@@ -1,6 +1,7 @@
-// Scenario loading (SPEC section 5): read the file, resolve includes (merged in list order, later
-// wins, this file last; nested; cycles are errors), apply --set overrides, then read and validate
-// the merged tree (scenario_schema.cpp). Precedence: defaults < includes < the file < --set.
+// Scenario loading (docs/scenario-format.md): read the file, resolve includes (merged in list
+// order, later wins, this file last; nested; cycles are errors), apply --set overrides (key paths
+// checked against the schema table), then read and validate the merged tree (scenario_reader.cpp).
+// Precedence: defaults < includes < the file < --set.
 
 #include "io/scenario_loader.hpp"
 
@@ -130,7 +131,7 @@ Node resolve_includes(const std::string& text, const std::string& origin, const 
       Node child = resolve_includes(*included, shown, full.parent_path(), chain);
       chain.canonical.pop_back();
       chain.shown.pop_back();
-      child.erase("name");  // SPEC section 5: `name` is not inherited
+      child.erase("name");  // `name` is not inherited (docs/scenario-format.md)
       yaml::merge_into(merged, child);
     }
   }

@@ -126,7 +126,7 @@ FollowerPlantState advance_follower(const FollowerPlantState& state, double comm
                          state.turn_rate_rps != commanded_turn_rate_rps;
   FollowerPlantState next;
   if (!speed_lags && !turn_lags) {
-    // The ideal plant of SPEC section 2 (the chord form), bit for bit.
+    // The ideal plant of docs/model.md (the chord form), bit for bit.
     next.pose = propagate_exact(state.pose, commanded_speed_mps, commanded_turn_rate_rps, h_s);
     next.speed_mps = commanded_speed_mps;
     next.turn_rate_rps = commanded_turn_rate_rps;

@@ -1,5 +1,5 @@
 #pragma once
-// The follower's plant with model mismatch (issue 6): optional first-order autopilot lags on its
+// The follower's plant with model mismatch (docs/model.md): optional first-order autopilot lags on its
 // airspeed and yaw rate, and a constant wind carrying both aircraft. The controllers keep the
 // kinematic model (4); only the simulated aircraft see this.
 //
@@ -11,19 +11,32 @@
 // differs from it by the drift angle.
 
 #include <Eigen/Core>
+#include <optional>
 
+#include "model/settings_error.hpp"
 #include "model/unicycle.hpp"
 
 namespace formation {
 
-/// `plant:` of the scenario. Preconditions (checked by the loader): time constants finite, >= 0.
+/// `plant:` of the scenario. validate(): time constants finite and >= 0, wind finite.
 struct PlantSettings {
+  static constexpr NumberRange kTimeConstantRange = kNonNegative;
+
   double speed_time_constant_s = 0.0;      // T_v of the airspeed autopilot; 0 = no lag
   double turn_rate_time_constant_s = 0.0;  // T_w of the yaw-rate autopilot; 0 = no lag
   Eigen::Vector2d wind_mps = Eigen::Vector2d::Zero();  // world frame (x east, y north)
 
-  /// No lag and no wind: the ideal plant of SPEC section 2.
+  /// No lag and no wind: the ideal plant of docs/model.md.
   bool ideal() const;
+
+  std::optional<SettingsError> validate() const {
+    if (auto e = check_number("speed_time_constant_s", speed_time_constant_s, kTimeConstantRange)) return e;
+    if (auto e = check_number("turn_rate_time_constant_s", turn_rate_time_constant_s, kTimeConstantRange)) {
+      return e;
+    }
+    if (auto e = check_number("wind_mps[0]", wind_mps[0])) return e;
+    return check_number("wind_mps[1]", wind_mps[1]);
+  }
 };
 
 /// The follower's simulated airframe: its pose plus the lag states, the actual airspeed and yaw

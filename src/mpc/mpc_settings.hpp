@@ -1,35 +1,67 @@
 #pragma once
-// Settings of the controllers (SPEC sections 3 and 5). Plain structs with the defaults of SPEC
-// section 5; validation lives with the scenario loader, which names the offending key.
+// Settings of the controllers (docs/model.md; keys in docs/scenario-format.md). Plain structs
+// with their defaults; each validates itself (validate(): the offending field and what was
+// expected) against the range constants beside it, which the scenario loader and
+// `formation-sim schema` quote too.
 
+#include <optional>
 #include <string>
+
+#include "model/settings_error.hpp"
 
 namespace formation {
 
-/// Which reference axis the characteristic points are computed on (SPEC section 3).
+/// Which reference axis the characteristic points are computed on (docs/model.md).
 enum class ModelAxis { kAuto, kX, kY };
 /// Linearization point of the single-model MPC.
 enum class SmpcPoint { kTarget, kInitial };
 /// QP backend.
 enum class SolverKind { kActiveSet, kNlopt };
-/// What MMPC's fuzzy weights are computed from (issue 6): `time`, the paper's tangent error of
+/// What MMPC's fuzzy weights are computed from: `time`, the paper's tangent error of
 /// the reference at tau_i = t_k + i dt (32); `state`, the distance of the predicted relative
 /// position from each characteristic point.
 enum class Schedule { kTime, kState };
 
 struct ReferenceSettings {
+  static constexpr NumberRange kXiRange = open_range(0.0, 1.0);
+
   double xi = 0.88;  // (16), in (0, 1); per second
+
+  std::optional<SettingsError> validate() const { return check_number("xi", xi, kXiRange); }
 };
 
 struct LimitsSettings {
-  double speed_min_mps = 35.0;
+  static constexpr NumberRange kSpeedStepRange = kPositive;
+
+  double speed_min_mps = 35.0;  // [min, max] with min < max
   double speed_max_mps = 45.0;
-  double turn_rate_min_rps = -0.1;
+  double turn_rate_min_rps = -0.1;  // [min, max] with min < max
   double turn_rate_max_rps = 0.1;
   double speed_step_mps = 0.5;  // dv of (40): |v_i - v_{i-1}| <= dv, per sample
+
+  std::optional<SettingsError> validate() const {
+    if (auto e = check_interval("speed_min_mps", speed_min_mps, "speed_max_mps", speed_max_mps)) return e;
+    if (auto e = check_interval("turn_rate_min_rps", turn_rate_min_rps, "turn_rate_max_rps",
+                                turn_rate_max_rps)) {
+      return e;
+    }
+    return check_number("speed_step_mps", speed_step_mps, kSpeedStepRange);
+  }
+  /// An initial speed the limits allow.
+  bool allows_speed(double speed_mps) const {
+    return !(speed_mps < speed_min_mps || speed_mps > speed_max_mps);
+  }
 };
 
 struct MpcSettings {
+  static constexpr NumberRange kHorizonRange = closed_range(1, 200);
+  static constexpr NumberRange kLambdaRange = kNonNegative;
+  static constexpr NumberRange kEMaxRange = kPositive;
+  static constexpr NumberRange kMaxModelsRange = at_least(1);
+  static constexpr NumberRange kIterationsRange = at_least(1);  // either backend, and NMPC's
+  static constexpr NumberRange kNmpcMaxTimeRange = kNonNegative;
+  static constexpr NumberRange kNmpcToleranceRange = kPositive;
+
   int horizon = 5;              // N, samples
   double lambda_speed = 1.0;    // lambda_1 of (39)
   double lambda_turn = 1000.0;  // lambda_2 of (39)
@@ -38,15 +70,17 @@ struct MpcSettings {
   SmpcPoint smpc_point = SmpcPoint::kTarget;
   SolverKind solver = SolverKind::kActiveSet;
   int max_models = 64;
-  int qp_max_iterations = 1000;  // iteration cap of either backend (not in SPEC; a safety net)
+  int qp_max_iterations = 1000;  // iteration cap of either backend (a safety net)
   bool warm_start = true;  // mpc.warm_start: start each QP from the previous step's active set
   Schedule schedule = Schedule::kTime;  // mpc.schedule (MMPC only)
-  // NMPC (issue 6): NLopt SLSQP on the nonlinear prediction, bounded by evaluations and time.
+  // NMPC: NLopt SLSQP on the nonlinear prediction, bounded by evaluations and time.
   int nmpc_max_iterations = 200;   // mpc.nmpc_max_iterations: cost evaluations per step
   double nmpc_max_time_s = 0.5;    // mpc.nmpc_max_time: wall-clock cap per step (0 = none); far
                                    // above a solve (0.1 ms at N = 5, 7 ms at N = 20, 80 ms at
                                    // N = 40), so it only stops a stalled machine
   double nmpc_tolerance = 1e-10;   // mpc.nmpc_tolerance: relative tolerance on u (xtol_rel)
+
+  std::optional<SettingsError> validate() const;
 };
 
 inline const char* to_string(ModelAxis axis) {
@@ -64,6 +98,30 @@ inline const char* to_string(Schedule schedule) {
 }
 inline const char* to_string(SolverKind solver) {
   return solver == SolverKind::kNlopt ? "nlopt" : "active_set";
+}
+
+inline std::optional<SettingsError> MpcSettings::validate() const {
+  if (auto e = check_integer("horizon", horizon, kHorizonRange)) return e;
+  if (auto e = check_number("lambda_speed", lambda_speed, kLambdaRange)) return e;
+  if (auto e = check_number("lambda_turn", lambda_turn, kLambdaRange)) return e;
+  if (auto e = check_number("e_max_m", e_max_m, kEMaxRange)) return e;
+  if (model_axis != ModelAxis::kAuto && model_axis != ModelAxis::kX && model_axis != ModelAxis::kY) {
+    return SettingsError{"model_axis", "one of auto, x, y", std::to_string(static_cast<int>(model_axis)), ""};
+  }
+  if (smpc_point != SmpcPoint::kTarget && smpc_point != SmpcPoint::kInitial) {
+    return SettingsError{"smpc_point", "one of target, initial", std::to_string(static_cast<int>(smpc_point)), ""};
+  }
+  if (solver != SolverKind::kActiveSet && solver != SolverKind::kNlopt) {
+    return SettingsError{"solver", "one of active_set, nlopt", std::to_string(static_cast<int>(solver)), ""};
+  }
+  if (auto e = check_integer("max_models", max_models, kMaxModelsRange)) return e;
+  if (auto e = check_integer("qp_max_iterations", qp_max_iterations, kIterationsRange)) return e;
+  if (schedule != Schedule::kTime && schedule != Schedule::kState) {
+    return SettingsError{"schedule", "one of time, state", std::to_string(static_cast<int>(schedule)), ""};
+  }
+  if (auto e = check_integer("nmpc_max_iterations", nmpc_max_iterations, kIterationsRange)) return e;
+  if (auto e = check_number("nmpc_max_time_s", nmpc_max_time_s, kNmpcMaxTimeRange)) return e;
+  return check_number("nmpc_tolerance", nmpc_tolerance, kNmpcToleranceRange);
 }
 
 }  // namespace formation
