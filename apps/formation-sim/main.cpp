@@ -1,11 +1,12 @@
 // formation-sim: batch simulator of leader-follower UAV formation flight under MPC.
-// Usage: see SPEC section 6, or `formation-sim --help`.
+// Usage: `formation-sim --help`; scenario keys: `formation-sim schema` (docs/scenario-format.md).
 
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "analysis_commands.hpp"
 #include "run_command.hpp"
+#include "schema_command.hpp"
 #include "version.hpp"
 
 int main(int argc, char** argv) {
@@ -29,6 +30,10 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = app.add_subcommand("check", "validate; print the resolved scenario");
   check_cmd->add_option("scenario", check_path, "scenario YAML file")->required();
   check_cmd->add_option("--set", check_overrides, "KEY=VALUE override")->take_all();
+
+  CLI::App* schema_cmd = app.add_subcommand(
+      "schema",
+      "print every scenario key (type, units, default, range, description) as a Markdown table");
 
   const std::function<int()> run_analysis = formation::add_analysis_commands(app);
 
@@ -54,5 +59,6 @@ int main(int argc, char** argv) {
     return formation::run_command(run);
   }
   if (*check_cmd) return formation::check_command(check_path, check_overrides);
+  if (*schema_cmd) return formation::schema_command();
   return run_analysis();
 }

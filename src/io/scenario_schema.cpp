@@ -250,7 +250,7 @@ const Fields<LeaderSettings>& leader_fields() {
   using S = LeaderSettings;
   static const Fields<S> fields = finish<S>({
       point<S>("position", &S::position_m, "position_m", "m", "initial position (world frame, x east, y north)"),
-      angle<S>("heading", &S::heading_rad, "heading_rad", "rad", "initial heading (0 = east, counter-clockwise)"),
+      angle<S>("heading", &S::heading_rad, "heading_rad", "rad", "initial heading, from the x axis"),
       required(number<S>("speed", &S::speed_mps, "speed_mps", "m/s", S::kSpeedRange, "initial speed")),
       list<S>("path", segment_schema(), "[] (straight)", "segments flown in order; straight after the last"),
   });
@@ -383,7 +383,7 @@ const Fields<MpcSettings>& mpc_fields() {
       number<S>("lambda_turn", &S::lambda_turn, "lambda_turn", "", S::kLambdaRange,
                 "weight lambda_2 of the turn-rate change in the cost (39)"),
       number<S>("e_max", &S::e_max_m, "e_max_m", "m", S::kEMaxRange,
-                "E_max of the fuzzy weights (32) and of the characteristic points"),
+                "E_max of the fuzzy weights (32)"),
       choice<S>("model_axis", &S::model_axis, "model_axis",
                 std::array<ModelAxis, 3>{ModelAxis::kAuto, ModelAxis::kX, ModelAxis::kY},
                 "reference axis the characteristic points are computed on"),
@@ -475,7 +475,7 @@ const Fields<Scenario>& top_fields() {
                    "files merged under this one in order (later wins; relative to this file)"),
         with_range(required(number<S>("duration", &S::duration_s, "duration_s", "s", S::kDurationRange,
                                       "simulated time")),
-                   "> 0, a multiple of dt, at most 1e7 steps"),
+                   "> 0, a multiple of dt, at most " + format_value(S::kMaxSteps) + " steps"),
         number<S>("dt", &S::dt_s, "dt_s", "s", S::kDtRange, "sampling period"),
         seed,
         section<S>("leader", leader_schema(), "", "the leader's initial state and program"),
@@ -598,7 +598,7 @@ std::string cell(const std::string& text) {
     if (c == '|') out += "\\";
     out += c;
   }
-  return out.empty() ? " " : out;
+  return out;
 }
 
 }  // namespace

@@ -5,3 +5,10 @@ formation_add_test(test_scenario_io
         ${CMAKE_CURRENT_LIST_DIR}/scenario_loader_test.cpp
         ${CMAKE_CURRENT_LIST_DIR}/scenario_bad_input_test.cpp
     LIBS formation::scenario_io)
+
+# docs/scenario-format.md's generated key table is exactly `formation-sim schema`
+# (scripts/update_schema_doc.sh rewrites it).
+add_test(NAME schema_doc_up_to_date
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/schema_doc_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR}/docs/scenario-format.md)
+set_tests_properties(schema_doc_up_to_date PROPERTIES LABELS "cli" TIMEOUT 60)
