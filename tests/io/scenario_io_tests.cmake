@@ -1,9 +1,12 @@
-# scenario_io tests: loading, defaults, includes, --set, round trip, and the bad-input corpus
-# (tests/bad_input/*.yaml, one mistake per file, each with its expected message).
+# scenario_io tests: loading, defaults, includes, --set, round trip, the bad-input corpus
+# (tests/bad_input/*.yaml, one mistake per file, each with its expected message), the schema table
+# against the loader, and the settings structs' validate().
 formation_add_test(test_scenario_io
     SOURCES
         ${CMAKE_CURRENT_LIST_DIR}/scenario_loader_test.cpp
         ${CMAKE_CURRENT_LIST_DIR}/scenario_bad_input_test.cpp
+        ${CMAKE_CURRENT_LIST_DIR}/scenario_schema_test.cpp
+        ${CMAKE_CURRENT_LIST_DIR}/settings_validate_test.cpp
     LIBS formation::scenario_io)
 
 # docs/scenario-format.md's generated key table is exactly `formation-sim schema`
