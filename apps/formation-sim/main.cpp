@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   CLI::App* schema_cmd = app.add_subcommand(
       "schema",
       "print every scenario key (type, units, default, range, description) as a Markdown table");
+  schema_cmd->footer(
+      "One row per key, by dotted path (mpc.horizon, leader.path[].turn_rate, followers[].name);\n"
+      "angle keys also as their _deg twin. docs/scenario-format.md holds the same table.");
 
   const std::function<int()> run_analysis = formation::add_analysis_commands(app);
 
