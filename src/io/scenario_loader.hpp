@@ -1,8 +1,8 @@
 #pragma once
-// Reads a scenario YAML file (docs/scenario-format.md) into a resolved Scenario: includes merged in list
-// order (later wins, this file last), defaults filled in, --set overrides applied last, every
-// value validated. Any problem throws InputError with file:line:column, key path, expected and
-// found.
+// Reads a scenario YAML file (docs/scenario-format.md) into a resolved Scenario: includes merged
+// in list order (later wins, this file last), defaults filled in, --set overrides applied last,
+// every value validated. Any problem throws InputError with file:line:column, key path, expected
+// and found.
 
 #include <map>
 #include <string>

@@ -18,7 +18,8 @@ using scenario_schema::Fields;
 
 /// "INDENT key: value" lines of the keys with a printer; `by_hand(name)` for the others.
 template <class S, class Hand>
-void block(std::string& out, const Fields<S>& fields, const S& value, const std::string& indent, Hand&& by_hand) {
+void block(std::string& out, const Fields<S>& fields, const S& value, const std::string& indent,
+           Hand&& by_hand) {
   for (const auto& field : fields) {
     if (!field.print) {
       by_hand(field.key.name);
@@ -73,14 +74,16 @@ void print_followers(std::string& out, const std::vector<FollowerSpec>& follower
     std::string item;
     block(item, scenario_schema::followers_item_fields(), f, "    ", [&](const std::string& name) {
       if (name != "limits") unprinted(name);
-      if (f.own_limits) item += "    limits: " + flow(scenario_schema::limits_fields(), f.limits) + "\n";
+      if (f.own_limits)
+        item += "    limits: " + flow(scenario_schema::limits_fields(), f.limits) + "\n";
     });
     out += "  - " + item.substr(4);
   }
 }
 
 template <class S>
-void print_section(std::string& out, const std::string& name, const Fields<S>& fields, const S& value) {
+void print_section(std::string& out, const std::string& name, const Fields<S>& fields,
+                   const S& value) {
   out += name + ":\n";
   block(out, fields, value, "  ");
 }
@@ -102,16 +105,19 @@ std::string to_yaml(const Scenario& s) {
       return;
     }
     if (name == "formation") {
-      if (!s.has_follower_list || s.has_formation_target) print_section(out, name, schema::formation_fields(), s);
+      if (!s.has_follower_list || s.has_formation_target)
+        print_section(out, name, schema::formation_fields(), s);
       return;
     }
     if (name == "events") {
       if (s.events.empty()) return;
       out += "events:\n";
-      for (const FormationEvent& e : s.events) out += "  - " + flow(schema::event_fields(), e) + "\n";
+      for (const FormationEvent& e : s.events)
+        out += "  - " + flow(schema::event_fields(), e) + "\n";
       return;
     }
-    if (name == "reference") return print_section(out, name, schema::reference_fields(), s.reference);
+    if (name == "reference")
+      return print_section(out, name, schema::reference_fields(), s.reference);
     if (name == "limits") return print_section(out, name, schema::limits_fields(), s.limits);
     if (name == "mpc") return print_section(out, name, schema::mpc_fields(), s.mpc);
     if (name == "plant") return print_section(out, name, schema::plant_fields(), s.plant);

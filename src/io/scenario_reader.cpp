@@ -69,7 +69,8 @@ class Section {
       const std::string deg_key = key.name + "_deg";
       const Node* deg = get(deg_key);
       if (plain != nullptr && deg != nullptr) {
-        fail(deg->where, path(deg_key), "only one of " + path(key.name) + " and " + path(deg_key), "both");
+        fail(deg->where, path(deg_key), "only one of " + path(key.name) + " and " + path(deg_key),
+             "both");
       }
       if (deg != nullptr) return Given{deg, path(deg_key), kRadPerDeg};
     }
@@ -100,11 +101,13 @@ void read_fields(const Section& section, const Fields<S>& fields, S& out) {
 
 /// Reports a validate() error at the key whose value set the field, with the value as written.
 template <class S>
-void check(const Section& section, const Fields<S>& fields, const std::optional<SettingsError>& error) {
+void check(const Section& section, const Fields<S>& fields,
+           const std::optional<SettingsError>& error) {
   if (!error) return;
   const std::string note = error->note.empty() ? "" : " (" + error->note + ")";
   for (const Field<S>& field : fields) {
-    if (std::find(field.members.begin(), field.members.end(), error->field) == field.members.end()) continue;
+    if (std::find(field.members.begin(), field.members.end(), error->field) == field.members.end())
+      continue;
     if (const auto given = section.given(field.key)) {
       fail(given->node->where, given->path, error->expected, as_written(*given->node) + note);
     }
@@ -130,7 +133,8 @@ void read_leader(const Section& s, LeaderSettings& leader) {
       const Node& item = path->items[i];
       const std::string item_path = s.path("path") + "[" + std::to_string(i) + "]";
       if (!item.is_map()) {
-        fail(item.where, item_path, "a segment map {duration, turn_rate, speed}", yaml::describe(item));
+        fail(item.where, item_path, "a segment map {duration, turn_rate, speed}",
+             yaml::describe(item));
       }
       const Section seg(&item, segment_schema(), item_path, item.where);
       LeaderSegment segment;
@@ -160,11 +164,14 @@ void check_follower_position(const Section& s) {
 void check_follower_speed(const Section& s, const Section& leader, const LimitsSettings& limits,
                           const std::string& limits_path, const FollowerSettings& follower) {
   if (limits.allows_speed(follower.speed_mps)) return;
-  const std::string expected = "a speed within " + limits_path + " [" + format_value(limits.speed_min_mps) + ", " +
+  const std::string expected = "a speed within " + limits_path + " [" +
+                               format_value(limits.speed_min_mps) + ", " +
                                format_value(limits.speed_max_mps) + "]";
-  if (const Node* speed = s.get("speed")) fail(speed->where, s.path("speed"), expected, yaml::describe(*speed));
+  if (const Node* speed = s.get("speed"))
+    fail(speed->where, s.path("speed"), expected, yaml::describe(*speed));
   const Node& from = leader.require("speed", "a number > 0");
-  fail(from.where, s.path("speed"), expected, yaml::describe(from) + " (the default, leader.speed)");
+  fail(from.where, s.path("speed"), expected,
+       yaml::describe(from) + " (the default, leader.speed)");
 }
 
 /// `followers:`: a non-empty list of maps, names unique. Targets default to formation.target.
@@ -178,18 +185,21 @@ void read_followers(const Node& list, const Scenario& scenario, const Section& l
     const Node& item = list.items[i];
     const std::string item_path = "followers[" + std::to_string(i) + "]";
     if (!item.is_map()) {
-      fail(item.where, item_path, "a follower map {name, relative, target, ...}", yaml::describe(item));
+      fail(item.where, item_path, "a follower map {name, relative, target, ...}",
+           yaml::describe(item));
     }
     const Section f(&item, followers_item_schema(), item_path, item.where);
     FollowerSpec spec;
     const Node& name = f.require("name", "a name of letters, digits and _");
     spec.name = read_string(name, f.path("name"));
     if (!FollowerSpec::valid_name(spec.name)) {
-      fail(name.where, f.path("name"), "a name of letters, digits and _ (not 'leader')", yaml::describe(name));
+      fail(name.where, f.path("name"), "a name of letters, digits and _ (not 'leader')",
+           yaml::describe(name));
     }
     for (const FollowerSpec& other : out) {
       if (other.name == spec.name) {
-        fail(name.where, f.path("name"), "a name no other follower has", yaml::describe(name) + " again");
+        fail(name.where, f.path("name"), "a name no other follower has",
+             yaml::describe(name) + " again");
       }
     }
     spec.limits = scenario.limits;
@@ -208,7 +218,8 @@ void read_followers(const Node& list, const Scenario& scenario, const Section& l
     check(f, followers_item_fields(), nested("initial.", spec.initial.validate()));
     check_follower_speed(f, leader, spec.limits, limits_path, spec.initial);
     if (f.get("target") == nullptr && !scenario.has_formation_target) {
-      fail(f.where(), f.path("target"), "[x, y] (or formation.target for every follower)", kMissing);
+      fail(f.where(), f.path("target"), "[x, y] (or formation.target for every follower)",
+           kMissing);
     }
     check(f, followers_item_fields(), spec.validate());
     out.push_back(std::move(spec));
@@ -233,17 +244,20 @@ void read_events(const Node& list, const Scenario& scenario, std::vector<Formati
     const Node& time = e.require("time", "a time in [0, duration) s");
     read_checked(e, event_fields(), event);
     if (!(event.time_s < scenario.duration_s)) {
-      fail(time.where, e.path("time"), "a time in [0, duration = " + format_value(scenario.duration_s) + ") s",
+      fail(time.where, e.path("time"),
+           "a time in [0, duration = " + format_value(scenario.duration_s) + ") s",
            yaml::describe(time));
     }
-    event.step = static_cast<int>(std::ceil(event.time_s / scenario.dt_s - Scenario::kStepTolerance));
+    event.step =
+        static_cast<int>(std::ceil(event.time_s / scenario.dt_s - Scenario::kStepTolerance));
     if (event.step < 0) event.step = 0;
     std::string names;
     for (const FollowerSpec& f : scenario.followers) names += (names.empty() ? "" : ", ") + f.name;
     if (const Node* n = e.get("follower")) {
       bool known = false;
       for (const FollowerSpec& f : scenario.followers) known = known || f.name == event.follower;
-      if (!known) fail(n->where, e.path("follower"), "a follower name (" + names + ")", yaml::describe(*n));
+      if (!known)
+        fail(n->where, e.path("follower"), "a follower name (" + names + ")", yaml::describe(*n));
     } else if (!scenario.has_follower_list) {
       event.follower = scenario.followers.front().name;
     } else {
@@ -267,7 +281,8 @@ void read_controllers(const Node& n, std::vector<std::string>& out) {
   std::string names;
   for (const std::string& name : known) names += (names.empty() ? "" : ", ") + name;
   if (!n.is_sequence() || n.items.empty()) {
-    fail(n.where, "controllers", "a non-empty list of controller names (" + names + ")", yaml::describe(n));
+    fail(n.where, "controllers", "a non-empty list of controller names (" + names + ")",
+         yaml::describe(n));
   }
   out.clear();
   for (std::size_t i = 0; i < n.items.size(); ++i) {
@@ -352,7 +367,8 @@ Scenario read_scenario(const Node& root, const std::string& default_name) {
 
   // Everything was checked key by key above; this is the whole-scenario rule set a library user
   // gets, kept as a net.
-  if (const auto error = scenario.validate()) fail(root.where, error->field, error->expected, error->found);
+  if (const auto error = scenario.validate())
+    fail(root.where, error->field, error->expected, error->found);
   return scenario;
 }
 

@@ -36,21 +36,25 @@ Field<S> make_field(std::string name, std::string type, std::string units, std::
 template <class S>
 Field<S> number(std::string name, double S::*member, const char* member_name, std::string units,
                 const NumberRange& range, std::string description) {
-  Field<S> f = make_field<S>(std::move(name), "number", std::move(units), std::move(description), {member_name});
+  Field<S> f = make_field<S>(std::move(name), "number", std::move(units), std::move(description),
+                             {member_name});
   f.key.number_range = &range;
   f.key.range = range_text(range);
   const std::string expected = f.key.expected();
   f.read = [member, expected](const Node& node, const std::string& path, double scale, S& out) {
     out.*member = read_number(node, path, expected, scale);
   };
-  f.print = [member](const S& value) -> std::optional<std::string> { return print_number(value.*member); };
+  f.print = [member](const S& value) -> std::optional<std::string> {
+    return print_number(value.*member);
+  };
   return f;
 }
 
 template <class S>
 Field<S> angle(std::string name, double S::*member, const char* member_name, std::string units,
                std::string description) {
-  Field<S> f = number<S>(std::move(name), member, member_name, std::move(units), kAnyNumber, std::move(description));
+  Field<S> f = number<S>(std::move(name), member, member_name, std::move(units), kAnyNumber,
+                         std::move(description));
   f.key.angle = true;
   return f;
 }
@@ -58,20 +62,25 @@ Field<S> angle(std::string name, double S::*member, const char* member_name, std
 template <class S>
 Field<S> integer(std::string name, int S::*member, const char* member_name, std::string units,
                  const NumberRange& range, std::string description) {
-  Field<S> f = make_field<S>(std::move(name), "integer", std::move(units), std::move(description), {member_name});
+  Field<S> f = make_field<S>(std::move(name), "integer", std::move(units), std::move(description),
+                             {member_name});
   f.key.number_range = &range;
   f.key.integer = true;
   f.key.range = range_text(range);
   f.read = [member, &range](const Node& node, const std::string& path, double, S& out) {
     out.*member = read_int(node, path, range);
   };
-  f.print = [member](const S& value) -> std::optional<std::string> { return std::to_string(value.*member); };
+  f.print = [member](const S& value) -> std::optional<std::string> {
+    return std::to_string(value.*member);
+  };
   return f;
 }
 
 template <class S>
-Field<S> boolean(std::string name, bool S::*member, const char* member_name, std::string description) {
-  Field<S> f = make_field<S>(std::move(name), "true or false", "", std::move(description), {member_name});
+Field<S> boolean(std::string name, bool S::*member, const char* member_name,
+                 std::string description) {
+  Field<S> f =
+      make_field<S>(std::move(name), "true or false", "", std::move(description), {member_name});
   f.read = [member](const Node& node, const std::string& path, double, S& out) {
     out.*member = read_bool(node, path);
   };
@@ -82,11 +91,12 @@ Field<S> boolean(std::string name, bool S::*member, const char* member_name, std
 }
 
 template <class S, class E, std::size_t N>
-Field<S> choice(std::string name, E S::*member, const char* member_name, const std::array<E, N>& values,
-                std::string description) {
+Field<S> choice(std::string name, E S::*member, const char* member_name,
+                const std::array<E, N>& values, std::string description) {
   std::string names;
   for (const E value : values) names += (names.empty() ? "" : ", ") + std::string(to_string(value));
-  Field<S> f = make_field<S>(std::move(name), "one of " + names, "", std::move(description), {member_name});
+  Field<S> f =
+      make_field<S>(std::move(name), "one of " + names, "", std::move(description), {member_name});
   const std::string expected = f.key.type;
   f.read = [member, values, expected](const Node& node, const std::string& path, double, S& out) {
     if (node.is_scalar() && yaml::scalar_type(node) == yaml::ScalarType::kString) {
@@ -99,59 +109,70 @@ Field<S> choice(std::string name, E S::*member, const char* member_name, const s
     }
     fail(node.where, path, expected, yaml::describe(node));
   };
-  f.print = [member](const S& value) -> std::optional<std::string> { return std::string(to_string(value.*member)); };
+  f.print = [member](const S& value) -> std::optional<std::string> {
+    return std::string(to_string(value.*member));
+  };
   return f;
 }
 
 template <class S>
-Field<S> point(std::string name, Eigen::Vector2d S::*member, const char* member_name, std::string units,
-               std::string description) {
+Field<S> point(std::string name, Eigen::Vector2d S::*member, const char* member_name,
+               std::string units, std::string description) {
   Field<S> f = make_field<S>(std::move(name), "[x, y]", std::move(units), std::move(description),
                              {std::string(member_name) + "[0]", std::string(member_name) + "[1]"});
   f.read = [member](const Node& node, const std::string& path, double scale, S& out) {
     out.*member = read_vec2(node, path, scale);
   };
-  f.print = [member](const S& value) -> std::optional<std::string> { return print_pair(value.*member); };
+  f.print = [member](const S& value) -> std::optional<std::string> {
+    return print_pair(value.*member);
+  };
   return f;
 }
 
 /// [min, max] into two members; validate() checks min < max.
 template <class S>
-Field<S> interval(std::string name, double S::*lo, const char* lo_name, double S::*hi, const char* hi_name,
-                  std::string units, std::string description) {
-  Field<S> f = make_field<S>(std::move(name), "[min, max]", std::move(units), std::move(description),
-                             {lo_name, hi_name});
+Field<S> interval(std::string name, double S::*lo, const char* lo_name, double S::*hi,
+                  const char* hi_name, std::string units, std::string description) {
+  Field<S> f = make_field<S>(std::move(name), "[min, max]", std::move(units),
+                             std::move(description), {lo_name, hi_name});
   f.key.range = "min < max";
   f.read = [lo, hi](const Node& node, const std::string& path, double scale, S& out) {
     const Eigen::Vector2d range = read_vec2(node, path, scale, "[min, max]");
     out.*lo = range[0];
     out.*hi = range[1];
   };
-  f.print = [lo, hi](const S& value) -> std::optional<std::string> { return print_pair(value.*lo, value.*hi); };
+  f.print = [lo, hi](const S& value) -> std::optional<std::string> {
+    return print_pair(value.*lo, value.*hi);
+  };
   return f;
 }
 
 /// A key read and printed by hand (or by a custom lambda set afterwards).
 template <class S>
 Field<S> special(std::string name, std::string type, std::string units, std::string default_value,
-                 std::string range, std::string description, std::vector<std::string> members = {}) {
-  Field<S> f = make_field<S>(std::move(name), std::move(type), std::move(units), std::move(description),
-                             std::move(members));
+                 std::string range, std::string description,
+                 std::vector<std::string> members = {}) {
+  Field<S> f = make_field<S>(std::move(name), std::move(type), std::move(units),
+                             std::move(description), std::move(members));
   f.key.default_value = std::move(default_value);
   f.key.range = std::move(range);
   return f;
 }
 
 template <class S>
-Field<S> section(std::string name, const SchemaMap& map, std::string default_value, std::string description) {
-  Field<S> f = special<S>(std::move(name), "map", "", std::move(default_value), "", std::move(description));
+Field<S> section(std::string name, const SchemaMap& map, std::string default_value,
+                 std::string description) {
+  Field<S> f =
+      special<S>(std::move(name), "map", "", std::move(default_value), "", std::move(description));
   f.key.section = &map;
   return f;
 }
 
 template <class S>
-Field<S> list(std::string name, const SchemaMap& items, std::string default_value, std::string description) {
-  Field<S> f = special<S>(std::move(name), "list of maps", "", std::move(default_value), "", std::move(description));
+Field<S> list(std::string name, const SchemaMap& items, std::string default_value,
+              std::string description) {
+  Field<S> f = special<S>(std::move(name), "list of maps", "", std::move(default_value), "",
+                          std::move(description));
   f.key.list_items = &items;
   return f;
 }
@@ -215,7 +236,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 std::string controller_list() {
   std::string names;
-  for (const std::string& name : known_controller_names()) names += (names.empty() ? "" : ", ") + name;
+  for (const std::string& name : known_controller_names())
+    names += (names.empty() ? "" : ", ") + name;
   return names;
 }
 
@@ -226,9 +248,9 @@ std::string controller_list() {
 const Fields<LeaderSegment>& segment_fields() {
   using S = LeaderSegment;
   static const Fields<S> fields = [] {
-    Field<S> speed = with_default(
-        number<S>("speed", nullptr, "speed_mps", "m/s", S::kSpeedRange, "new leader speed from the segment's start"),
-        "unchanged");
+    Field<S> speed = with_default(number<S>("speed", nullptr, "speed_mps", "m/s", S::kSpeedRange,
+                                            "new leader speed from the segment's start"),
+                                  "unchanged");
     const std::string expected = speed.key.expected();
     speed.read = [expected](const Node& node, const std::string& path, double, S& out) {
       out.speed_mps = read_number(node, path, expected);
@@ -238,8 +260,10 @@ const Fields<LeaderSegment>& segment_fields() {
       return print_number(*s.speed_mps);
     };
     return finish<S>({
-        required(number<S>("duration", &S::duration_s, "duration_s", "s", S::kDurationRange, "length of the segment")),
-        angle<S>("turn_rate", &S::turn_rate_rps, "turn_rate_rps", "rad/s", "leader's constant turn rate in it"),
+        required(number<S>("duration", &S::duration_s, "duration_s", "s", S::kDurationRange,
+                           "length of the segment")),
+        angle<S>("turn_rate", &S::turn_rate_rps, "turn_rate_rps", "rad/s",
+                 "leader's constant turn rate in it"),
         speed,
     });
   }();
@@ -249,10 +273,14 @@ const Fields<LeaderSegment>& segment_fields() {
 const Fields<LeaderSettings>& leader_fields() {
   using S = LeaderSettings;
   static const Fields<S> fields = finish<S>({
-      point<S>("position", &S::position_m, "position_m", "m", "initial position (world frame, x east, y north)"),
-      angle<S>("heading", &S::heading_rad, "heading_rad", "rad", "initial heading, from the x axis"),
-      required(number<S>("speed", &S::speed_mps, "speed_mps", "m/s", S::kSpeedRange, "initial speed")),
-      list<S>("path", segment_schema(), "[] (straight)", "segments flown in order; straight after the last"),
+      point<S>("position", &S::position_m, "position_m", "m",
+               "initial position (world frame, x east, y north)"),
+      angle<S>("heading", &S::heading_rad, "heading_rad", "rad",
+               "initial heading, from the x axis"),
+      required(
+          number<S>("speed", &S::speed_mps, "speed_mps", "m/s", S::kSpeedRange, "initial speed")),
+      list<S>("path", segment_schema(), "[] (straight)",
+              "segments flown in order; straight after the last"),
   });
   return fields;
 }
@@ -260,10 +288,12 @@ const Fields<LeaderSettings>& leader_fields() {
 const Fields<FollowerSettings>& follower_fields() {
   using S = FollowerSettings;
   static const Fields<S> fields = [] {
-    const auto optional_point = [](std::string name, std::optional<Eigen::Vector2d> S::*member, const char* member_name,
-                                   std::string default_value, std::string description) {
-      Field<S> f = special<S>(std::move(name), "[x, y]", "m", std::move(default_value), "", std::move(description),
-                              {std::string(member_name) + "[0]", std::string(member_name) + "[1]", member_name});
+    const auto optional_point = [](std::string name, std::optional<Eigen::Vector2d> S::*member,
+                                   const char* member_name, std::string default_value,
+                                   std::string description) {
+      Field<S> f = special<S>(
+          std::move(name), "[x, y]", "m", std::move(default_value), "", std::move(description),
+          {std::string(member_name) + "[0]", std::string(member_name) + "[1]", member_name});
       f.read = [member](const Node& node, const std::string& path, double scale, S& out) {
         out.*member = read_vec2(node, path, scale);
       };
@@ -278,9 +308,10 @@ const Fields<FollowerSettings>& follower_fields() {
                        "initial position relative to the leader, in the leader's track frame"),
         optional_point("position", &S::position_m, "position_m", "required unless relative",
                        "initial position in the world frame"),
-        with_default(angle<S>("heading", &S::heading_rad, "heading_rad", "rad", "initial heading"), "leader.heading"),
-        with_range(with_default(number<S>("speed", &S::speed_mps, "speed_mps", "m/s", LeaderSettings::kSpeedRange,
-                                          "initial speed"),
+        with_default(angle<S>("heading", &S::heading_rad, "heading_rad", "rad", "initial heading"),
+                     "leader.heading"),
+        with_range(with_default(number<S>("speed", &S::speed_mps, "speed_mps", "m/s",
+                                          LeaderSettings::kSpeedRange, "initial speed"),
                                 "leader.speed"),
                    "> 0, within limits.speed"),
     });
@@ -293,9 +324,12 @@ const Fields<FollowerSpec>& followers_item_fields() {
   static const Fields<S> fields = [] {
     // The initial-state keys are the single follower's, applied to `initial`.
     Fields<S> out;
-    Field<S> name = required(special<S>("name", "string", "", "", "letters, digits and _; unique; not leader",
-                                        "the follower's name (its result group)", {"name"}));
-    name.read = [](const Node& node, const std::string& path, double, S& spec) { spec.name = read_string(node, path); };
+    Field<S> name =
+        required(special<S>("name", "string", "", "", "letters, digits and _; unique; not leader",
+                            "the follower's name (its result group)", {"name"}));
+    name.read = [](const Node& node, const std::string& path, double, S& spec) {
+      spec.name = read_string(node, path);
+    };
     name.print = [](const S& spec) -> std::optional<std::string> { return print_text(spec.name); };
     out.push_back(name);
     for (const Field<FollowerSettings>& single : follower_fields()) {
@@ -311,9 +345,10 @@ const Fields<FollowerSpec>& followers_item_fields() {
       if (f.key.name == "speed") f.key.range = "> 0, within its limits.speed";
       out.push_back(f);
     }
-    out.push_back(with_default(point<S>("target", &S::target_m, "target_m", "m",
-                                        "its target (x_c, y_c): where it flies relative to the leader"),
-                               "formation.target"));
+    out.push_back(
+        with_default(point<S>("target", &S::target_m, "target_m", "m",
+                              "its target (x_c, y_c): where it flies relative to the leader"),
+                     "formation.target"));
     out.push_back(section<S>("limits", limits_schema(), "the scenario's limits",
                              "its own limits, merged key by key over the scenario's"));
     return finish<S>(out);
@@ -334,10 +369,15 @@ const Fields<Scenario>& formation_fields() {
 const Fields<FormationEvent>& event_fields() {
   using S = FormationEvent;
   static const Fields<S> fields = [] {
-    Field<S> follower = special<S>("follower", "string", "", "the follower (single form)", "a follower's name",
-                                   "which follower gets the new target", {"follower"});
-    follower.read = [](const Node& node, const std::string& path, double, S& e) { e.follower = read_string(node, path); };
-    follower.print = [](const S& e) -> std::optional<std::string> { return print_text(e.follower); };
+    Field<S> follower =
+        special<S>("follower", "string", "", "the follower (single form)", "a follower's name",
+                   "which follower gets the new target", {"follower"});
+    follower.read = [](const Node& node, const std::string& path, double, S& e) {
+      e.follower = read_string(node, path);
+    };
+    follower.print = [](const S& e) -> std::optional<std::string> {
+      return print_text(e.follower);
+    };
     return Fields<S>{
         with_range(required(number<S>("time", &S::time_s, "time_s", "s", S::kTimeRange,
                                       "from the first sample at or after it")),
@@ -352,7 +392,8 @@ const Fields<FormationEvent>& event_fields() {
 const Fields<ReferenceSettings>& reference_fields() {
   using S = ReferenceSettings;
   static const Fields<S> fields = finish<S>({
-      number<S>("xi", &S::xi, "xi", "1/s", S::kXiRange, "decay rate of the reference trajectory (16)"),
+      number<S>("xi", &S::xi, "xi", "1/s", S::kXiRange,
+                "decay rate of the reference trajectory (16)"),
   });
   return fields;
 }
@@ -360,11 +401,12 @@ const Fields<ReferenceSettings>& reference_fields() {
 const Fields<LimitsSettings>& limits_fields() {
   using S = LimitsSettings;
   static const Fields<S> fields = finish<S>({
-      interval<S>("speed", &S::speed_min_mps, "speed_min_mps", &S::speed_max_mps, "speed_max_mps", "m/s",
-                  "commanded speed band (40)"),
+      interval<S>("speed", &S::speed_min_mps, "speed_min_mps", &S::speed_max_mps, "speed_max_mps",
+                  "m/s", "commanded speed band (40)"),
       [] {
-        Field<S> f = interval<S>("turn_rate", &S::turn_rate_min_rps, "turn_rate_min_rps", &S::turn_rate_max_rps,
-                                 "turn_rate_max_rps", "rad/s", "commanded turn-rate band (40)");
+        Field<S> f = interval<S>("turn_rate", &S::turn_rate_min_rps, "turn_rate_min_rps",
+                                 &S::turn_rate_max_rps, "turn_rate_max_rps", "rad/s",
+                                 "commanded turn-rate band (40)");
         f.key.angle = true;
         return f;
       }(),
@@ -377,7 +419,8 @@ const Fields<LimitsSettings>& limits_fields() {
 const Fields<MpcSettings>& mpc_fields() {
   using S = MpcSettings;
   static const Fields<S> fields = finish<S>({
-      integer<S>("horizon", &S::horizon, "horizon", "samples", S::kHorizonRange, "prediction horizon N"),
+      integer<S>("horizon", &S::horizon, "horizon", "samples", S::kHorizonRange,
+                 "prediction horizon N"),
       number<S>("lambda_speed", &S::lambda_speed, "lambda_speed", "", S::kLambdaRange,
                 "weight lambda_1 of the speed change in the cost (39)"),
       number<S>("lambda_turn", &S::lambda_turn, "lambda_turn", "", S::kLambdaRange,
@@ -390,17 +433,20 @@ const Fields<MpcSettings>& mpc_fields() {
       choice<S>("smpc_point", &S::smpc_point, "smpc_point",
                 std::array<SmpcPoint, 2>{SmpcPoint::kTarget, SmpcPoint::kInitial},
                 "linearization point of the single-model MPC"),
-      choice<S>("solver", &S::solver, "solver", std::array<SolverKind, 2>{SolverKind::kActiveSet, SolverKind::kNlopt},
+      choice<S>("solver", &S::solver, "solver",
+                std::array<SolverKind, 2>{SolverKind::kActiveSet, SolverKind::kNlopt},
                 "QP backend"),
       integer<S>("max_models", &S::max_models, "max_models", "", S::kMaxModelsRange,
                  "most characteristic points (models) of an MMPC"),
-      integer<S>("qp_max_iterations", &S::qp_max_iterations, "qp_max_iterations", "", S::kIterationsRange,
-                 "iteration cap of the QP backend"),
-      boolean<S>("warm_start", &S::warm_start, "warm_start", "start each QP from the previous step's active set"),
-      choice<S>("schedule", &S::schedule, "schedule", std::array<Schedule, 2>{Schedule::kTime, Schedule::kState},
+      integer<S>("qp_max_iterations", &S::qp_max_iterations, "qp_max_iterations", "",
+                 S::kIterationsRange, "iteration cap of the QP backend"),
+      boolean<S>("warm_start", &S::warm_start, "warm_start",
+                 "start each QP from the previous step's active set"),
+      choice<S>("schedule", &S::schedule, "schedule",
+                std::array<Schedule, 2>{Schedule::kTime, Schedule::kState},
                 "what MMPC's weights follow: the reference's time (32) or the predicted state"),
-      integer<S>("nmpc_max_iterations", &S::nmpc_max_iterations, "nmpc_max_iterations", "", S::kIterationsRange,
-                 "NMPC: cost evaluations per step"),
+      integer<S>("nmpc_max_iterations", &S::nmpc_max_iterations, "nmpc_max_iterations", "",
+                 S::kIterationsRange, "NMPC: cost evaluations per step"),
       number<S>("nmpc_max_time", &S::nmpc_max_time_s, "nmpc_max_time_s", "s", S::kNmpcMaxTimeRange,
                 "NMPC: wall-clock cap per step (0 = none)"),
       number<S>("nmpc_tolerance", &S::nmpc_tolerance, "nmpc_tolerance", "", S::kNmpcToleranceRange,
@@ -414,9 +460,11 @@ const Fields<PlantSettings>& plant_fields() {
   static const Fields<S> fields = finish<S>({
       number<S>("speed_time_constant", &S::speed_time_constant_s, "speed_time_constant_s", "s",
                 S::kTimeConstantRange, "follower's airspeed autopilot lag T_v (0 = none)"),
-      number<S>("turn_rate_time_constant", &S::turn_rate_time_constant_s, "turn_rate_time_constant_s", "s",
-                S::kTimeConstantRange, "follower's yaw-rate autopilot lag T_w (0 = none)"),
-      point<S>("wind", &S::wind_mps, "wind_mps", "m/s", "constant wind carrying both aircraft (world frame)"),
+      number<S>("turn_rate_time_constant", &S::turn_rate_time_constant_s,
+                "turn_rate_time_constant_s", "s", S::kTimeConstantRange,
+                "follower's yaw-rate autopilot lag T_w (0 = none)"),
+      point<S>("wind", &S::wind_mps, "wind_mps", "m/s",
+               "constant wind carrying both aircraft (world frame)"),
   });
   return fields;
 }
@@ -424,8 +472,10 @@ const Fields<PlantSettings>& plant_fields() {
 const Fields<SensorSettings>& sensors_fields() {
   using S = SensorSettings;
   static const Fields<S> fields = finish<S>({
-      number<S>("leader_position_noise", &S::leader_position_noise_m, "leader_position_noise_m", "m", S::kNoiseRange,
-                "amplitude a of the uniform noise in [-a, a] on each axis of the leader's position"),
+      number<S>(
+          "leader_position_noise", &S::leader_position_noise_m, "leader_position_noise_m", "m",
+          S::kNoiseRange,
+          "amplitude a of the uniform noise in [-a, a] on each axis of the leader's position"),
   });
   return fields;
 }
@@ -433,7 +483,8 @@ const Fields<SensorSettings>& sensors_fields() {
 const Fields<MetricsSettings>& metrics_fields() {
   using S = MetricsSettings;
   static const Fields<S> fields = finish<S>({
-      number<S>("settle_tolerance", &S::settle_tolerance_m, "settle_tolerance_m", "m", S::kSettleToleranceRange,
+      number<S>("settle_tolerance", &S::settle_tolerance_m, "settle_tolerance_m", "m",
+                S::kSettleToleranceRange,
                 "formation error within which the follower counts as settled"),
       number<S>("steady_window", &S::steady_window_s, "steady_window_s", "s", S::kSteadyWindowRange,
                 "final window of the steady-state RMS error"),
@@ -446,21 +497,29 @@ const Fields<Scenario>& top_fields() {
   static const Fields<S> fields = [] {
     Field<S> name = special<S>("name", "string", "", "the file name without extension", "",
                                "the scenario's name (the default result file name)", {"name"});
-    name.read = [](const Node& node, const std::string& path, double, S& s) { s.name = read_string(node, path); };
+    name.read = [](const Node& node, const std::string& path, double, S& s) {
+      s.name = read_string(node, path);
+    };
     name.print = [](const S& s) -> std::optional<std::string> { return print_text(s.name); };
-    Field<S> description = special<S>("description", "string", "", "\"\"", "", "free text", {"description"});
+    Field<S> description =
+        special<S>("description", "string", "", "\"\"", "", "free text", {"description"});
     description.read = [](const Node& node, const std::string& path, double, S& s) {
       s.description = read_string(node, path);
     };
-    description.print = [](const S& s) -> std::optional<std::string> { return yaml::quote(s.description); };
-    Field<S> seed = special<S>("seed", "integer", "", "1",
-                               "in [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]",
-                               "seed of the leader-position noise (std::mt19937_64)", {"seed"});
-    seed.read = [](const Node& node, const std::string& path, double, S& s) { s.seed = read_uint64(node, path); };
+    description.print = [](const S& s) -> std::optional<std::string> {
+      return yaml::quote(s.description);
+    };
+    Field<S> seed =
+        special<S>("seed", "integer", "", "1",
+                   "in [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]",
+                   "seed of the leader-position noise (std::mt19937_64)", {"seed"});
+    seed.read = [](const Node& node, const std::string& path, double, S& s) {
+      s.seed = read_uint64(node, path);
+    };
     seed.print = [](const S& s) -> std::optional<std::string> { return std::to_string(s.seed); };
     Field<S> controllers = special<S>("controllers", "list of names", "", "[smpc, mmpc]",
-                                      "each once, of " + controller_list(), "the controllers flown, in order",
-                                      {"controllers"});
+                                      "each once, of " + controller_list(),
+                                      "the controllers flown, in order", {"controllers"});
     controllers.print = [](const S& s) -> std::optional<std::string> {
       std::string text = "[";
       for (std::size_t i = 0; i < s.controllers.size(); ++i) {
@@ -473,20 +532,23 @@ const Fields<Scenario>& top_fields() {
         description,
         special<S>("include", "path or list of paths", "", "none", "",
                    "files merged under this one in order (later wins; relative to this file)"),
-        with_range(required(number<S>("duration", &S::duration_s, "duration_s", "s", S::kDurationRange,
-                                      "simulated time")),
+        with_range(required(number<S>("duration", &S::duration_s, "duration_s", "s",
+                                      S::kDurationRange, "simulated time")),
                    "> 0, a multiple of dt, at most " + format_value(S::kMaxSteps) + " steps"),
         number<S>("dt", &S::dt_s, "dt_s", "s", S::kDtRange, "sampling period"),
         seed,
         section<S>("leader", leader_schema(), "", "the leader's initial state and program"),
-        section<S>("follower", follower_schema(), "required unless followers", "the single follower's initial state"),
-        list<S>("followers", followers_item_schema(), "instead of follower", "several followers, each with a name"),
+        section<S>("follower", follower_schema(), "required unless followers",
+                   "the single follower's initial state"),
+        list<S>("followers", followers_item_schema(), "instead of follower",
+                "several followers, each with a name"),
         section<S>("formation", formation_schema(), "", "the formation's common target"),
         list<S>("events", event_schema(), "[] (none)", "new targets at given times"),
         section<S>("reference", reference_schema(), "", "the reference trajectory (16)"),
         section<S>("limits", limits_schema(), "", "input constraints (40)"),
         section<S>("mpc", mpc_schema(), "", "the controllers' settings"),
-        section<S>("plant", plant_schema(), "", "model mismatch of the follower's simulated airframe"),
+        section<S>("plant", plant_schema(), "",
+                   "model mismatch of the follower's simulated airframe"),
         section<S>("sensors", sensors_schema(), "", "the leader-position sensor"),
         section<S>("metrics", metrics_schema(), "", "how runs are scored"),
         controllers,
@@ -495,10 +557,10 @@ const Fields<Scenario>& top_fields() {
   return fields;
 }
 
-#define FORMATION_SCHEMA_OF(section)                             \
-  const SchemaMap& section##_schema() {                          \
+#define FORMATION_SCHEMA_OF(section)                            \
+  const SchemaMap& section##_schema() {                         \
     static const SchemaMap map = schema_of(section##_fields()); \
-    return map;                                                  \
+    return map;                                                 \
   }
 FORMATION_SCHEMA_OF(leader)
 FORMATION_SCHEMA_OF(segment)
@@ -616,9 +678,10 @@ std::string schema_markdown() {
     const SchemaKey& e = *row.entry;
     const std::string units = row.degrees ? degree_units(e.units) : e.units;
     const std::string default_value = row.degrees ? "as " + e.name : e.default_value;
-    const std::string description = row.degrees ? e.name + " in degrees (give one of the two)" : e.description;
-    out += "| `" + row.key + "` | " + cell(e.type) + " | " + cell(units) + " | " + cell(default_value) + " | " +
-           cell(e.range) + " | " + cell(description) + " |\n";
+    const std::string description =
+        row.degrees ? e.name + " in degrees (give one of the two)" : e.description;
+    out += "| `" + row.key + "` | " + cell(e.type) + " | " + cell(units) + " | " +
+           cell(default_value) + " | " + cell(e.range) + " | " + cell(description) + " |\n";
   }
   return out;
 }

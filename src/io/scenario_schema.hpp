@@ -23,12 +23,12 @@ struct SchemaMap;
 /// One key's metadata.
 struct SchemaKey {
   std::string name;
-  std::string type;         // "number", "integer", "[min, max]", "one of auto, x, y", "map", ...
-  std::string units;        // "m/s", "rad/s" ("" when none); the _deg twin shows degrees
+  std::string type;           // "number", "integer", "[min, max]", "one of auto, x, y", "map", ...
+  std::string units;          // "m/s", "rad/s" ("" when none); the _deg twin shows degrees
   std::string default_value;  // as YAML, or in words ("required", "leader.speed")
-  std::string range;        // "> 0", "in [1, 200]", or in words ("" when any)
-  std::string description;  // one line
-  bool angle = false;       // radians; `name_deg` gives the same in degrees
+  std::string range;          // "> 0", "in [1, 200]", or in words ("" when any)
+  std::string description;    // one line
+  bool angle = false;         // radians; `name_deg` gives the same in degrees
   bool required = false;
   const NumberRange* number_range = nullptr;  // numbers: the constant validate() checks
   bool integer = false;

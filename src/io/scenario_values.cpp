@@ -23,7 +23,8 @@ void fail(const yaml::SourceLocation& where, const std::string& path, const std:
   throw InputError(message);
 }
 
-double read_number(const Node& node, const std::string& path, const std::string& expected, double scale) {
+double read_number(const Node& node, const std::string& path, const std::string& expected,
+                   double scale) {
   const std::optional<double> value = yaml::to_double(node);
   if (!value) fail(node.where, path, expected, yaml::describe(node));
   if (!std::isfinite(*value)) fail(node.where, path, "a finite number", yaml::describe(node));
@@ -44,10 +45,12 @@ int read_int(const Node& node, const std::string& path, const NumberRange& range
   const bool too_large = result.ec == std::errc() ? value > kMax : text[0] != '-';
   if (too_large && !std::isfinite(range.max)) {
     // Within the range but not an int: say which ints there are.
-    fail(node.where, path, "an integer in [" + format_value(range.min) + ", " + std::to_string(kMax) + "]",
+    fail(node.where, path,
+         "an integer in [" + format_value(range.min) + ", " + std::to_string(kMax) + "]",
          yaml::describe(node));
   }
-  if (too_small || too_large) fail(node.where, path, expected_text(range, true), yaml::describe(node));
+  if (too_small || too_large)
+    fail(node.where, path, expected_text(range, true), yaml::describe(node));
   return static_cast<int>(value);
 }
 
@@ -88,7 +91,8 @@ std::string read_string(const Node& node, const std::string& path) {
   return node.scalar;
 }
 
-Eigen::Vector2d read_vec2(const Node& node, const std::string& path, double scale, const char* what) {
+Eigen::Vector2d read_vec2(const Node& node, const std::string& path, double scale,
+                          const char* what) {
   if (!node.is_sequence() || node.items.size() != 2) {
     fail(node.where, path, std::string("a list of 2 numbers ") + what, yaml::describe(node));
   }
@@ -108,7 +112,9 @@ std::string as_written(const Node& node) {
 
 std::string print_number(double value) { return format_value(value); }
 
-std::string print_pair(double a, double b) { return "[" + print_number(a) + ", " + print_number(b) + "]"; }
+std::string print_pair(double a, double b) {
+  return "[" + print_number(a) + ", " + print_number(b) + "]";
+}
 std::string print_pair(const Eigen::Vector2d& v) { return print_pair(v[0], v[1]); }
 
 std::string print_text(const std::string& value) {

@@ -38,9 +38,9 @@ std::string as_written(const yaml::Node& node);
 
 // --- Printing ------------------------------------------------------------------------------------
 
-std::string print_number(double value);               // shortest round trip; .nan, .inf
-std::string print_pair(double a, double b);           // "[a, b]"
+std::string print_number(double value);      // shortest round trip; .nan, .inf
+std::string print_pair(double a, double b);  // "[a, b]"
 std::string print_pair(const Eigen::Vector2d& v);
-std::string print_text(const std::string& value);     // plain when it reads back, else quoted
+std::string print_text(const std::string& value);  // plain when it reads back, else quoted
 
 }  // namespace formation::scenario_schema

@@ -1,7 +1,7 @@
 #pragma once
-// The follower's plant with model mismatch (docs/model.md): optional first-order autopilot lags on its
-// airspeed and yaw rate, and a constant wind carrying both aircraft. The controllers keep the
-// kinematic model (4); only the simulated aircraft see this.
+// The follower's plant with model mismatch (docs/model.md): optional first-order autopilot lags
+// on its airspeed and yaw rate, and a constant wind carrying both aircraft. The controllers keep
+// the kinematic model (4); only the simulated aircraft see this.
 //
 //   v'     = (v_cmd - v) / T_v          (T_v = 0: v follows the command at once)
 //   omega' = (omega_cmd - omega) / T_w  (T_w = 0: likewise)
@@ -30,10 +30,9 @@ struct PlantSettings {
   bool ideal() const;
 
   std::optional<SettingsError> validate() const {
-    if (auto e = check_number("speed_time_constant_s", speed_time_constant_s, kTimeConstantRange)) return e;
-    if (auto e = check_number("turn_rate_time_constant_s", turn_rate_time_constant_s, kTimeConstantRange)) {
-      return e;
-    }
+    const NumberRange& t = kTimeConstantRange;
+    if (auto e = check_number("speed_time_constant_s", speed_time_constant_s, t)) return e;
+    if (auto e = check_number("turn_rate_time_constant_s", turn_rate_time_constant_s, t)) return e;
     if (auto e = check_number("wind_mps[0]", wind_mps[0])) return e;
     return check_number("wind_mps[1]", wind_mps[1]);
   }

@@ -21,7 +21,8 @@ struct SettingsError {
 
   /// "horizon: expected an integer in [1, 200], found 0".
   std::string message() const {
-    return field + ": expected " + expected + ", found " + found + (note.empty() ? "" : " (" + note + ")");
+    return field + ": expected " + expected + ", found " + found +
+           (note.empty() ? "" : " (" + note + ")");
   }
 };
 
@@ -42,7 +43,9 @@ constexpr NumberRange kAnyNumber{-kInf, kInf, false, false};
 constexpr NumberRange kPositive{0.0, kInf, true, false};
 constexpr NumberRange kNonNegative{0.0, kInf, false, false};
 constexpr NumberRange at_least(double lo) { return NumberRange{lo, kInf, false, false}; }
-constexpr NumberRange closed_range(double lo, double hi) { return NumberRange{lo, hi, false, false}; }
+constexpr NumberRange closed_range(double lo, double hi) {
+  return NumberRange{lo, hi, false, false};
+}
 constexpr NumberRange open_range(double lo, double hi) { return NumberRange{lo, hi, true, true}; }
 
 /// Shortest text that reads back: "10", "0.3", "1e-07".
@@ -76,14 +79,16 @@ inline std::string expected_text(const NumberRange& r, bool integer) {
 /// A finite number within `range`, or the error naming `field`.
 inline std::optional<SettingsError> check_number(const char* field, double value,
                                                  const NumberRange& range = kAnyNumber) {
-  if (!std::isfinite(value)) return SettingsError{field, "a finite number", format_value(value), ""};
+  if (!std::isfinite(value))
+    return SettingsError{field, "a finite number", format_value(value), ""};
   if (!range.contains(value)) {
     return SettingsError{field, expected_text(range, false), format_value(value), ""};
   }
   return std::nullopt;
 }
 
-inline std::optional<SettingsError> check_integer(const char* field, int value, const NumberRange& range) {
+inline std::optional<SettingsError> check_integer(const char* field, int value,
+                                                  const NumberRange& range) {
   if (!range.contains(value)) {
     return SettingsError{field, expected_text(range, true), std::to_string(value), ""};
   }
@@ -91,8 +96,8 @@ inline std::optional<SettingsError> check_integer(const char* field, int value, 
 }
 
 /// [min, max] with both finite and min < max; the error names `min_field`.
-inline std::optional<SettingsError> check_interval(const char* min_field, double min, const char* max_field,
-                                                   double max) {
+inline std::optional<SettingsError> check_interval(const char* min_field, double min,
+                                                   const char* max_field, double max) {
   if (auto e = check_number(min_field, min)) return e;
   if (auto e = check_number(max_field, max)) return e;
   if (!(min < max)) {
@@ -103,7 +108,8 @@ inline std::optional<SettingsError> check_interval(const char* min_field, double
 }
 
 /// Prefixes the field of a nested struct's error: "mpc." + "horizon".
-inline std::optional<SettingsError> nested(const std::string& prefix, std::optional<SettingsError> error) {
+inline std::optional<SettingsError> nested(const std::string& prefix,
+                                           std::optional<SettingsError> error) {
   if (error) error->field = prefix + error->field;
   return error;
 }

@@ -40,7 +40,9 @@ struct LimitsSettings {
   double speed_step_mps = 0.5;  // dv of (40): |v_i - v_{i-1}| <= dv, per sample
 
   std::optional<SettingsError> validate() const {
-    if (auto e = check_interval("speed_min_mps", speed_min_mps, "speed_max_mps", speed_max_mps)) return e;
+    if (auto e = check_interval("speed_min_mps", speed_min_mps, "speed_max_mps", speed_max_mps)) {
+      return e;
+    }
     if (auto e = check_interval("turn_rate_min_rps", turn_rate_min_rps, "turn_rate_max_rps",
                                 turn_rate_max_rps)) {
       return e;
@@ -105,21 +107,28 @@ inline std::optional<SettingsError> MpcSettings::validate() const {
   if (auto e = check_number("lambda_speed", lambda_speed, kLambdaRange)) return e;
   if (auto e = check_number("lambda_turn", lambda_turn, kLambdaRange)) return e;
   if (auto e = check_number("e_max_m", e_max_m, kEMaxRange)) return e;
-  if (model_axis != ModelAxis::kAuto && model_axis != ModelAxis::kX && model_axis != ModelAxis::kY) {
-    return SettingsError{"model_axis", "one of auto, x, y", std::to_string(static_cast<int>(model_axis)), ""};
+  // Enums: only their named values (a cast from a stray integer is refused).
+  const auto enum_error = [](const char* field, const char* names, int value) {
+    return SettingsError{field, std::string("one of ") + names, std::to_string(value), ""};
+  };
+  if (model_axis != ModelAxis::kAuto && model_axis != ModelAxis::kX &&
+      model_axis != ModelAxis::kY) {
+    return enum_error("model_axis", "auto, x, y", static_cast<int>(model_axis));
   }
   if (smpc_point != SmpcPoint::kTarget && smpc_point != SmpcPoint::kInitial) {
-    return SettingsError{"smpc_point", "one of target, initial", std::to_string(static_cast<int>(smpc_point)), ""};
+    return enum_error("smpc_point", "target, initial", static_cast<int>(smpc_point));
   }
   if (solver != SolverKind::kActiveSet && solver != SolverKind::kNlopt) {
-    return SettingsError{"solver", "one of active_set, nlopt", std::to_string(static_cast<int>(solver)), ""};
+    return enum_error("solver", "active_set, nlopt", static_cast<int>(solver));
   }
   if (auto e = check_integer("max_models", max_models, kMaxModelsRange)) return e;
   if (auto e = check_integer("qp_max_iterations", qp_max_iterations, kIterationsRange)) return e;
   if (schedule != Schedule::kTime && schedule != Schedule::kState) {
-    return SettingsError{"schedule", "one of time, state", std::to_string(static_cast<int>(schedule)), ""};
+    return enum_error("schedule", "time, state", static_cast<int>(schedule));
   }
-  if (auto e = check_integer("nmpc_max_iterations", nmpc_max_iterations, kIterationsRange)) return e;
+  if (auto e = check_integer("nmpc_max_iterations", nmpc_max_iterations, kIterationsRange)) {
+    return e;
+  }
   if (auto e = check_number("nmpc_max_time_s", nmpc_max_time_s, kNmpcMaxTimeRange)) return e;
   return check_number("nmpc_tolerance", nmpc_tolerance, kNmpcToleranceRange);
 }

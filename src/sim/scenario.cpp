@@ -28,7 +28,9 @@ std::optional<SettingsError> check_point(const std::string& field, const Eigen::
   return check_number((field + "[1]").c_str(), p[1]);
 }
 
-std::string indexed(const char* list, std::size_t i) { return std::string(list) + "[" + std::to_string(i) + "]."; }
+std::string indexed(const char* list, std::size_t i) {
+  return std::string(list) + "[" + std::to_string(i) + "].";
+}
 
 }  // namespace
 
@@ -67,8 +69,8 @@ std::optional<SettingsError> FollowerSettings::validate() const {
 bool FollowerSpec::valid_name(const std::string& name) {
   if (name.empty() || name == "leader") return false;
   for (const char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
     if (!ok) return false;
   }
   return true;
@@ -76,7 +78,8 @@ bool FollowerSpec::valid_name(const std::string& name) {
 
 std::optional<SettingsError> FollowerSpec::validate() const {
   if (!valid_name(name)) {
-    return SettingsError{"name", "a name of letters, digits and _ (not 'leader')", "\"" + name + "\"", ""};
+    return SettingsError{"name", "a name of letters, digits and _ (not 'leader')",
+                         "\"" + name + "\"", ""};
   }
   if (auto e = nested("initial.", initial.validate())) return e;
   if (auto e = check_point("target_m", target_m)) return e;
@@ -100,12 +103,13 @@ std::optional<SettingsError> Scenario::validate_steps() const {
   if (auto e = check_number("duration_s", duration_s, kDurationRange)) return e;
   const double steps = duration_s / dt_s;
   if (steps > kMaxSteps) {
-    return SettingsError{"duration_s", "at most " + format_count(kMaxSteps) + " steps of dt = " + format_value(dt_s),
-                         format_value(duration_s), format_count(steps) + " steps"};
+    return SettingsError{
+        "duration_s", "at most " + format_count(kMaxSteps) + " steps of dt = " + format_value(dt_s),
+        format_value(duration_s), format_count(steps) + " steps"};
   }
   if (std::abs(steps - std::round(steps)) > kStepTolerance) {
-    return SettingsError{"duration_s", "a multiple of dt = " + format_value(dt_s), format_value(duration_s),
-                         format_count(steps) + " steps"};
+    return SettingsError{"duration_s", "a multiple of dt = " + format_value(dt_s),
+                         format_value(duration_s), format_count(steps) + " steps"};
   }
   return std::nullopt;
 }
@@ -135,13 +139,15 @@ std::optional<SettingsError> Scenario::validate() const {
     bool known = false;
     for (const FollowerSpec& f : followers) known = known || f.name == event.follower;
     if (!known) {
-      return SettingsError{indexed("events", i) + "follower", "a follower name", "\"" + event.follower + "\"", ""};
+      return SettingsError{indexed("events", i) + "follower", "a follower name",
+                           "\"" + event.follower + "\"", ""};
     }
     for (std::size_t j = 0; j < i; ++j) {
       if (events[j].follower == event.follower && events[j].step == event.step) {
-        return SettingsError{indexed("events", i) + "time_s", "one event per follower and sample",
-                             "a second event for " + event.follower + " at sample " + std::to_string(event.step),
-                             ""};
+        return SettingsError{
+            indexed("events", i) + "time_s", "one event per follower and sample",
+            "a second event for " + event.follower + " at sample " + std::to_string(event.step),
+            ""};
       }
     }
   }
@@ -151,7 +157,8 @@ std::optional<SettingsError> Scenario::validate() const {
   if (auto e = nested("plant.", plant.validate())) return e;
   if (auto e = nested("sensors.", sensors.validate())) return e;
   if (auto e = nested("metrics.", metrics.validate())) return e;
-  if (controllers.empty()) return SettingsError{"controllers", "a non-empty list of controller names", "none", ""};
+  if (controllers.empty())
+    return SettingsError{"controllers", "a non-empty list of controller names", "none", ""};
   for (std::size_t i = 0; i < controllers.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (controllers[j] == controllers[i]) {

@@ -100,7 +100,9 @@ struct MetricsSettings {
   double steady_window_s = 20.0;
 
   std::optional<SettingsError> validate() const {
-    if (auto e = check_number("settle_tolerance_m", settle_tolerance_m, kSettleToleranceRange)) return e;
+    if (auto e = check_number("settle_tolerance_m", settle_tolerance_m, kSettleToleranceRange)) {
+      return e;
+    }
     return check_number("steady_window_s", steady_window_s, kSteadyWindowRange);
   }
 };

@@ -2,6 +2,8 @@
 // every listed key is accepted by the loader (in a file or by --set) and unlisted ones are
 // refused; the table quotes the settings structs' range constants.
 
+#include "io/scenario_schema.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -11,7 +13,6 @@
 #include <vector>
 
 #include "io/scenario_loader.hpp"
-#include "io/scenario_schema.hpp"
 
 namespace formation {
 namespace {
@@ -19,9 +20,11 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-const char* const kBase = "duration: 10\nleader: {speed: 40}\nfollower: {relative: [-100, 0]}\n"
-                          "formation: {target: [-50, 0]}\n";
-const char* const kBaseWithoutFollower = "duration: 10\nleader: {speed: 40}\nformation: {target: [-50, 0]}\n";
+const char* const kBase =
+    "duration: 10\nleader: {speed: 40}\nfollower: {relative: [-100, 0]}\n"
+    "formation: {target: [-50, 0]}\n";
+const char* const kBaseWithoutFollower =
+    "duration: 10\nleader: {speed: 40}\nformation: {target: [-50, 0]}\n";
 
 /// The message of loading `text` with `overrides`, "" when it loads.
 std::string Problem(const std::string& text, const std::vector<std::string>& overrides) {
@@ -46,7 +49,8 @@ std::string ProblemWithKey(const std::string& dotted) {
     std::string item = "{name: a, " + rest + ": null}";
     if (rest == "name") item = "{name: null}";
     const auto dot = rest.find('.');
-    if (dot != std::string::npos) item = "{name: a, " + rest.substr(0, dot) + ": {" + rest.substr(dot + 1) + ": null}}";
+    if (dot != std::string::npos)
+      item = "{name: a, " + rest.substr(0, dot) + ": {" + rest.substr(dot + 1) + ": null}}";
     return Problem(kBaseWithoutFollower, {"followers=[" + item + "]"});
   }
   ADD_FAILURE() << "no test form for " << dotted;
@@ -65,7 +69,9 @@ std::vector<std::string> PrintedKeys() {
     EXPECT_EQ(line.rfind("| `", 0), 0u) << line;
     const auto end = line.find('`', 3);
     keys.push_back(line.substr(3, end - 3));
-    EXPECT_EQ(std::count(line.begin(), line.end(), '|') - std::count(line.begin(), line.end(), '\\'), 7) << line;
+    EXPECT_EQ(
+        std::count(line.begin(), line.end(), '|') - std::count(line.begin(), line.end(), '\\'), 7)
+        << line;
   }
   return keys;
 }
@@ -74,12 +80,14 @@ TEST(ScenarioSchema, PrintoutListsExactlyTheTableKeysOnce) {
   const std::vector<std::string> keys = scenario_schema::dotted_keys();
   EXPECT_EQ(PrintedKeys(), keys);
   EXPECT_EQ(std::set<std::string>(keys.begin(), keys.end()).size(), keys.size());
-  for (const char* key : {"mpc.horizon", "leader.path[].turn_rate", "leader.path[].turn_rate_deg",
-                          "followers[].name", "followers[].limits.speed_step", "limits.turn_rate_deg",
-                          "events[].follower", "plant.wind", "controllers"}) {
+  for (const char* key :
+       {"mpc.horizon", "leader.path[].turn_rate", "leader.path[].turn_rate_deg", "followers[].name",
+        "followers[].limits.speed_step", "limits.turn_rate_deg", "events[].follower", "plant.wind",
+        "controllers"}) {
     EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
   }
-  EXPECT_EQ(scenario_schema::schema_markdown(), scenario_schema::schema_markdown());  // deterministic
+  EXPECT_EQ(scenario_schema::schema_markdown(),
+            scenario_schema::schema_markdown());  // deterministic
 }
 
 TEST(ScenarioSchema, EveryListedKeyIsAcceptedByTheLoader) {
@@ -103,9 +111,11 @@ TEST(ScenarioSchema, SomeListedKeysLoadWithValues) {
   EXPECT_EQ(Problem(kBase, {"mpc.nmpc_tolerance=1e-8", "limits.turn_rate_deg=[-5, 5]",
                             "plant.wind=[3, -1]", "metrics.steady_window=5"}),
             "");
-  EXPECT_EQ(Problem(std::string(kBase) + "leader: {speed: 40, path: [{duration: 1, turn_rate_deg: 2, speed: 41}]}\n"
-                                          "events: [{time: 1, target: [0, 1]}]\n",
-                    {}).find("unknown key"),
+  EXPECT_EQ(Problem(std::string(kBase) +
+                        "leader: {speed: 40, path: [{duration: 1, turn_rate_deg: 2, speed: 41}]}\n"
+                        "events: [{time: 1, target: [0, 1]}]\n",
+                    {})
+                .find("unknown key"),
             std::string::npos);
 }
 
@@ -116,7 +126,8 @@ TEST(ScenarioSchema, RangesAreTheSettingsConstants) {
   EXPECT_EQ(horizon->number_range, &MpcSettings::kHorizonRange);
   EXPECT_EQ(horizon->range, "in [1, 200]");
   EXPECT_EQ(horizon->default_value, "5");
-  EXPECT_EQ(find_key(scenario_schema::reference_schema(), "xi")->number_range, &ReferenceSettings::kXiRange);
+  EXPECT_EQ(find_key(scenario_schema::reference_schema(), "xi")->number_range,
+            &ReferenceSettings::kXiRange);
   EXPECT_EQ(find_key(scenario_schema::limits_schema(), "speed_step")->number_range,
             &LimitsSettings::kSpeedStepRange);
   EXPECT_EQ(find_key(scenario_schema::scenario_schema(), "dt")->number_range, &Scenario::kDtRange);
@@ -138,7 +149,8 @@ TEST(ScenarioSchema, DefaultsAreThoseOfTheLoader) {
            {"plant", &scenario_schema::plant_schema()},
            {"metrics", &scenario_schema::metrics_schema()}}) {
     for (const auto& key : schema->keys) {
-      EXPECT_THAT(loaded.resolved_yaml, HasSubstr("\n  " + key.name + ": " + key.default_value + "\n"))
+      EXPECT_THAT(loaded.resolved_yaml,
+                  HasSubstr("\n  " + key.name + ": " + key.default_value + "\n"))
           << section << "." << key.name;
     }
   }

@@ -22,7 +22,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 template <class S>
 struct BadCase {
-  std::string field;             // the field validate() must name
+  std::string field;  // the field validate() must name
   std::function<void(S&)> make_bad;
 };
 
@@ -60,7 +60,8 @@ TEST(SettingsValidate, Limits) {
   LimitsSettings l;
   l.speed_min_mps = 45.0;
   l.speed_max_mps = 35.0;
-  EXPECT_EQ(l.validate()->message(), "speed_min_mps: expected [min, max] with min < max, found [45, 35]");
+  EXPECT_EQ(l.validate()->message(),
+            "speed_min_mps: expected [min, max] with min < max, found [45, 35]");
 }
 
 TEST(SettingsValidate, Mpc) {
@@ -93,9 +94,11 @@ TEST(SettingsValidate, Plant) {
 }
 
 TEST(SettingsValidate, SensorsAndMetrics) {
-  ExpectRejects<SensorSettings>({}, {{"leader_position_noise_m", [](auto& s) { s.leader_position_noise_m = -0.1; }}});
-  ExpectRejects<MetricsSettings>({}, {{"settle_tolerance_m", [](auto& s) { s.settle_tolerance_m = 0.0; }},
-                                      {"steady_window_s", [](auto& s) { s.steady_window_s = -20.0; }}});
+  ExpectRejects<SensorSettings>(
+      {}, {{"leader_position_noise_m", [](auto& s) { s.leader_position_noise_m = -0.1; }}});
+  ExpectRejects<MetricsSettings>(
+      {}, {{"settle_tolerance_m", [](auto& s) { s.settle_tolerance_m = 0.0; }},
+           {"steady_window_s", [](auto& s) { s.steady_window_s = -20.0; }}});
 }
 
 LeaderSettings ValidLeader() {
@@ -136,12 +139,13 @@ TEST(SettingsValidate, Followers) {
                 {"heading_rad", [](auto& s) { s.heading_rad = kInfinity; }},
                 {"speed_mps", [](auto& s) { s.speed_mps = 0.0; }}});
   ExpectRejects<FollowerSpec>(
-      ValidFollower("f1"), {{"name", [](auto& s) { s.name = "leader"; }},
-                            {"name", [](auto& s) { s.name = "wing/left"; }},
-                            {"initial.speed_mps", [](auto& s) { s.initial.speed_mps = -1.0; }},
-                            {"initial.speed_mps", [](auto& s) { s.initial.speed_mps = 50.0; }},
-                            {"target_m[0]", [](auto& s) { s.target_m[0] = kNaN; }},
-                            {"limits.speed_step_mps", [](auto& s) { s.limits.speed_step_mps = 0.0; }}});
+      ValidFollower("f1"),
+      {{"name", [](auto& s) { s.name = "leader"; }},
+       {"name", [](auto& s) { s.name = "wing/left"; }},
+       {"initial.speed_mps", [](auto& s) { s.initial.speed_mps = -1.0; }},
+       {"initial.speed_mps", [](auto& s) { s.initial.speed_mps = 50.0; }},
+       {"target_m[0]", [](auto& s) { s.target_m[0] = kNaN; }},
+       {"limits.speed_step_mps", [](auto& s) { s.limits.speed_step_mps = 0.0; }}});
   FormationEvent event;
   event.follower = "f1";
   ExpectRejects<FormationEvent>(event, {{"time_s", [](auto& s) { s.time_s = -1.0; }},
@@ -174,7 +178,8 @@ TEST(SettingsValidate, Scenario) {
        {"followers", [](auto& s) { s.followers.clear(); }},
        {"followers[1].name", [](auto& s) { s.followers[1].name = "f1"; }},
        {"followers[0].initial.speed_mps", [](auto& s) { s.followers[0].initial.speed_mps = 30.0; }},
-       {"followers[1].limits.speed_min_mps", [](auto& s) { s.followers[1].limits.speed_min_mps = 99.0; }},
+       {"followers[1].limits.speed_min_mps",
+        [](auto& s) { s.followers[1].limits.speed_min_mps = 99.0; }},
        {"target_m[0]", [](auto& s) { s.target_m[0] = kNaN; }},
        {"events[0].time_s", [](auto& s) { s.events[0].time_s = -1.0; }},
        {"events[0].time_s", [](auto& s) { s.events[0].time_s = 100.0; }},
@@ -184,13 +189,17 @@ TEST(SettingsValidate, Scenario) {
        {"limits.turn_rate_min_rps", [](auto& s) { s.limits.turn_rate_min_rps = 0.2; }},
        {"mpc.horizon", [](auto& s) { s.mpc.horizon = 201; }},
        {"plant.wind_mps[0]", [](auto& s) { s.plant.wind_mps[0] = kNaN; }},
-       {"sensors.leader_position_noise_m", [](auto& s) { s.sensors.leader_position_noise_m = -1.0; }},
+       {"sensors.leader_position_noise_m",
+        [](auto& s) { s.sensors.leader_position_noise_m = -1.0; }},
        {"metrics.steady_window_s", [](auto& s) { s.metrics.steady_window_s = 0.0; }},
        {"controllers", [](auto& s) { s.controllers.clear(); }},
-       {"controllers[1]", [](auto& s) { s.controllers = {"smpc", "smpc"}; }}});
+       {"controllers[1]", [](auto& s) {
+          s.controllers = {"smpc", "smpc"};
+        }}});
   Scenario s = ValidScenario();
   s.duration_s = 10.1;
-  EXPECT_EQ(s.validate()->message(), "duration_s: expected a multiple of dt = 0.2, found 10.1 (50.5 steps)");
+  EXPECT_EQ(s.validate()->message(),
+            "duration_s: expected a multiple of dt = 0.2, found 10.1 (50.5 steps)");
 }
 
 }  // namespace
