@@ -13,5 +13,6 @@ formation_add_test(test_scenario_io
 # (scripts/update_schema_doc.sh rewrites it).
 add_test(NAME schema_doc_up_to_date
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/schema_doc_test.sh $<TARGET_FILE:formation-sim>
-                 ${PROJECT_SOURCE_DIR}/docs/scenario-format.md)
+                 ${PROJECT_SOURCE_DIR}/docs/scenario-format.md
+                 ${PROJECT_SOURCE_DIR}/scripts/update_schema_doc.sh)
 set_tests_properties(schema_doc_up_to_date PROPERTIES LABELS "cli" TIMEOUT 60)
