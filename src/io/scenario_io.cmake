@@ -1,11 +1,13 @@
 # scenario_io: scenario YAML loading (docs/scenario-format.md): a source-located YAML tree built
 # from yaml-cpp's event stream (yaml_tree), typed values (scenario_values), the one schema table
-# (scenario_schema), reading it into a validated Scenario (scenario_reader), include resolution and
+# (scenario_schema; its entries built by scenario_fields.hpp, looked up and printed as Markdown by
+# scenario_keys), reading it into a validated Scenario (scenario_reader), include resolution and
 # --set overrides (scenario_loader), and the resolved-YAML printer (scenario_printer).
 add_library(formation_scenario_io
     ${CMAKE_CURRENT_LIST_DIR}/yaml_tree.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scenario_values.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scenario_schema.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/scenario_keys.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scenario_reader.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scenario_loader.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scenario_printer.cpp)
