@@ -322,7 +322,8 @@ const Fields<Scenario>& top_fields() {
                    "files merged under this one in order (later wins; relative to this file)"),
         with_range(required(number<S>("duration", &S::duration_s, "duration_s", "s",
                                       S::kDurationRange, "simulated time")),
-                   "> 0, a multiple of dt, at most " + format_value(S::kMaxSteps) + " steps"),
+                   "> 0, a multiple of dt, at most " +
+                       std::to_string(static_cast<long long>(S::kMaxSteps)) + " steps"),
         number<S>("dt", &S::dt_s, "dt_s", "s", S::kDtRange, "sampling period"),
         seed,
         section<S>("leader", leader_schema(), "", "the leader's initial state and program"),
