@@ -1,8 +1,10 @@
 # The formation-sim command line.
 add_executable(formation-sim
-    # run and check: the entry point, the run command, the summary table, the version strings
+    # run, check and schema: the entry point, the run command, the summary table, the version
+    # strings, the key table
     main.cpp
     run_command.cpp
+    schema_command.cpp
     signals.cpp
     progress.cpp
     summary_table.cpp

@@ -1,12 +1,17 @@
 # Two libraries of the io layer.
 
 # formation_scenario_io (formation::scenario_io): scenario YAML loading (docs/scenario-format.md):
-# a source-located YAML tree built from yaml-cpp's event stream (yaml_tree), the schema and its
-# validation (scenario_schema), include resolution and --set overrides (scenario_loader), and the
-# resolved-YAML printer (scenario_printer).
+# a source-located YAML tree built from yaml-cpp's event stream (yaml_tree), typed values
+# (scenario_values), the one schema table (scenario_schema; its entries built by
+# scenario_fields.hpp, looked up and printed as Markdown by scenario_keys), reading it into a
+# validated Scenario (scenario_reader), include resolution and --set overrides (scenario_loader),
+# and the resolved-YAML printer (scenario_printer).
 add_library(formation_scenario_io
     yaml_tree.cpp
+    scenario_values.cpp
     scenario_schema.cpp
+    scenario_keys.cpp
+    scenario_reader.cpp
     scenario_loader.cpp
     scenario_printer.cpp)
 add_library(formation::scenario_io ALIAS formation_scenario_io)
