@@ -1,5 +1,5 @@
 #pragma once
-// Angle helpers. Headings are radians, counter-clockwise from world x (SPEC section 1).
+// Angle helpers. Headings are radians, counter-clockwise from world x (docs/model.md).
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Relative state of SPEC section 1: the follower's position relative to the leader, expressed in
+// Relative state (docs/model.md): the follower's position relative to the leader, expressed in
 // the follower's track frame (x along the follower's heading, y to its left), and the heading
 // error psi = wrap(phi_w - phi_l).
 
@@ -23,7 +23,7 @@ Eigen::Vector2d follower_position_from_relative(const Eigen::Vector2d& leader_po
                                                 double follower_heading_rad,
                                                 const Eigen::Vector2d& relative_m);
 
-/// Relative kinematics of SPEC section 1 (derived from (4) by differentiating the definition):
+/// Relative kinematics (5)-(11) (derived from (4) by differentiating the definition):
 ///   x' = v_w - v_l cos(psi) + omega_w y,  y' = v_l sin(psi) - omega_w x,  psi' = omega_w - omega_l.
 Eigen::Vector3d relative_rate(const RelativeState& s, double follower_speed_mps,
                               double follower_turn_rate_rps, double leader_speed_mps,

@@ -1,5 +1,5 @@
 #pragma once
-// Exact one-sample map of the relative state (SPEC section 1) with the follower's speed and turn
+// Exact one-sample map of the relative state (docs/model.md) with the follower's speed and turn
 // rate held for h seconds and the leader flying straight at v_l (omega_l = 0, as the controllers
 // predict, (14)). It is what the plant's exact chord propagation (propagate_exact) of both
 // aircraft gives, expressed in relative coordinates.
@@ -11,7 +11,7 @@
 //   x+   =  cos(theta) x + sin(theta) y + d cos(theta/2) - v_l h cos(psi + theta)
 //   y+   = -sin(theta) x + cos(theta) y - d sin(theta/2) + v_l h sin(psi + theta)
 //   psi+ =  psi + theta          (not wrapped: predictions keep psi continuous)
-// Well conditioned for every omega, including omega = 0 (the chord form, SPEC section 2).
+// Well conditioned for every omega, including omega = 0 (the chord form, docs/model.md).
 
 #include <Eigen/Core>
 

@@ -2,7 +2,7 @@
 // Exponential reference trajectory of the relative position, eq. (16), per axis:
 //   r(t) = xi^t q0 + (1 - xi^t) q_c,   r'(t) = ln(xi) xi^t (q0 - q_c),
 // t in seconds from the reference's start t_0 (0 for the run's start; the time of a retargeting
-// event, issue 6, after which the reference restarts from the measured position), q0 the measured
+// event, after which the reference restarts from the measured position), q0 the measured
 // relative position at t_0: r(t) uses xi^(t - t_0).
 
 #include <Eigen/Core>

@@ -12,7 +12,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Largest excursion past the target on one axis, in the direction of travel from the true
 /// initial value; 0 when the initial value equals the target.
-/// With retargeting events (issue 6) only the last leg counts: from the sample `first` where the
+/// With retargeting events only the last leg counts: from the sample `first` where the
 /// last target took effect, with the true value there as the initial one.
 double overshoot(const std::vector<double>& values, std::size_t first, double target) {
   if (values.size() <= first || values[first] == target) return 0.0;

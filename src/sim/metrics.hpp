@@ -1,5 +1,5 @@
 #pragma once
-// Metrics of SPEC section 4, per controller, on the true relative state.
+// Metrics (docs/result-format.md, Metrics), per controller, on the true relative state.
 
 #include <Eigen/Core>
 #include <vector>
@@ -35,7 +35,7 @@ struct Metrics {
 };
 
 /// Formation error e_k = ||(x_k - x_c, y_k - y_c)|| at every recorded sample, against the target
-/// in force at that sample (it changes at retargeting events, issue 6).
+/// in force at that sample (it changes at retargeting events).
 std::vector<double> formation_error(const ClosedLoopRecord& record);
 
 Metrics compute_metrics(const Scenario& scenario, const ClosedLoopRun& run);

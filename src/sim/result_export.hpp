@@ -1,5 +1,6 @@
 #pragma once
-// Turns a closed-loop run into the datasets and attributes of SPEC section 7.
+// Turns a closed-loop run into the datasets and attributes of the result file
+// (docs/result-format.md).
 
 #include "sim/closed_loop.hpp"
 #include "sim/metrics.hpp"
@@ -11,7 +12,7 @@ ControllerResult to_controller_result(const Scenario& scenario, const ClosedLoop
                                       const Metrics& metrics);
 
 /// Every entry of one controller's formation run, in file order. Single `follower:` form: the one
-/// group /<controller> of SPEC section 7. `followers:` form (issue 6): the formation group
+/// group /<controller> (docs/result-format.md). `followers:` form: the formation group
 /// /<controller> (completed, status_text, min_separation_m over every pair of aircraft,
 /// num_followers; datasets time and separation/<a>-<b>), then /<controller>/<follower> per
 /// follower with the single-follower layout. Either adds target/{x,y} when the scenario has

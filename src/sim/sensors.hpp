@@ -1,5 +1,5 @@
 #pragma once
-// The leader-position sensor of SPEC section 2: independent uniform noise in [-a, a] on each
+// The leader-position sensor (docs/model.md): independent uniform noise in [-a, a] on each
 // world axis, drawn x then y at every sample from std::mt19937_64, with u = ldexp(g(), -64)
 // (no std::uniform_real_distribution: its output differs between standard libraries).
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Independent check of a formation-sim result file with h5py (SPEC section 7).
+"""Independent check of a formation-sim result file with h5py (docs/result-format.md).
 
 usage: results_check_h5.py RESULT.h5 EXPECT.json
 

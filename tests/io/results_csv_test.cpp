@@ -1,4 +1,4 @@
-// --summary-csv (SPEC section 6): header once, rows appended, RFC 4180 quoting, header
+// --summary-csv: header once, rows appended, RFC 4180 quoting, header
 // mismatch detection, and numbers that read back to the same doubles.
 
 #include <gmock/gmock.h>

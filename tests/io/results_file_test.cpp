@@ -1,4 +1,4 @@
-// HDF5 result file (SPEC section 7): round trip through read_result_file, checks by two
+// HDF5 result file: round trip through read_result_file, checks by two
 // independent readers (h5dump -H and h5py), atomic replacement, byte-identical repeat writes.
 
 #include <gmock/gmock.h>
@@ -189,7 +189,7 @@ std::vector<ControllerResult> sample_controllers() {
   return {full_controller("smpc", false), full_controller("mmpc", true), stopped_controller()};
 }
 
-/// The formation entry of a `followers:` scenario (issue 6): its own metrics, time and the
+/// The formation entry of a `followers:` scenario: its own metrics, time and the
 /// pairwise separations, no status_names (so no solver group).
 ControllerResult formation_entry(const std::string& controller,
                                  const std::vector<std::string>& followers) {

@@ -1,4 +1,4 @@
-// Scenario loading (SPEC section 5): every field, defaults, _deg keys, includes, --set, the
+// Scenario loading: every field, defaults, _deg keys, includes, --set, the
 // resolved-YAML round trip, and the exact text of some error messages.
 
 #include <gmock/gmock.h>
@@ -493,7 +493,7 @@ TEST(ScenarioLoader, ResolvedYamlFollowsTheSchemaOrderWithEveryKey) {
     for (const yaml::MapEntry& entry : map.entries) printed.push_back(entry.key);
     std::vector<std::string> expected;
     for (const auto& key : schema.keys) {
-      // `followers` replaces `follower` (issue 6); `events` is printed only when there are some.
+      // `followers` replaces `follower`; `events` is printed only when there are some.
       if (key.name != "include" && key.name != "followers" && key.name != "events") {
         expected.emplace_back(key.name);
       }

@@ -1,4 +1,4 @@
-// Issue 6 end to end at the simulation level: many followers against single-follower runs,
+// Many followers and events at the simulation level: many followers against single-follower runs,
 // retargeting events, the plant's lags and wind, AMPC against SMPC, state scheduling.
 
 #include <gtest/gtest.h>
