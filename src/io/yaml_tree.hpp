@@ -63,9 +63,9 @@ std::optional<Node> parse(const std::string& text, const std::string& origin,
                           bool with_positions = true);
 
 /// Merges `over` into `base` (docs/scenario-format.md, Includes): maps key by key, recursively;
-/// lists and scalars replaced whole; a null `over` leaves a map `base` as it is. Keys `X` and `X_deg` count as the
-/// same slot across layers, so a later layer may switch units. The merged map takes `over`'s
-/// location (unless `over` has no position and `base` has).
+/// lists and scalars replaced whole; a null `over` leaves a map `base` as it is. Keys `X` and
+/// `X_deg` count as the same slot across layers, so a later layer may switch units. The merged map
+/// takes `over`'s location (unless `over` has no position and `base` has).
 void merge_into(Node& base, const Node& over);
 
 // --- Scalars, YAML 1.2 core schema --------------------------------------------------------------
