@@ -1,7 +1,8 @@
 #pragma once
 // The leader's flight program (docs/scenario-format.md): segments of constant turn rate, each
 // optionally starting with a step change of speed; straight at the last speed after the last
-// segment. Integrated exactly (the chord form of (4)) through segment boundaries, on or off the grid.
+// segment. Integrated exactly (the chord form of (4)) through segment boundaries, on or off the
+// grid.
 
 #include <vector>
 
