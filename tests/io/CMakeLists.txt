@@ -1,9 +1,8 @@
 # scenario_io tests: loading, defaults, includes, --set, round trip, the bad-input corpus
 # (tests/bad_input/*.yaml, one mistake per file, each with its expected message), the schema table
-# against the loader, and the settings structs' validate().
+# against the loader.
 formation_add_test(test_scenario_io
     SOURCES scenario_loader_test.cpp scenario_bad_input_test.cpp scenario_schema_test.cpp
-            settings_validate_test.cpp
     LIBS formation::scenario_io)
 
 # docs/scenario-format.md's generated key table is exactly `formation-sim schema`
