@@ -263,7 +263,8 @@ fi
 run_point() {   # run_point I: run into temporary names, move into place on success
   local i=$1 id=${ids[$1]} dir="$out_dir/points"
   local tmp_h5="$dir/.$id.tmp.h5" tmp_csv="$dir/.$id.tmp.csv"
-  rm -f "$tmp_h5" "$tmp_csv"
+  local tmp_partial="$dir/.$id.tmp.partial.h5"   # where an interrupted run writes
+  rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial"
   local args
   mapfile -t args < <(set_args "$i")
   # formation-sim runs as a child of this subshell; on TERM (the sweep interrupted) pass the
@@ -271,13 +272,13 @@ run_point() {   # run_point I: run into temporary names, move into place on succ
   "$exe" run "$scenario" "${args[@]}" -o "$tmp_h5" --quiet --summary-csv "$tmp_csv" \
       >"$dir/$id.log" 2>&1 &
   local child=$! rc=0
-  trap 'kill -TERM "$child" 2>/dev/null; wait "$child"; rm -f "$tmp_h5" "$tmp_csv"; exit 143' TERM
+  trap 'kill -TERM "$child" 2>/dev/null; wait "$child"; rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial"; exit 143' TERM
   wait "$child" || rc=$?
   trap - TERM
   if ((rc == 0)); then
     mv -f "$tmp_h5" "$dir/$id.h5" && mv -f "$tmp_csv" "$dir/$id.csv"
   else
-    rm -f "$tmp_h5" "$tmp_csv"
+    rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial"
     return "$rc"
   fi
 }

@@ -4,6 +4,8 @@ add_executable(formation-sim
     # strings, the key table
     main.cpp
     run_command.cpp
+    output_path.cpp
+    stdout_check.cpp
     schema_command.cpp
     signals.cpp
     progress.cpp

@@ -7,9 +7,12 @@
 #include "analysis_commands.hpp"
 #include "run_command.hpp"
 #include "schema_command.hpp"
+#include "stdout_check.hpp"
 #include "version.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int dispatch(int argc, char** argv) {
   CLI::App app{"formation-sim: leader-follower UAV formation flight under SMPC and MMPC"};
   app.set_version_flag("--version", formation::version_string());
   app.require_subcommand(1);
@@ -24,6 +27,7 @@ int main(int argc, char** argv) {
       ->take_all();
   run_cmd->add_option("--summary-csv", run.summary_csv_path, "append one row per controller");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
+  run_cmd->add_flag("--force", run.force, "replace an existing result even if it is read-only");
 
   std::string check_path;
   std::vector<std::string> check_overrides;
@@ -50,13 +54,22 @@ int main(int argc, char** argv) {
   }
 
   if (*run_cmd) {
-    std::string item;
-    for (char c : controllers + ",") {
-      if (c == ',') {
-        if (!item.empty()) run.controllers.push_back(item);
+    // "--controllers ''" and "smpc,,mmpc" are mistakes, not "the scenario's list".
+    if (run_cmd->count("--controllers") > 0) {
+      std::string item;
+      for (char c : controllers + ",") {
+        if (c != ',') {
+          item += c;
+          continue;
+        }
+        if (item.empty()) {
+          std::cerr << "formation-sim: --controllers: expected a comma-separated list of "
+                       "controller names, found an empty name in '"
+                    << controllers << "'\n";
+          return 2;
+        }
+        run.controllers.push_back(item);
         item.clear();
-      } else {
-        item += c;
       }
     }
     return formation::run_command(run);
@@ -65,3 +78,7 @@ int main(int argc, char** argv) {
   if (*schema_cmd) return formation::schema_command();
   return run_analysis();
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return formation::finish_stdout(dispatch(argc, argv)); }

@@ -11,6 +11,7 @@
 #include "io/result_file.hpp"
 #include "io/scenario_loader.hpp"
 #include "io/summary_csv.hpp"
+#include "output_path.hpp"
 #include "progress.hpp"
 #include "signals.hpp"
 #include "sim/closed_loop.hpp"
@@ -46,6 +47,19 @@ std::pair<std::string, std::string> split_override(const std::string& text) {
   return {text.substr(0, eq), eq == std::string::npos ? "" : text.substr(eq + 1)};
 }
 
+std::vector<std::pair<std::string, std::string>> set_pairs(const std::vector<std::string>& sets) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& o : sets) out.push_back(split_override(o));
+  return out;
+}
+
+/// The metric columns of --summary-csv, known before the run (one fixed order).
+std::vector<std::string> metric_column_names() {
+  std::vector<std::string> names;
+  for (const Attribute& a : metric_attributes(Metrics{})) names.push_back(a.first);
+  return names;
+}
+
 LoadedScenario load_checked(const std::string& path, const std::vector<std::string>& overrides,
                             const std::vector<std::string>& controllers) {
   LoadedScenario loaded = load_scenario(path, overrides);
@@ -67,7 +81,7 @@ int check_command(const std::string& scenario_path, const std::vector<std::strin
     std::cout << loaded.resolved_yaml;
     return 0;
   } catch (const InputError& e) {
-    std::cerr << "formation-sim: " << e.what() << "\n";
+    std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
     return 2;
   }
 }
@@ -77,7 +91,7 @@ int run_command(const RunOptions& options) {
   try {
     loaded = load_checked(options.scenario_path, options.overrides, options.controllers);
   } catch (const InputError& e) {
-    std::cerr << "formation-sim: " << e.what() << "\n";
+    std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
     return 2;
   }
   const Scenario& scenario = loaded.scenario;
@@ -85,12 +99,24 @@ int run_command(const RunOptions& options) {
   std::string output = options.output_path;
   try {
     if (output.empty()) {
+      output = default_output_path(scenario.name);
       std::filesystem::create_directories("results");
-      output = "results/" + scenario.name + ".h5";
     }
+    std::vector<std::string> inputs = loaded.include_files;
+    inputs.push_back(options.scenario_path);
+    inputs.push_back(options.summary_csv_path);
+    check_output_target(output, inputs, options.force);
     check_output_writable(output);  // fail before a long simulation, not after
+    if (!options.summary_csv_path.empty()) {
+      if (options.summary_csv_path == output) throw InputError("--summary-csv: it is the -o file");
+      check_summary_csv(options.summary_csv_path, set_pairs(options.overrides),
+                        metric_column_names());
+    }
+  } catch (const InputError& e) {
+    std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
+    return 2;
   } catch (const std::exception& e) {
-    std::cerr << "formation-sim: " << e.what() << "\n";
+    std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
     return 3;
   }
 
@@ -131,8 +157,10 @@ int run_command(const RunOptions& options) {
   bar.clear();
   const int stop_signal = stop_requested.load() ? received_stop_signal() : 0;
   if (stop_signal != 0) {
+    // Never over a complete result: the partial one goes beside it (docs/result-format.md).
+    output = partial_output_path(output);
     std::cerr << "formation-sim: interrupted by " << (stop_signal == SIGINT ? "SIGINT" : "SIGTERM")
-              << ": writing the results so far to " << output << "\n";
+              << ": writing the results so far to " << terminal_safe(output) << "\n";
   }
 
   RunMetadata metadata;
@@ -148,8 +176,7 @@ int run_command(const RunOptions& options) {
     write_result_file(output, metadata, results);
     // An interrupted run adds no summary row: a sweep must not take it for a finished point.
     if (!options.summary_csv_path.empty() && stop_signal == 0) {
-      std::vector<std::pair<std::string, std::string>> sets;
-      for (const std::string& o : options.overrides) sets.push_back(split_override(o));
+      const std::vector<std::pair<std::string, std::string>> sets = set_pairs(options.overrides);
       // One row per follower run; the formation groups hold no metrics of their own but the
       // pairwise separation (in the file and the summary table).
       std::vector<ControllerResult> rows;
@@ -159,20 +186,27 @@ int run_command(const RunOptions& options) {
       append_summary_csv(options.summary_csv_path, scenario.name, sets, rows);
     }
   } catch (const InputError& e) {
-    std::cerr << "formation-sim: " << e.what() << "\n";
+    std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
     return 2;
   } catch (const IoError& e) {
-    std::cerr << "formation-sim: " << e.what() << std::endl;
+    std::cerr << "formation-sim: " << terminal_safe(e.what()) << std::endl;
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << "formation-sim: " << e.what() << "\n";
+    std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
     return 3;
   }
 
   if (stop_signal != 0) return 128 + stop_signal;  // 130 SIGINT, 143 SIGTERM
+  // A signal during the final write: the complete result is in place, but the run was asked
+  // to stop, so it says so and exits as interrupted instead of swallowing the signal.
+  if (const int late = stop_requested.load() ? received_stop_signal() : 0; late != 0) {
+    std::cerr << "formation-sim: interrupted by " << (late == SIGINT ? "SIGINT" : "SIGTERM")
+              << " while writing; the complete result is in " << terminal_safe(output) << "\n";
+    return 128 + late;
+  }
   if (!options.quiet) {
     print_summary_table(std::cout, scenario, results);
-    std::cout << "results: " << output << "\n";
+    std::cout << "results: " << terminal_safe(output) << "\n";
   }
   return all_completed ? 0 : 3;
 }

@@ -15,6 +15,7 @@ struct RunOptions {
   std::vector<std::string> overrides;    // --set KEY=VALUE, in order
   std::string summary_csv_path;          // empty: none
   bool quiet = false;
+  bool force = false;                    // replace a read-only existing result
 };
 
 int run_command(const RunOptions& options);

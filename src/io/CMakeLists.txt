@@ -5,7 +5,7 @@
 # (scenario_values), the one schema table (scenario_schema; its entries built by
 # scenario_fields.hpp, looked up and printed as Markdown by scenario_keys), reading it into a
 # validated Scenario (scenario_reader), include resolution and --set overrides (scenario_loader),
-# and the resolved-YAML printer (scenario_printer).
+# the resolved-YAML printer (scenario_printer), and reading untrusted files (safe_read).
 add_library(formation_scenario_io
     yaml_tree.cpp
     scenario_values.cpp
@@ -13,7 +13,8 @@ add_library(formation_scenario_io
     scenario_keys.cpp
     scenario_reader.cpp
     scenario_loader.cpp
-    scenario_printer.cpp)
+    scenario_printer.cpp
+    safe_read.cpp)
 add_library(formation::scenario_io ALIAS formation_scenario_io)
 target_include_directories(formation_scenario_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # Its headers hold the resolved Scenario; yaml-cpp appears in yaml_tree.cpp only.

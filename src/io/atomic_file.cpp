@@ -46,6 +46,32 @@ AtomicFile::AtomicFile(std::string target, std::string error_prefix)
     throw IoError(error_prefix_ + ": " + cause);
   };
   if (target_.empty()) fail("the path is empty");
+  if (target_.find('\0') != std::string::npos) fail("the path contains a NUL character");
+  // A symlink is written through: the file it names is replaced (its temporary file beside
+  // it), the link stays. Anything but a regular file or nothing is refused, never replaced.
+  for (int hops = 0;; ++hops) {
+    struct stat st {};
+    if (::lstat(target_.c_str(), &st) != 0) break;  // does not exist (yet): a new file
+    if (S_ISLNK(st.st_mode)) {
+      if (hops == 40) fail("too many levels of symbolic links");
+      std::error_code link_ec;
+      const fs::path link = fs::read_symlink(target_, link_ec);
+      if (link_ec) fail("cannot read symbolic link (" + link_ec.message() + ")");
+      target_ = (link.is_absolute() ? link : fs::path(folder_of(target_)) / link).string();
+      continue;
+    }
+    if (S_ISDIR(st.st_mode)) break;  // the folder check below says so
+    if (!S_ISREG(st.st_mode)) {
+      fail(std::string("it is a ") +
+           (S_ISFIFO(st.st_mode)   ? "FIFO"
+            : S_ISCHR(st.st_mode)  ? "character device"
+            : S_ISBLK(st.st_mode)  ? "block device"
+            : S_ISSOCK(st.st_mode) ? "socket"
+                                   : "special file") +
+           ", not a regular file; refusing to replace it");
+    }
+    break;
+  }
   const fs::path target_path(target_);
   if (!target_path.has_filename()) fail("the path names a folder, not a file");
   const std::string folder = folder_of(target_);

@@ -12,6 +12,8 @@ namespace formation {
 /// Every IoError message starts with `error_prefix` (e.g. "cannot write results to 'out/x.h5'").
 class AtomicFile {
  public:
+  /// A symlink target is followed to the file it names (target() is then that file); a target
+  /// that exists and is not a regular file (FIFO, device, socket) is refused.
   /// Throws IoError when the target is a folder, its folder does not exist, or the temporary
   /// file cannot be created there (e.g. the folder is not writable).
   AtomicFile(std::string target, std::string error_prefix);

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <utility>
 
+#include "io/safe_read.hpp"
 #include "io/scenario_schema.hpp"
 #include "io/yaml_tree.hpp"
 
@@ -35,24 +36,9 @@ constexpr std::size_t kMaxIncludeDepth = 32;
   throw InputError(message + "expected " + expected + ", found " + found);
 }
 
-/// The whole file, or nullopt with the reason in `reason`.
+/// The whole file, or nullopt with the reason in `reason` (io/safe_read.hpp).
 std::optional<std::string> read_text(const fs::path& path, std::string& reason) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    reason = "it is a directory";
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    reason = std::strerror(errno);
-    return std::nullopt;
-  }
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    reason = "read error";
-    return std::nullopt;
-  }
-  return text;
+  return read_regular_file(path.string(), kMaxScenarioFileBytes, reason);
 }
 
 /// Parses one file and checks that it holds a map of keys.
@@ -79,6 +65,7 @@ std::string canonical_key(const fs::path& path) {
 struct IncludeChain {
   std::vector<std::string> canonical;
   std::vector<std::string> shown;
+  std::vector<std::string> read;  // every include read, for LoadedScenario::include_files
 };
 
 /// One file's tree with its includes merged under it; `include` removed.
@@ -128,6 +115,7 @@ Node resolve_includes(const std::string& text, const std::string& origin, const 
       }
       chain.canonical.push_back(key);
       chain.shown.push_back(shown);
+      chain.read.push_back(shown);
       Node child = resolve_includes(*included, shown, full.parent_path(), chain);
       chain.canonical.pop_back();
       chain.shown.pop_back();
@@ -234,6 +222,7 @@ LoadedScenario load_scenario_from_string(const std::string& text, const std::str
   loaded.scenario_yaml = text;
   loaded.resolved_yaml = to_yaml(loaded.scenario);
   collect_key_locations(root, "", loaded.key_locations);
+  loaded.include_files = std::move(chain.read);
   return loaded;
 }
 

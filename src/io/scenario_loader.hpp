@@ -20,6 +20,8 @@ struct LoadedScenario {
   /// "FILE:LINE:COLUMN" (or "--set KEY=VALUE") of every key given in the merged input, by dotted
   /// path ("mpc.lambda_turn"), for errors found after loading.
   std::map<std::string, std::string> key_locations;
+  /// Every include file read (as resolved, outermost first); the top-level file is not here.
+  std::vector<std::string> include_files;
 
   /// The location of `dotted_key`, or of the scenario file when the key was not given.
   std::string location_of(const std::string& dotted_key) const;

@@ -158,6 +158,30 @@ std::string describe_header_difference(const std::vector<std::string>& in_file,
 
 }  // namespace
 
+void check_summary_csv(const std::string& path,
+                       const std::vector<std::pair<std::string, std::string>>& set_overrides,
+                       const std::vector<std::string>& metric_names) {
+  const std::string error_prefix = "cannot append to summary CSV " + squote(path);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return;  // a new file gets this run's header
+  if (!S_ISREG(st.st_mode)) throw IoError(error_prefix + ": it is not a regular file");
+  if (st.st_size == 0) return;
+  Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  if (fd.get() < 0) {
+    throw IoError(error_prefix + ": cannot open it (" + std::strerror(errno) + ")");
+  }
+  std::vector<std::string> header = {"scenario", "controller"};
+  for (const auto& kv : set_overrides) header.push_back(kv.first);
+  header.push_back("completed");
+  header.insert(header.end(), metric_names.begin(), metric_names.end());
+  const std::vector<std::string> existing = read_first_record(fd.get(), error_prefix);
+  if (existing != header) {
+    throw InputError("summary CSV " + squote(path) + " has a different header than this run: " +
+                     describe_header_difference(existing, header) +
+                     " (use another file for a different set of --set keys or metrics)");
+  }
+}
+
 void append_summary_csv(const std::string& path, const std::string& scenario_name,
                         const std::vector<std::pair<std::string, std::string>>& set_overrides,
                         const std::vector<ControllerResult>& controllers) {

@@ -12,6 +12,12 @@
 
 namespace formation {
 
+/// The same header check before a run: InputError when `path` exists with a header other than
+/// this run's (metric_names: the metric columns in order); IoError when it is not a regular file.
+void check_summary_csv(const std::string& path,
+                       const std::vector<std::pair<std::string, std::string>>& set_overrides,
+                       const std::vector<std::string>& metric_names);
+
 void append_summary_csv(const std::string& path, const std::string& scenario_name,
                         const std::vector<std::pair<std::string, std::string>>& set_overrides,
                         const std::vector<ControllerResult>& controllers);

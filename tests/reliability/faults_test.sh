@@ -52,7 +52,7 @@ signal_mid_run() {
   for delay_s in 1 2 4 8 16; do
     run_then_signal "$sig" "$out" "$@"
     rc=$?
-    n=$("${check[@]}" samples "$out" smpc 2>/dev/null)
+    n=$("${check[@]}" samples "${out%.h5}.partial.h5" smpc 2>/dev/null)
     [[ "$n" =~ ^[0-9]+$ && $n -gt 1 ]] && break
   done
   unset delay_s
@@ -118,17 +118,19 @@ if /usr/bin/python3 -c 'import h5py, sys; g = h5py.File(sys.argv[1])["nmpc"]; sy
   ok "formation: nmpc group completed = 0, separations over the 51 common samples"; else bad "formation: nmpc group"; fi
 only_files d2 vee.h5
 
-# 4. SIGTERM and SIGINT mid-run: results so far written, exit 143 / 130, no temporary file.
+# 4. SIGTERM and SIGINT mid-run: results so far written to out.partial.h5 (said on stderr), exit
+#    143 / 130, no temporary file.
 for sig in TERM INT; do
   mkdir "s$sig"
   signal_mid_run "$sig" "s$sig/out.h5"
   rc=$?
   want=$([[ $sig == TERM ]] && echo 143 || echo 130)
   expect_rc "SIG$sig mid-run" "$want" "$rc"
-  if grep -q "interrupted by SIG$sig" err; then ok "SIG$sig: message"; else bad "SIG$sig: message: $(cat err)"; fi
-  only_files "s$sig" out.h5
-  if "${check[@]}" stopped "s$sig/out.h5" smpc any interrupted &&
-     "${check[@]}" stopped "s$sig/out.h5" mmpc 1 "not run: interrupted before it started"; then
+  if grep -q "interrupted by SIG$sig: writing the results so far to s$sig/out.partial.h5" err; then
+    ok "SIG$sig: message"; else bad "SIG$sig: message: $(cat err)"; fi
+  only_files "s$sig" out.partial.h5
+  if "${check[@]}" stopped "s$sig/out.partial.h5" smpc any interrupted &&
+     "${check[@]}" stopped "s$sig/out.partial.h5" mmpc 1 "not run: interrupted before it started"; then
     ok "SIG$sig: completed = 0, statuses"; else bad "SIG$sig: groups"; fi
 done
 # What the interrupted smpc holds equals a clean run of exactly that length (SMPC does not depend
@@ -138,7 +140,7 @@ n=1
 for delay_s in 2 4 8 16; do
   rm -rf sLONG && mkdir sLONG
   run_then_signal TERM sLONG/out.h5 --controllers smpc
-  n=$("${check[@]}" samples sLONG/out.h5 smpc)
+  n=$("${check[@]}" samples sLONG/out.partial.h5 smpc)
   [[ "$n" =~ ^[0-9]+$ && $n -gt 1 ]] && break
 done
 unset delay_s
@@ -147,13 +149,13 @@ if [[ "$n" =~ ^[0-9]+$ && $n -gt 1 ]]; then
   "$exe" run "$turn" -o d1/short.h5 --quiet --controllers smpc --set mpc.horizon=60 \
       --set duration="$dur" 2>err
   expect_rc "clean run of the interrupted length ($n samples)" 0 $?
-  if "${check[@]}" prefix sLONG/out.h5 smpc d1/short.h5; then ok "SIGTERM: results so far ($n samples) equal a clean run"; else bad "SIGTERM: prefix"; fi
+  if "${check[@]}" prefix sLONG/out.partial.h5 smpc d1/short.h5; then ok "SIGTERM: results so far ($n samples) equal a clean run"; else bad "SIGTERM: prefix"; fi
 else
   bad "SIGTERM: the interrupted run never got past sample 0 ($n)"
 fi
 
 # 5. Interrupting a run that targets an existing result: SIGKILL leaves the old file intact;
-#    SIGTERM replaces it with a complete file, never a truncated one.
+#    SIGTERM leaves it intact too and writes the results so far to result.partial.h5.
 mkdir ow
 cp d1/clean.h5 ow/result.h5
 run_then_signal KILL ow/result.h5
@@ -161,8 +163,9 @@ if cmp -s d1/clean.h5 ow/result.h5; then ok "SIGKILL: the old file is intact"; e
 only_files ow result.h5
 signal_mid_run TERM ow/result.h5
 expect_rc "SIGTERM on an existing file" 143 $?
-if "${check[@]}" stopped ow/result.h5 smpc any interrupted; then ok "SIGTERM: replaced by a complete file"; else bad "SIGTERM: replacement"; fi
-only_files ow result.h5
+if cmp -s d1/clean.h5 ow/result.h5; then ok "SIGTERM: the complete old file is intact"; else bad "SIGTERM: the old file changed"; fi
+if "${check[@]}" stopped ow/result.partial.h5 smpc any interrupted; then ok "SIGTERM: partial result beside it"; else bad "SIGTERM: partial result"; fi
+only_files ow result.h5 result.partial.h5
 
 # 6. Output folder missing or unwritable: exit 3 before the simulation, nothing left.
 "$exe" run "$turn" -o missing/out.h5 --quiet 2>err
