@@ -370,6 +370,30 @@ RUN_DATASETS = ("time", "leader/x", "leader/y", "follower/x", "follower/y", "rel
                 "command/turn_rate", "solver/solve_time_us", "leader/speed")
 
 
+def _numbers(path, g, name, label):
+    """Dataset g[name] as a float array of one or two dimensions; InputError naming
+    /label/name for a group, a non-numeric dtype, an empty or scalar dataspace, or a size the
+    file cannot hold (a tiny file declaring 10^12 elements is refused before allocating)."""
+    import h5py
+    import numpy as np
+    where = f"{path}: /{label}/{name}" if label else f"{path}: /{name}"
+    obj = g.get(name)
+    if not isinstance(obj, h5py.Dataset):
+        raise InputError(f"{where}: expected a dataset, found "
+                         f"{'nothing' if obj is None else type(obj).__name__.lower()}")
+    if obj.dtype.kind not in "iuf":
+        raise InputError(f"{where}: expected numbers, found dtype {obj.dtype}")
+    if obj.shape is None or obj.shape == () or len(obj.shape) > 2:
+        raise InputError(f"{where}: expected an array of 1 or 2 dimensions, found shape "
+                         f"{obj.shape}")
+    count = int(np.prod(obj.shape, dtype=object))
+    stored = obj.id.get_storage_size()
+    if count > 2**28 or count * obj.dtype.itemsize > 1024 * stored + 2**20:
+        raise InputError(f"{where}: declares {count} elements but the file stores {stored} "
+                         f"bytes of them")
+    return np.asarray(obj[...], dtype=float)
+
+
 def _read_run(path, g, label):
     """One closed-loop run (a result file's per-controller layout) of group g, named `label`."""
     import numpy as np
@@ -377,7 +401,7 @@ def _read_run(path, g, label):
     def need(name):
         if name not in g:
             raise InputError(f"{path}: /{label}/{name}: dataset missing")
-        return np.asarray(g[name][...], dtype=float)
+        return _numbers(path, g, name, label)
 
     c = {key: need(key) for key in RUN_DATASETS}
     k = len(c["command/speed"])
@@ -415,13 +439,13 @@ def _read_formation(path, g, name):
     import numpy as np
     if "time" not in g:
         raise InputError(f"{path}: /{name}/time: dataset missing")
-    time = np.asarray(g["time"][...], dtype=float)
+    time = _numbers(path, g, "time", name)
     sep = g.get("separation")
     if not isinstance(sep, h5py.Group) or not len(sep):
         raise InputError(f"{path}: /{name}/separation: no separation datasets")
     separation = {}
     for pair in _ordered_members(sep):
-        values = np.asarray(sep[pair][...], dtype=float)
+        values = _numbers(path, sep, pair, f"{name}/separation")
         if values.shape != time.shape:
             raise InputError(f"{path}: /{name}/separation/{pair}: {values.shape[0]} samples, "
                              f"expected {len(time)}")
@@ -456,46 +480,56 @@ def read_result(path):
         f = h5py.File(path, "r")
     except OSError as err:
         raise InputError(f"{path}: not an HDF5 file ({err})") from err
-    with f:
-        fmt = _attr_text(f.attrs.get("format", ""))
-        if fmt != RESULT_FORMAT:
-            raise InputError(f"{path}: not a formation-sim result (root attribute format is "
-                             f"{fmt!r}, expected {RESULT_FORMAT!r})")
-        if "resolved_yaml" not in f.attrs:
-            raise InputError(f"{path}: root attribute resolved_yaml is missing")
-        resolved = _attr_text(f.attrs["resolved_yaml"])
-        order = controller_order(resolved)
-        groups = [name for name in f if isinstance(f[name], h5py.Group) and "time" in f[name]]
-        groups.sort(key=lambda n: (order.index(n) if n in order else len(order), n))
-        if not groups:
-            raise InputError(f"{path}: no controller group with a 'time' dataset")
-        formation = [n for n in groups
-                     if "num_followers" in f[n].attrs or any(_is_entry(o) for o in f[n].values())]
-        result = {"name": _attr_text(f.attrs.get("scenario_name", os.path.basename(path)))}
-        if not formation:
-            result["settings"] = scenario_settings(resolved)
-            result["controllers"] = {name: _read_run(path, f[name], name) for name in groups}
-            result["followers"] = None
-            return result
-        if len(formation) != len(groups):
-            single = [n for n in groups if n not in formation]
-            raise InputError(f"{path}: /{single[0]} is a single-follower group beside the "
-                             f"formation group /{formation[0]}")
-        settings = scenario_settings(resolved, require_target=False)
-        controllers = {name: _read_formation(path, f[name], name) for name in groups}
-        followers = []
-        for c in controllers.values():
-            followers += [n for n in c["followers"] if n not in followers]
-        per_follower = follower_settings(resolved, followers, settings)
-        for name in followers:
-            has_targets = any("target/x" in c["followers"].get(name, {})
-                              for c in controllers.values())
-            if per_follower[name]["target_m"] is None and not has_targets:
-                raise InputError(f"{path}: resolved_yaml: followers: {name}: no target (neither "
-                                 f"the entry's target nor formation.target is given)")
-        result.update(settings=settings, controllers=controllers, followers=followers,
-                      follower_settings=per_follower)
+    try:
+        with f:
+            return _read_open_result(path, f)
+    except (KeyError, ValueError, TypeError, IndexError, OSError, RuntimeError) as err:
+        # A malformed file h5py or numpy trips over: exit 2 with the file, never a traceback.
+        raise InputError(f"{path}: not a readable formation-sim result ({err})") from err
+
+
+def _read_open_result(path, f):
+    """read_result's body, on the open file."""
+    import h5py
+    fmt = _attr_text(f.attrs.get("format", ""))
+    if fmt != RESULT_FORMAT:
+        raise InputError(f"{path}: not a formation-sim result (root attribute format is "
+                         f"{fmt!r}, expected {RESULT_FORMAT!r})")
+    if "resolved_yaml" not in f.attrs:
+        raise InputError(f"{path}: root attribute resolved_yaml is missing")
+    resolved = _attr_text(f.attrs["resolved_yaml"])
+    order = controller_order(resolved)
+    groups = [name for name in f if isinstance(f[name], h5py.Group) and "time" in f[name]]
+    groups.sort(key=lambda n: (order.index(n) if n in order else len(order), n))
+    if not groups:
+        raise InputError(f"{path}: no controller group with a 'time' dataset")
+    formation = [n for n in groups
+                 if "num_followers" in f[n].attrs or any(_is_entry(o) for o in f[n].values())]
+    result = {"name": _attr_text(f.attrs.get("scenario_name", os.path.basename(path)))}
+    if not formation:
+        result["settings"] = scenario_settings(resolved)
+        result["controllers"] = {name: _read_run(path, f[name], name) for name in groups}
+        result["followers"] = None
         return result
+    if len(formation) != len(groups):
+        single = [n for n in groups if n not in formation]
+        raise InputError(f"{path}: /{single[0]} is a single-follower group beside the "
+                         f"formation group /{formation[0]}")
+    settings = scenario_settings(resolved, require_target=False)
+    controllers = {name: _read_formation(path, f[name], name) for name in groups}
+    followers = []
+    for c in controllers.values():
+        followers += [n for n in c["followers"] if n not in followers]
+    per_follower = follower_settings(resolved, followers, settings)
+    for name in followers:
+        has_targets = any("target/x" in c["followers"].get(name, {})
+                          for c in controllers.values())
+        if per_follower[name]["target_m"] is None and not has_targets:
+            raise InputError(f"{path}: resolved_yaml: followers: {name}: no target (neither "
+                             f"the entry's target nor formation.target is given)")
+    result.update(settings=settings, controllers=controllers, followers=followers,
+                  follower_settings=per_follower)
+    return result
 
 
 # ---- figures --------------------------------------------------------------------------------

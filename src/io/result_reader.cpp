@@ -8,7 +8,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <mutex>
+#include <set>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -32,6 +34,41 @@ using h5::Hid;
 using h5::link_exists;
 using h5::squote;
 
+/// Objects already read, by file address: each is read once, so a hard-link cycle or a second
+/// link to an object is an error naming its path instead of endless recursion.
+using Visited = std::set<std::string>;
+
+void visit_once(hid_t obj, const std::string& where, Visited& visited) {
+  std::string key;
+#if H5_VERSION_GE(1, 12, 0)
+  H5O_info2_t info;
+  check(H5Oget_info3(obj, &info, H5O_INFO_BASIC), "cannot read " + squote(where));
+  key.assign(reinterpret_cast<const char*>(&info.token), sizeof info.token);
+#else
+  H5O_info_t info;
+  check(H5Oget_info2(obj, &info, H5O_INFO_BASIC), "cannot read " + squote(where));
+  key = std::to_string(info.addr);
+#endif
+  if (!visited.insert(key).second) {
+    throw Failure(squote(where) +
+                  ": a second link to an object already read (a hard-link cycle or a shared "
+                  "object; a result file links each object once)");
+  }
+}
+
+/// Refuses to allocate for `count` elements of `element_bytes` when the file cannot hold them:
+/// more than 2^28 elements, or more than 1024 times the bytes stored (deflate's best ratio is
+/// about 1032) plus 1 MiB of fill values.
+void check_size(hsize_t count, std::size_t element_bytes, hsize_t stored_bytes,
+                const std::string& what) {
+  constexpr hsize_t kMaxElements = hsize_t{1} << 28;
+  if (count > kMaxElements ||
+      count * element_bytes > 1024 * stored_bytes + (hsize_t{1} << 20)) {
+    throw Failure(what + ": declares " + std::to_string(count) + " elements but the file stores " +
+                  std::to_string(stored_bytes) + " bytes of them");
+  }
+}
+
 /// Reads a string or an array of strings (fixed or variable length) from an attribute.
 std::vector<std::string> read_strings(hid_t attr, const std::string& what) {
   Hid file_type = checked(H5Aget_type(attr), H5Tclose, what);
@@ -40,6 +77,8 @@ std::vector<std::string> read_strings(hid_t attr, const std::string& what) {
   const hssize_t n = check(H5Sget_simple_extent_npoints(space.get()), what);
   std::vector<std::string> out;
   if (n == 0) return out;
+  check_size(static_cast<hsize_t>(n), H5Tget_size(file_type.get()), H5Aget_storage_size(attr),
+             what);
   out.reserve(static_cast<std::size_t>(n));
 
   const htri_t is_vlen = check(H5Tis_variable_str(file_type.get()), what);
@@ -158,7 +197,15 @@ Dataset read_dataset(hid_t dset, const std::string& path, const std::string& whe
   const std::string what = "dataset " + squote(where);
   Dataset ds;
   ds.path = path;
+  Hid type = checked(H5Dget_type(dset), H5Tclose, "cannot read " + what);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) {
+    throw Failure(what + ": not a numeric dataset (integer or float expected)");
+  }
   Hid space = checked(H5Dget_space(dset), H5Sclose, "cannot read " + what);
+  if (H5Sget_simple_extent_type(space.get()) == H5S_NULL) {
+    throw Failure(what + ": an empty (null) dataspace, expected an array of numbers");
+  }
   const int rank = check(H5Sget_simple_extent_ndims(space.get()), "cannot read " + what);
   if (rank > 2) {
     throw Failure(what + ": rank " + std::to_string(rank) + ", expected 1 or 2");
@@ -166,7 +213,12 @@ Dataset read_dataset(hid_t dset, const std::string& path, const std::string& whe
   hsize_t dims[2] = {1, 1};
   if (rank > 0) check(H5Sget_simple_extent_dims(space.get(), dims, nullptr), what);
   ds.cols = rank == 2 ? static_cast<int>(dims[1] > 0 ? dims[1] : 1) : 1;
+  if (rank == 2 && dims[1] != 0 && dims[0] > std::numeric_limits<hsize_t>::max() / dims[1]) {
+    throw Failure(what + ": dimensions " + std::to_string(dims[0]) + " x " +
+                  std::to_string(dims[1]) + " overflow");
+  }
   const hsize_t count = rank == 0 ? 1 : (rank == 1 ? dims[0] : dims[0] * dims[1]);
+  check_size(count, H5Tget_size(type.get()), H5Dget_storage_size(dset), what);
   ds.values.resize(static_cast<std::size_t>(count));
   if (count > 0) {
     check(H5Dread(dset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, ds.values.data()),
@@ -189,7 +241,8 @@ bool is_entry_group(hid_t group, const std::string& where) {
 /// (rel_prefix empty) that are entries of their own (is_entry_group) are skipped and their names
 /// appended to `entries`.
 void collect_datasets(hid_t group, const std::string& rel_prefix, const std::string& where,
-                      std::vector<Dataset>& out, std::vector<std::string>* entries = nullptr) {
+                      Visited& visited, std::vector<Dataset>& out,
+                      std::vector<std::string>* entries = nullptr) {
   for (const std::string& name : link_names(group, where)) {
     const std::string child_where = where + "/" + name;
     const std::string rel = rel_prefix.empty() ? name : rel_prefix + "/" + name;
@@ -198,11 +251,13 @@ void collect_datasets(hid_t group, const std::string& rel_prefix, const std::str
     const H5I_type_t type = H5Iget_type(obj.get());
     if (type == H5I_GROUP) {
       if (entries != nullptr && rel_prefix.empty() && is_entry_group(obj.get(), child_where)) {
-        entries->push_back(name);
+        entries->push_back(name);  // visited when read as an entry
         continue;
       }
-      collect_datasets(obj.get(), rel, child_where, out);
+      visit_once(obj.get(), child_where, visited);
+      collect_datasets(obj.get(), rel, child_where, visited, out);
     } else if (type == H5I_DATASET) {
+      visit_once(obj.get(), child_where, visited);
       out.push_back(read_dataset(obj.get(), rel, child_where));
     }
   }
@@ -211,8 +266,9 @@ void collect_datasets(hid_t group, const std::string& rel_prefix, const std::str
 /// Reads the entry in `group`, named `name` ("smpc" or "smpc/f1"). With `followers` given (a
 /// root group), the names of its follower entries (child groups with a `completed` attribute,
 /// link order) go there and their datasets are not the entry's.
-ControllerResult read_controller(hid_t group, const std::string& name,
+ControllerResult read_controller(hid_t group, const std::string& name, Visited& visited,
                                  std::vector<std::string>* followers = nullptr) {
+  visit_once(group, name, visited);
   ControllerResult c;
   c.controller = name;
   for (const std::string& attr_name : attribute_names(group, name)) {
@@ -234,7 +290,7 @@ ControllerResult read_controller(hid_t group, const std::string& name,
       }
     }
   }
-  collect_datasets(group, "", name, c.datasets, followers);
+  collect_datasets(group, "", name, visited, c.datasets, followers);
   if (link_exists(group, kSolverGroup, name + "/" + kSolverGroup)) {
     const std::string solver_where = name + "/" + kSolverGroup;
     Hid solver = checked(H5Oopen(group, kSolverGroup, H5P_DEFAULT), H5Oclose,
@@ -286,17 +342,19 @@ ResultFile read_result_file(const std::string& path) {
     m.seed = read_scalar_attribute<std::uint64_t>(r, "seed", H5T_NATIVE_UINT64, "/");
     m.dt_s = read_scalar_attribute<double>(r, "dt", H5T_NATIVE_DOUBLE, "/");
 
+    Visited visited;
+    visit_once(r, "/", visited);
     for (const std::string& name : link_names(r, "/")) {
       Hid obj = checked(H5Oopen(r, name.c_str(), H5P_DEFAULT), H5Oclose,
                         "cannot open " + squote(name));
       if (H5Iget_type(obj.get()) != H5I_GROUP) continue;
       std::vector<std::string> followers;
-      out.controllers.push_back(read_controller(obj.get(), name, &followers));
+      out.controllers.push_back(read_controller(obj.get(), name, visited, &followers));
       for (const std::string& follower : followers) {  // right after their formation entry
         const std::string entry = name + "/" + follower;
         Hid child = checked(H5Gopen2(obj.get(), follower.c_str(), H5P_DEFAULT), H5Gclose,
                             "cannot open " + squote(entry));
-        out.controllers.push_back(read_controller(child.get(), entry));
+        out.controllers.push_back(read_controller(child.get(), entry, visited));
       }
     }
     return out;
