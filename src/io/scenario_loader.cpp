@@ -175,6 +175,11 @@ void apply_override(Node& root, const std::string& text) {
   }
 
   std::optional<Node> value = yaml::parse(text.substr(equals + 1), where.origin, false);
+  if (schema != nullptr && (!value || value->is_null())) {
+    // A null section would silently reset every key of it to its default.
+    fail(where, path, "a map of keys of " + path + " (or --set " + path + ".KEY=VALUE)",
+         "null");
+  }
   Node over;  // an empty VALUE is null
   over.where = where;
   if (value) over = std::move(*value);

@@ -102,6 +102,10 @@ std::optional<SettingsError> Scenario::validate_steps() const {
         "duration_s", "at most " + format_count(kMaxSteps) + " steps of dt = " + format_value(dt_s),
         format_value(duration_s), format_count(steps) + " steps"};
   }
+  if (std::round(steps) < 1) {  // dt = 1e10 or duration = 1e-300: no step, metrics of nothing
+    return SettingsError{"duration_s", "at least one step of dt = " + format_value(dt_s),
+                         format_value(duration_s), format_count(steps) + " steps"};
+  }
   if (std::abs(steps - std::round(steps)) > kStepTolerance) {
     return SettingsError{"duration_s", "a multiple of dt = " + format_value(dt_s),
                          format_value(duration_s), format_count(steps) + " steps"};

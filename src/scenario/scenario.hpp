@@ -142,7 +142,8 @@ struct Scenario {
   /// Number of samples K = round(duration/dt).
   int num_steps() const;
 
-  /// dt and duration: both > 0, duration a multiple of dt, at most kMaxSteps steps.
+  /// dt and duration: both > 0, duration a multiple of dt, at least 1 and at most kMaxSteps
+  /// steps.
   std::optional<SettingsError> validate_steps() const;
   /// Every field, nested ones by path ("mpc.horizon", "followers[1].limits.speed_step_mps"),
   /// with the cross-field rules: steps, follower speeds within their limits, event times in
