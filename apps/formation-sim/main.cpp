@@ -28,12 +28,17 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_option("--summary-csv", run.summary_csv_path, "append one row per controller");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
   run_cmd->add_flag("--force", run.force, "replace an existing result even if it is read-only");
+  run_cmd->add_flag("--confine-includes", run.confine_includes,
+                    "refuse includes outside the scenario file's folder tree");
 
   std::string check_path;
   std::vector<std::string> check_overrides;
   CLI::App* check_cmd = app.add_subcommand("check", "validate; print the resolved scenario");
   check_cmd->add_option("scenario", check_path, "scenario YAML file")->required();
   check_cmd->add_option("--set", check_overrides, "KEY=VALUE override")->take_all();
+  bool check_confine = false;
+  check_cmd->add_flag("--confine-includes", check_confine,
+                      "refuse includes outside the scenario file's folder tree");
 
   CLI::App* schema_cmd = app.add_subcommand(
       "schema",
@@ -74,7 +79,7 @@ int dispatch(int argc, char** argv) {
     }
     return formation::run_command(run);
   }
-  if (*check_cmd) return formation::check_command(check_path, check_overrides);
+  if (*check_cmd) return formation::check_command(check_path, check_overrides, check_confine);
   if (*schema_cmd) return formation::schema_command();
   return run_analysis();
 }

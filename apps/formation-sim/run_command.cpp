@@ -61,8 +61,8 @@ std::vector<std::string> metric_column_names() {
 }
 
 LoadedScenario load_checked(const std::string& path, const std::vector<std::string>& overrides,
-                            const std::vector<std::string>& controllers) {
-  LoadedScenario loaded = load_scenario(path, overrides);
+                            const std::vector<std::string>& controllers, bool confine_includes) {
+  LoadedScenario loaded = load_scenario(path, overrides, confine_includes);
   if (!controllers.empty()) {
     loaded.scenario.controllers = validated_controllers(controllers);
     loaded.resolved_yaml = to_yaml(loaded.scenario);
@@ -75,9 +75,10 @@ LoadedScenario load_checked(const std::string& path, const std::vector<std::stri
 
 }  // namespace
 
-int check_command(const std::string& scenario_path, const std::vector<std::string>& overrides) {
+int check_command(const std::string& scenario_path, const std::vector<std::string>& overrides,
+                  bool confine_includes) {
   try {
-    const LoadedScenario loaded = load_checked(scenario_path, overrides, {});
+    const LoadedScenario loaded = load_checked(scenario_path, overrides, {}, confine_includes);
     std::cout << loaded.resolved_yaml;
     return 0;
   } catch (const InputError& e) {
@@ -89,7 +90,8 @@ int check_command(const std::string& scenario_path, const std::vector<std::strin
 int run_command(const RunOptions& options) {
   LoadedScenario loaded;
   try {
-    loaded = load_checked(options.scenario_path, options.overrides, options.controllers);
+    loaded = load_checked(options.scenario_path, options.overrides, options.controllers,
+                          options.confine_includes);
   } catch (const InputError& e) {
     std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
     return 2;

@@ -16,9 +16,11 @@ struct RunOptions {
   std::string summary_csv_path;          // empty: none
   bool quiet = false;
   bool force = false;                    // replace a read-only existing result
+  bool confine_includes = false;         // includes only inside the scenario's folder tree
 };
 
 int run_command(const RunOptions& options);
-int check_command(const std::string& scenario_path, const std::vector<std::string>& overrides);
+int check_command(const std::string& scenario_path, const std::vector<std::string>& overrides,
+                  bool confine_includes = false);
 
 }  // namespace formation

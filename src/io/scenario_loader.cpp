@@ -42,14 +42,18 @@ std::optional<std::string> read_text(const fs::path& path, std::string& reason) 
 }
 
 /// Parses one file and checks that it holds a map of keys.
-Node parse_file(const std::string& text, const std::string& origin) {
+/// An included file's content is not quoted in errors (an include may name any readable
+/// file, e.g. one of secrets): only its kind and position.
+Node parse_file(const std::string& text, const std::string& origin, bool quote_content) {
   std::optional<Node> root = yaml::parse(text, origin);
   if (!root) {
     fail(SourceLocation{origin, 1, 1}, "", "a map of scenario keys",
          "an empty file (no YAML document)");
   }
   if (!root->is_map()) {
-    fail(root->where, "", "a map of scenario keys at the top level", yaml::describe(*root));
+    fail(root->where, "", "a map of scenario keys at the top level",
+         quote_content || !root->is_scalar() ? yaml::describe(*root)
+                                             : std::string("a scalar (an included file's text is not shown)"));
   }
   return std::move(*root);
 }
@@ -66,12 +70,13 @@ struct IncludeChain {
   std::vector<std::string> canonical;
   std::vector<std::string> shown;
   std::vector<std::string> read;  // every include read, for LoadedScenario::include_files
+  std::string confine_to;         // non-empty: every include must lie in this folder tree
 };
 
 /// One file's tree with its includes merged under it; `include` removed.
 Node resolve_includes(const std::string& text, const std::string& origin, const fs::path& base_dir,
                       IncludeChain& chain) {
-  Node root = parse_file(text, origin);
+  Node root = parse_file(text, origin, chain.canonical.size() <= 1);
   Node merged;
   merged.kind = Node::Kind::kMap;
   merged.where = root.where;
@@ -95,6 +100,13 @@ Node resolve_includes(const std::string& text, const std::string& origin, const 
       const fs::path full = (relative.is_absolute() ? relative : base_dir / relative).lexically_normal();
       const std::string shown = full.string();
       const std::string key = canonical_key(full);
+      if (!chain.confine_to.empty() &&
+          key.compare(0, chain.confine_to.size() + 1, chain.confine_to + "/") != 0) {
+        fail(node->where, path,
+             "an include inside the scenario's folder " + yaml::quote(chain.confine_to) +
+                 " (--confine-includes)",
+             yaml::quote(node->scalar) + " (" + key + ")");
+      }
       for (std::size_t k = 0; k < chain.canonical.size(); ++k) {
         if (chain.canonical[k] != key) continue;
         std::string cycle;
@@ -215,8 +227,10 @@ std::string LoadedScenario::location_of(const std::string& dotted_key) const {
 
 LoadedScenario load_scenario_from_string(const std::string& text, const std::string& origin,
                                          const std::string& base_dir,
-                                         const std::vector<std::string>& overrides) {
+                                         const std::vector<std::string>& overrides,
+                                         bool confine_includes) {
   IncludeChain chain;
+  if (confine_includes) chain.confine_to = canonical_key(base_dir.empty() ? "." : base_dir);
   chain.canonical.push_back(canonical_key(fs::path(base_dir) / fs::path(origin).filename()));
   chain.shown.push_back(origin);
   Node root = resolve_includes(text, origin, fs::path(base_dir), chain);
@@ -231,14 +245,16 @@ LoadedScenario load_scenario_from_string(const std::string& text, const std::str
   return loaded;
 }
 
-LoadedScenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+LoadedScenario load_scenario(const std::string& path, const std::vector<std::string>& overrides,
+                             bool confine_includes) {
   std::string reason;
   const std::optional<std::string> text = read_text(path, reason);
   if (!text) {
     throw InputError(path + ": expected a readable scenario file, found an error opening it (" +
                      reason + ")");
   }
-  return load_scenario_from_string(*text, path, fs::path(path).parent_path().string(), overrides);
+  return load_scenario_from_string(*text, path, fs::path(path).parent_path().string(), overrides,
+                                   confine_includes);
 }
 
 }  // namespace formation

@@ -27,14 +27,18 @@ struct LoadedScenario {
   std::string location_of(const std::string& dotted_key) const;
 };
 
-/// `overrides` are "dotted.key.path=YAML value" strings from --set, applied in order.
-LoadedScenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+/// `overrides` are "dotted.key.path=YAML value" strings from --set, applied in order. Includes
+/// resolve relative to the including file; with `confine_includes` every include (symlinks
+/// resolved) must lie in the top-level file's folder tree (--confine-includes).
+LoadedScenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {},
+                             bool confine_includes = false);
 
 /// The same, from text (for tests); `origin` plays the file name in messages and includes are
 /// resolved relative to `base_dir`.
 LoadedScenario load_scenario_from_string(const std::string& text, const std::string& origin,
                                          const std::string& base_dir,
-                                         const std::vector<std::string>& overrides = {});
+                                         const std::vector<std::string>& overrides = {},
+                                         bool confine_includes = false);
 
 /// Every key of the scenario, as YAML that load_scenario_from_string reads back to an equal
 /// Scenario (numbers printed round-trip exact).

@@ -307,6 +307,30 @@ std::string slot_of(const std::string& key) {
   return key;
 }
 
+/// What yaml-cpp's "illegal map value" and similar messages do not say: the two layouts that
+/// look right in an editor but are not YAML block structure. Empty when neither is found.
+std::string layout_hint(const std::string& text, int error_line) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) {
+      return " (found CR-only line endings; YAML needs LF or CR LF line ends)";
+    }
+  }
+  int line = 1;
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::size_t first = text.find_first_not_of(" \t", start);
+    const std::size_t indent_end = first == std::string::npos || first > end ? end : first;
+    if (text.find('\t', start) < indent_end && (error_line <= 0 || line <= error_line)) {
+      return " (found a tab in the indentation of line " + std::to_string(line) +
+             "; YAML indents with spaces only)";
+    }
+    start = end + 1;
+    ++line;
+  }
+  return "";
+}
+
 }  // namespace
 
 std::optional<Node> parse(const std::string& text, const std::string& origin, bool with_positions) {
@@ -327,7 +351,8 @@ std::optional<Node> parse(const std::string& text, const std::string& origin, bo
       where.line = error.mark.line + 1;
       where.column = error.mark.column + 1;
     }
-    fail(where, "invalid YAML: " + error.msg);
+    fail(where, "invalid YAML: " + error.msg +
+                    layout_hint(text, error.mark.is_null() ? 0 : error.mark.line + 1));
   }
 }
 
@@ -434,8 +459,12 @@ std::string describe(const Node& node) {
     case Node::Kind::kMap: return node.entries.empty() ? "an empty map" : "a map";
     case Node::Kind::kScalar: break;
   }
-  if (scalar_type(node) != ScalarType::kString) return node.scalar;
   constexpr std::size_t kMaxShown = 60;
+  if (scalar_type(node) != ScalarType::kString) {  // a number or a bool, cut like a string
+    if (node.scalar.size() <= kMaxShown) return node.scalar;
+    return node.scalar.substr(0, kMaxShown) + "... (" + std::to_string(node.scalar.size()) +
+           " characters)";
+  }
   if (node.scalar.size() > kMaxShown) return quote(node.scalar.substr(0, kMaxShown)) + "...";
   return quote(node.scalar);
 }
