@@ -18,6 +18,7 @@
 #include "sim/convexity_check.hpp"
 #include "sim/metrics.hpp"
 #include "sim/result_export.hpp"
+#include "sim/run_budget.hpp"
 #include "summary_table.hpp"
 #include "version.hpp"
 
@@ -69,6 +70,10 @@ LoadedScenario load_checked(const std::string& path, const std::vector<std::stri
   }
   if (auto problem = strict_convexity_problem(loaded.scenario)) {
     throw InputError(loaded.location_of(problem->key) + ": " + problem->message);
+  }
+  if (auto problem = run_budget_problem(loaded.scenario)) {
+    throw InputError(loaded.location_of(problem->key) + ": " + problem->key + ": " +
+                     problem->message);
   }
   return loaded;
 }
