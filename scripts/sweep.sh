@@ -146,15 +146,25 @@ for spec in "${grid_specs[@]}"; do
     die "--grid '$spec': '$key' is not a dotted key"
   [[ -z ${seen_keys[$key]:-} ]] || die "--grid: key '$key' given twice"
   seen_keys[$key]=1
+  # A TAB would split a point into an extra --set, a newline an extra value (points are
+  # TAB-joined, values newline-separated); a repeated value would run one point twice at once
+  # into the same temporary names.
+  [[ $vals != *$'\t'* && $vals != *$'\n'* && $vals != *$'\r'* ]] ||
+    die "--grid '${spec//[$'\t\n\r']/?}': a value holds a TAB, CR or newline"
   values=$(split_values "$vals")
+  declare -A seen_values=()
   while IFS= read -r v; do
     [[ -n $v ]] || die "--grid '$spec': empty value"
+    [[ -z ${seen_values[$v]:-} ]] || die "--grid '$spec': value '$v' given twice"
+    seen_values[$v]=1
   done <<<"$values"
+  unset seen_values
   grid_keys+=("$key")
   grid_values+=("$values")
 done
 for s in "${fixed_sets[@]}"; do
   [[ $s == *=* ]] || die "--set '$s': expected KEY=VALUE"
+  [[ $s != *$'\n'* ]] || die "--set: a value holds a newline"
   [[ -z ${seen_keys[${s%%=*}]:-} ]] || die "--set '$s': key '${s%%=*}' is also a --grid key"
 done
 
@@ -185,7 +195,15 @@ point_id() {   # point_id POINT -> $REPLY
   printf -v REPLY '%s-%08x' "${readable:0:96}" "$hash"
 }
 ids=()
-for p in "${points[@]}"; do point_id "$p"; ids+=("$REPLY"); done
+declare -A seen_ids=()
+for p in "${points[@]}"; do
+  point_id "$p"
+  # Two points with one id (a hash collision) would write the same files at once.
+  [[ -z ${seen_ids[$REPLY]:-} ]] || die "points '${seen_ids[$REPLY]//$'\t'/,}' and '${p//$'\t'/,}' share the id $REPLY"
+  seen_ids[$REPLY]=$p
+  ids+=("$REPLY")
+done
+unset seen_ids
 
 if ((list_only)); then
   for i in "${!points[@]}"; do printf '%s\t%s\n' "${ids[i]}" "${points[i]}"; done
@@ -268,11 +286,14 @@ run_point() {   # run_point I: run into temporary names, move into place on succ
   local args
   mapfile -t args < <(set_args "$i")
   # formation-sim runs as a child of this subshell; on TERM (the sweep interrupted) pass the
-  # signal on, wait for it and leave nothing in place.
+  # signal on, wait for it and leave nothing in place. The trap is set before the child starts,
+  # so a TERM can never leave a child running after the sweep has exited.
+  local child="" rc=0
+  trap '[[ -n $child ]] && { kill -TERM "$child" 2>/dev/null; wait "$child"; }
+        rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial"; exit 143' TERM
   "$exe" run "$scenario" "${args[@]}" -o "$tmp_h5" --quiet --summary-csv "$tmp_csv" \
       >"$dir/$id.log" 2>&1 &
-  local child=$! rc=0
-  trap 'kill -TERM "$child" 2>/dev/null; wait "$child"; rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial"; exit 143' TERM
+  child=$!
   wait "$child" || rc=$?
   trap - TERM
   if ((rc == 0)); then

@@ -207,7 +207,7 @@ Dataset read_dataset(hid_t dset, const std::string& path, const std::string& whe
     throw Failure(what + ": an empty (null) dataspace, expected an array of numbers");
   }
   const int rank = check(H5Sget_simple_extent_ndims(space.get()), "cannot read " + what);
-  if (rank > 2) {
+  if (rank > 2 || rank == 0) {  // the writer makes arrays only; a scalar is not a series
     throw Failure(what + ": rank " + std::to_string(rank) + ", expected 1 or 2");
   }
   hsize_t dims[2] = {1, 1};
@@ -291,6 +291,9 @@ ControllerResult read_controller(hid_t group, const std::string& name, Visited& 
     }
   }
   collect_datasets(group, "", name, visited, c.datasets, followers);
+  bool has_time = false;
+  for (const Dataset& d : c.datasets) has_time = has_time || d.path == "time";
+  if (!has_time) throw Failure(squote(name + "/time") + ": missing (every entry has its time)");
   if (link_exists(group, kSolverGroup, name + "/" + kSolverGroup)) {
     const std::string solver_where = name + "/" + kSolverGroup;
     Hid solver = checked(H5Oopen(group, kSolverGroup, H5P_DEFAULT), H5Oclose,
