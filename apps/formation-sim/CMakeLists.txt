@@ -1,11 +1,12 @@
 # The formation-sim command line.
 add_executable(formation-sim
-    # run, check and schema: the entry point, the run command, the summary table, the version
-    # strings, the key table
+    # run, check and schema: the entry point, the run command (its output path checks, the stdout
+    # check, terminal-safe text), the summary table, the version strings, the key table
     main.cpp
     run_command.cpp
     output_path.cpp
     stdout_check.cpp
+    terminal_text.cpp
     schema_command.cpp
     signals.cpp
     progress.cpp

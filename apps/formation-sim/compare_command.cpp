@@ -9,6 +9,7 @@
 
 #include "analysis/compare.hpp"
 #include "io/result_file.hpp"
+#include "terminal_text.hpp"
 
 namespace formation {
 namespace {
@@ -110,7 +111,7 @@ void print_row(const Comparison& c, const ComparisonRow& r, std::size_t name_wid
 }
 
 void print_table(const Comparison& c, const ResultFile& file, const std::string& path) {
-  std::cout << file.metadata.scenario_name << " (" << path << ")\n";
+  std::cout << terminal_safe(file.metadata.scenario_name) << " (" << terminal_safe(path) << ")\n";
   const std::size_t name_width = metric_width(c);
   if (!c.from_formation_totals) {
     print_header(c, name_width);
@@ -232,10 +233,10 @@ int compare_command(const CompareOptions& o) {
     file = read_result_file(o.result_path);
     c = compare_controllers(file.controllers, o.tolerance);
   } catch (const InputError& e) {
-    std::cerr << "compare: " << e.what() << '\n';
+    std::cerr << "compare: " << terminal_safe(e.what()) << '\n';
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "compare: " << e.what() << '\n';
+    std::cerr << "compare: " << terminal_safe(e.what()) << '\n';
     return 2;
   }
   if (c.controllers.empty()) {

@@ -6,6 +6,8 @@
 #include <iostream>
 #include <string>
 
+#include "terminal_text.hpp"
+
 namespace formation {
 namespace {
 
@@ -55,7 +57,7 @@ int diff_command(const DiffCommandOptions& options) {
     baseline = read_result_file(options.baseline_path);
     candidate = read_result_file(options.candidate_path);
   } catch (const InputError& e) {
-    std::cerr << "diff: " << e.what() << '\n';
+    std::cerr << "diff: " << terminal_safe(e.what()) << '\n';
     return 2;
   }
   const DiffReport report = diff_results(baseline, candidate, o);

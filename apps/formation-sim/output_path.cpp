@@ -2,34 +2,15 @@
 
 #include <sys/stat.h>
 
-#include <cstdio>
-
 #include "io/errors.hpp"
+#include "terminal_text.hpp"
 
 namespace formation {
 namespace {
 
-bool is_control(unsigned char c) { return c < 0x20 || c == 0x7f; }
-
 std::string squote(const std::string& s) { return "'" + terminal_safe(s) + "'"; }
 
 }  // namespace
-
-std::string terminal_safe(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (!is_control(c)) {
-      out += ch;
-      continue;
-    }
-    char buf[8];
-    std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(c));
-    out += buf;
-  }
-  return out;
-}
 
 std::string default_output_path(const std::string& scenario_name) {
   const auto refuse = [&](const std::string& why) {
@@ -44,7 +25,7 @@ std::string default_output_path(const std::string& scenario_name) {
     const auto c = static_cast<unsigned char>(ch);
     if (ch == '/' || ch == '\\') refuse("it holds a path separator");
     if (c == 0) refuse("it holds a NUL character");
-    if (is_control(c)) refuse("it holds a control character");
+    if (c < 0x20 || c == 0x7f) refuse("it holds a control character");
   }
   return "results/" + scenario_name + ".h5";
 }

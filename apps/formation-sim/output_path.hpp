@@ -22,7 +22,4 @@ void check_output_target(const std::string& output, const std::vector<std::strin
 /// Where an interrupted run's results go: "x.h5" -> "x.partial.h5", "x" -> "x.partial.h5".
 std::string partial_output_path(const std::string& output);
 
-/// `text` with control characters (C0, DEL) shown as "\xNN", safe to print on a terminal.
-std::string terminal_safe(const std::string& text);
-
 }  // namespace formation

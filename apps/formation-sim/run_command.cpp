@@ -20,6 +20,7 @@
 #include "sim/result_export.hpp"
 #include "sim/run_budget.hpp"
 #include "summary_table.hpp"
+#include "terminal_text.hpp"
 #include "version.hpp"
 
 namespace formation {

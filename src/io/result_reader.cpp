@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <mutex>
@@ -178,6 +179,22 @@ std::vector<std::string> link_names(hid_t group, const std::string& where) {
   hsize_t idx = 0;
   check(H5Literate(group, link_index(group), H5_ITER_INC, &idx, visit, &names),
         "cannot list the members of " + squote(where));
+  for (const std::string& name : names) {
+    // The writer's names are plain; a control character would reach the terminal in reports.
+    for (const char ch : name) {
+      const auto c = static_cast<unsigned char>(ch);
+      if (c >= 0x20 && c != 0x7f) continue;
+      std::string shown;
+      for (const char k : name) {
+        const auto b = static_cast<unsigned char>(k);
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(b));
+        shown += (b >= 0x20 && b != 0x7f) ? std::string(1, k) : std::string(hex);
+      }
+      throw Failure(squote(where) + ": a member named " + squote(shown) +
+                    " (a control character in a name)");
+    }
+  }
   return names;
 }
 

@@ -18,6 +18,8 @@ def replace(f, path, make):
 CASES = {
     # A hard link from a group to its parent: a reader that recurses never ends.
     "cycle": ("smpc/leader/loop", lambda f: f["smpc/leader"].__setitem__("loop", f["smpc"])),
+    # A control character in a member name (ESC [31m recolours a terminal).
+    "ctrl": ("a member named 'x\\x1b[31m'", lambda f: f["smpc"].create_group("x\x1b[31m")),
     # 10^12 float64 declared, nothing stored (chunked, never written): 8 TB if allocated.
     "huge": ("smpc/time", lambda f: replace(
         f, "smpc/time", lambda f, p: f.create_dataset(p, shape=(10**12,), dtype="f8",

@@ -53,7 +53,7 @@ while read -r name where; do
 done <cases.txt
 while read -r name where; do
   rc=0; timeout 60 $py "$src/scripts/plot.py" "h5/$name.h5" -o figs >out.txt 2>err || rc=$?
-  if [[ $name == cycle ]]; then  # plot.py reads fixed paths, a cycle below them is not visited
+  if [[ $name == cycle || $name == ctrl ]]; then  # plot.py reads fixed paths only
     ! grep -q Traceback err && ok "plot.py $name: no traceback (exit $rc)" || bad "plot.py $name: $(tail -3 err)"
     continue
   fi
