@@ -30,6 +30,15 @@ std::string default_output_path(const std::string& scenario_name) {
   return "results/" + scenario_name + ".h5";
 }
 
+void check_not_symlink(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+    throw InputError("default result file " + squote(path) +
+                     " is a symlink, which could lead out of results/; give -o FILE to write "
+                     "through it");
+  }
+}
+
 void check_output_target(const std::string& output, const std::vector<std::string>& inputs,
                          bool force) {
   struct stat out {};

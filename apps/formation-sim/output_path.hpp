@@ -13,6 +13,10 @@ namespace formation {
 /// longer than 200 bytes, or holding '/', '\', NUL or a control character.
 std::string default_output_path(const std::string& scenario_name);
 
+/// InputError when `path` is a symlink: the default result file stays in results/ (only an
+/// explicit -o writes through a symlink).
+void check_not_symlink(const std::string& path);
+
 /// Refuses an output that is the same file as one of `inputs` (the scenario, its includes, the
 /// summary CSV; symlinks and hard links followed) and an existing result with no write
 /// permission bit unless `force`.

@@ -109,6 +109,7 @@ int run_command(const RunOptions& options) {
     if (output.empty()) {
       output = default_output_path(scenario.name);
       std::filesystem::create_directories("results");
+      check_not_symlink(output);
     }
     std::vector<std::string> inputs = loaded.include_files;
     inputs.push_back(options.scenario_path);

@@ -80,6 +80,10 @@ run run ../s.yaml "${quick[@]}" --set 'name="red\e[31m"'
 expect "name with ESC" 2 'red\x1b[31m'
 if grep -q $'\x1b' err; then bad "ESC reached the terminal"; else ok "ESC escaped as \\x1b"; fi
 [[ -z $(ls -A | grep -v -e '^err$' -e '^out.txt$') && ! -e ../../escape.h5 ]] && ok "bad names: nothing written" || bad "bad names: $(ls -A)"
+mkdir results && ln -s ../../outside.h5 results/linked.h5
+run run ../s.yaml "${quick[@]}" --set 'name="linked"'
+expect "results/<name>.h5 a symlink out of results/" 2 "is a symlink, which could lead out of results/"
+[[ ! -e ../outside.h5 ]] && ok "symlink out of results/: nothing written" || bad "written outside"
 cd .. || exit 2
 
 # 5. Includes: an included file's text is not quoted; --confine-includes.
