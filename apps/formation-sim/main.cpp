@@ -7,9 +7,12 @@
 #include "analysis_commands.hpp"
 #include "run_command.hpp"
 #include "schema_command.hpp"
+#include "stdout_check.hpp"
 #include "version.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int dispatch(int argc, char** argv) {
   CLI::App app{"formation-sim: leader-follower UAV formation flight under SMPC and MMPC"};
   app.set_version_flag("--version", formation::version_string());
   app.require_subcommand(1);
@@ -24,12 +27,18 @@ int main(int argc, char** argv) {
       ->take_all();
   run_cmd->add_option("--summary-csv", run.summary_csv_path, "append one row per controller");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
+  run_cmd->add_flag("--force", run.force, "replace an existing result even if it is read-only");
+  run_cmd->add_flag("--confine-includes", run.confine_includes,
+                    "refuse includes outside the scenario file's folder tree");
 
   std::string check_path;
   std::vector<std::string> check_overrides;
   CLI::App* check_cmd = app.add_subcommand("check", "validate; print the resolved scenario");
   check_cmd->add_option("scenario", check_path, "scenario YAML file")->required();
   check_cmd->add_option("--set", check_overrides, "KEY=VALUE override")->take_all();
+  bool check_confine = false;
+  check_cmd->add_flag("--confine-includes", check_confine,
+                      "refuse includes outside the scenario file's folder tree");
 
   CLI::App* schema_cmd = app.add_subcommand(
       "schema",
@@ -50,18 +59,31 @@ int main(int argc, char** argv) {
   }
 
   if (*run_cmd) {
-    std::string item;
-    for (char c : controllers + ",") {
-      if (c == ',') {
-        if (!item.empty()) run.controllers.push_back(item);
+    // "--controllers ''" and "smpc,,mmpc" are mistakes, not "the scenario's list".
+    if (run_cmd->count("--controllers") > 0) {
+      std::string item;
+      for (char c : controllers + ",") {
+        if (c != ',') {
+          item += c;
+          continue;
+        }
+        if (item.empty()) {
+          std::cerr << "formation-sim: --controllers: expected a comma-separated list of "
+                       "controller names, found an empty name in '"
+                    << controllers << "'\n";
+          return 2;
+        }
+        run.controllers.push_back(item);
         item.clear();
-      } else {
-        item += c;
       }
     }
     return formation::run_command(run);
   }
-  if (*check_cmd) return formation::check_command(check_path, check_overrides);
+  if (*check_cmd) return formation::check_command(check_path, check_overrides, check_confine);
   if (*schema_cmd) return formation::schema_command();
   return run_analysis();
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return formation::finish_stdout(dispatch(argc, argv)); }

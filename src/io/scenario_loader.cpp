@@ -14,6 +14,7 @@
 #include <sstream>
 #include <utility>
 
+#include "io/safe_read.hpp"
 #include "io/scenario_schema.hpp"
 #include "io/yaml_tree.hpp"
 
@@ -35,35 +36,24 @@ constexpr std::size_t kMaxIncludeDepth = 32;
   throw InputError(message + "expected " + expected + ", found " + found);
 }
 
-/// The whole file, or nullopt with the reason in `reason`.
+/// The whole file, or nullopt with the reason in `reason` (io/safe_read.hpp).
 std::optional<std::string> read_text(const fs::path& path, std::string& reason) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    reason = "it is a directory";
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    reason = std::strerror(errno);
-    return std::nullopt;
-  }
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    reason = "read error";
-    return std::nullopt;
-  }
-  return text;
+  return read_regular_file(path.string(), kMaxScenarioFileBytes, reason);
 }
 
 /// Parses one file and checks that it holds a map of keys.
-Node parse_file(const std::string& text, const std::string& origin) {
+/// An included file's content is not quoted in errors (an include may name any readable
+/// file, e.g. one of secrets): only its kind and position.
+Node parse_file(const std::string& text, const std::string& origin, bool quote_content) {
   std::optional<Node> root = yaml::parse(text, origin);
   if (!root) {
     fail(SourceLocation{origin, 1, 1}, "", "a map of scenario keys",
          "an empty file (no YAML document)");
   }
   if (!root->is_map()) {
-    fail(root->where, "", "a map of scenario keys at the top level", yaml::describe(*root));
+    fail(root->where, "", "a map of scenario keys at the top level",
+         quote_content || !root->is_scalar() ? yaml::describe(*root)
+                                             : std::string("a scalar (an included file's text is not shown)"));
   }
   return std::move(*root);
 }
@@ -79,12 +69,14 @@ std::string canonical_key(const fs::path& path) {
 struct IncludeChain {
   std::vector<std::string> canonical;
   std::vector<std::string> shown;
+  std::vector<std::string> read;  // every include read, for LoadedScenario::include_files
+  std::string confine_to;         // non-empty: every include must lie in this folder tree
 };
 
 /// One file's tree with its includes merged under it; `include` removed.
 Node resolve_includes(const std::string& text, const std::string& origin, const fs::path& base_dir,
                       IncludeChain& chain) {
-  Node root = parse_file(text, origin);
+  Node root = parse_file(text, origin, chain.canonical.size() <= 1);
   Node merged;
   merged.kind = Node::Kind::kMap;
   merged.where = root.where;
@@ -108,6 +100,13 @@ Node resolve_includes(const std::string& text, const std::string& origin, const 
       const fs::path full = (relative.is_absolute() ? relative : base_dir / relative).lexically_normal();
       const std::string shown = full.string();
       const std::string key = canonical_key(full);
+      if (!chain.confine_to.empty() &&
+          key.compare(0, chain.confine_to.size() + 1, chain.confine_to + "/") != 0) {
+        fail(node->where, path,
+             "an include inside the scenario's folder " + yaml::quote(chain.confine_to) +
+                 " (--confine-includes)",
+             yaml::quote(node->scalar) + " (" + key + ")");
+      }
       for (std::size_t k = 0; k < chain.canonical.size(); ++k) {
         if (chain.canonical[k] != key) continue;
         std::string cycle;
@@ -128,6 +127,7 @@ Node resolve_includes(const std::string& text, const std::string& origin, const 
       }
       chain.canonical.push_back(key);
       chain.shown.push_back(shown);
+      chain.read.push_back(shown);
       Node child = resolve_includes(*included, shown, full.parent_path(), chain);
       chain.canonical.pop_back();
       chain.shown.pop_back();
@@ -187,6 +187,11 @@ void apply_override(Node& root, const std::string& text) {
   }
 
   std::optional<Node> value = yaml::parse(text.substr(equals + 1), where.origin, false);
+  if (schema != nullptr && (!value || value->is_null())) {
+    // A null section would silently reset every key of it to its default.
+    fail(where, path, "a map of keys of " + path + " (or --set " + path + ".KEY=VALUE)",
+         "null");
+  }
   Node over;  // an empty VALUE is null
   over.where = where;
   if (value) over = std::move(*value);
@@ -222,8 +227,10 @@ std::string LoadedScenario::location_of(const std::string& dotted_key) const {
 
 LoadedScenario load_scenario_from_string(const std::string& text, const std::string& origin,
                                          const std::string& base_dir,
-                                         const std::vector<std::string>& overrides) {
+                                         const std::vector<std::string>& overrides,
+                                         bool confine_includes) {
   IncludeChain chain;
+  if (confine_includes) chain.confine_to = canonical_key(base_dir.empty() ? "." : base_dir);
   chain.canonical.push_back(canonical_key(fs::path(base_dir) / fs::path(origin).filename()));
   chain.shown.push_back(origin);
   Node root = resolve_includes(text, origin, fs::path(base_dir), chain);
@@ -234,17 +241,20 @@ LoadedScenario load_scenario_from_string(const std::string& text, const std::str
   loaded.scenario_yaml = text;
   loaded.resolved_yaml = to_yaml(loaded.scenario);
   collect_key_locations(root, "", loaded.key_locations);
+  loaded.include_files = std::move(chain.read);
   return loaded;
 }
 
-LoadedScenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+LoadedScenario load_scenario(const std::string& path, const std::vector<std::string>& overrides,
+                             bool confine_includes) {
   std::string reason;
   const std::optional<std::string> text = read_text(path, reason);
   if (!text) {
     throw InputError(path + ": expected a readable scenario file, found an error opening it (" +
                      reason + ")");
   }
-  return load_scenario_from_string(*text, path, fs::path(path).parent_path().string(), overrides);
+  return load_scenario_from_string(*text, path, fs::path(path).parent_path().string(), overrides,
+                                   confine_includes);
 }
 
 }  // namespace formation

@@ -20,19 +20,25 @@ struct LoadedScenario {
   /// "FILE:LINE:COLUMN" (or "--set KEY=VALUE") of every key given in the merged input, by dotted
   /// path ("mpc.lambda_turn"), for errors found after loading.
   std::map<std::string, std::string> key_locations;
+  /// Every include file read (as resolved, outermost first); the top-level file is not here.
+  std::vector<std::string> include_files;
 
   /// The location of `dotted_key`, or of the scenario file when the key was not given.
   std::string location_of(const std::string& dotted_key) const;
 };
 
-/// `overrides` are "dotted.key.path=YAML value" strings from --set, applied in order.
-LoadedScenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+/// `overrides` are "dotted.key.path=YAML value" strings from --set, applied in order. Includes
+/// resolve relative to the including file; with `confine_includes` every include (symlinks
+/// resolved) must lie in the top-level file's folder tree (--confine-includes).
+LoadedScenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {},
+                             bool confine_includes = false);
 
 /// The same, from text (for tests); `origin` plays the file name in messages and includes are
 /// resolved relative to `base_dir`.
 LoadedScenario load_scenario_from_string(const std::string& text, const std::string& origin,
                                          const std::string& base_dir,
-                                         const std::vector<std::string>& overrides = {});
+                                         const std::vector<std::string>& overrides = {},
+                                         bool confine_includes = false);
 
 /// Every key of the scenario, as YAML that load_scenario_from_string reads back to an equal
 /// Scenario (numbers printed round-trip exact).
