@@ -4,6 +4,8 @@ add_executable(formation-sim
     # strings, the key table
     main.cpp
     run_command.cpp
+    monte_carlo_run.cpp
+    monte_carlo_compare.cpp
     schema_command.cpp
     signals.cpp
     progress.cpp

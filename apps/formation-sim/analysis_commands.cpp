@@ -21,7 +21,9 @@ std::function<int()> add_analysis_commands(CLI::App& app) {
       "MMPC's IAE is below (1 - tolerance) x SMPC's and it settles no later (never settled =\n"
       "later than any time); 'SMPC better' the mirror case; else 'no significant difference'.\n"
       "Exit codes: 0 success; 1 --expect not met; 2 not a formation-sim result file, or\n"
-      "--expect given and no verdict possible (no smpc or mmpc group, a run incomplete).");
+      "--expect given and no verdict possible (no smpc or mmpc group, a run incomplete).\n"
+      "Monte Carlo files: paired statistics of mmpc - smpc per metric, and the verdict on IAE\n"
+      "from the Wilcoxon p-value (--alpha) and the median relative difference (--tolerance).");
   compare_cmd->add_option("result", compare->result_path, "formation-sim result file (HDF5)")
       ->required();
   compare_cmd->add_option("--tolerance", compare->tolerance,
@@ -31,6 +33,10 @@ std::function<int()> add_analysis_commands(CLI::App& app) {
                           "exit 1 unless the verdict is 'MMPC better' (mmpc-better) or anything "
                           "but 'SMPC better' (no-worse)")
       ->check(CLI::IsMember({"mmpc-better", "no-worse"}));
+  compare_cmd->add_option("--alpha", compare->alpha,
+                          "Monte Carlo files: significance level of the Wilcoxon test")
+      ->default_val(0.01)
+      ->check(CLI::Range(0.0, 1.0));
   compare_cmd->add_flag("--json", compare->json,
                         "print controllers, metrics, ratios, verdict and tolerance as JSON "
                         "(NaN and infinity as null)");

@@ -230,6 +230,7 @@ int compare_command(const CompareOptions& o) {
   Comparison c;
   try {
     file = read_result_file(o.result_path);
+    if (file.monte_carlo) return monte_carlo_compare(file, o);
     c = compare_controllers(file.controllers, o.tolerance);
   } catch (const InputError& e) {
     std::cerr << "compare: " << e.what() << '\n';

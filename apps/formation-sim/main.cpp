@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
       ->take_all();
   run_cmd->add_option("--summary-csv", run.summary_csv_path, "append one row per controller");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
+  run_cmd->add_option("--runs", run.runs, "Monte Carlo: paired runs (docs/monte-carlo.md)");
+  run_cmd->add_option("--first-seed", run.first_seed, "Monte Carlo: seed of run 0 (default seed)");
+  run_cmd->add_option("--jobs", run.jobs, "Monte Carlo: threads (default: the number of cores)")
+      ->check(CLI::NonNegativeNumber);
 
   std::string check_path;
   std::vector<std::string> check_overrides;

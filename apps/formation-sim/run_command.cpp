@@ -11,6 +11,7 @@
 #include "io/result_file.hpp"
 #include "io/scenario_loader.hpp"
 #include "io/summary_csv.hpp"
+#include "monte_carlo_run.hpp"
 #include "progress.hpp"
 #include "signals.hpp"
 #include "sim/closed_loop.hpp"
@@ -93,6 +94,7 @@ int run_command(const RunOptions& options) {
     std::cerr << "formation-sim: " << e.what() << "\n";
     return 3;
   }
+  if (wants_monte_carlo(options, scenario)) return monte_carlo_run(options, loaded, output);
 
   // SIGINT/SIGTERM from here on: the loop stops at the next step, the results so far are
   // written (completed = 0), and the exit code is 128 + the signal's number.

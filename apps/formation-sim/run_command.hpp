@@ -3,6 +3,8 @@
 // 0 success, 2 usage or input error, 3 runtime or I/O error (including a controller that
 // stopped early: its results are still written).
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,10 @@ struct RunOptions {
   std::vector<std::string> overrides;    // --set KEY=VALUE, in order
   std::string summary_csv_path;          // empty: none
   bool quiet = false;
+  // Monte Carlo (docs/monte-carlo.md): over the scenario's monte_carlo block.
+  std::optional<int> runs;
+  std::optional<std::uint64_t> first_seed;
+  int jobs = 0;  // 0: the number of cores
 };
 
 int run_command(const RunOptions& options);

@@ -13,7 +13,9 @@ add_library(formation_scenario_io
     scenario_keys.cpp
     scenario_reader.cpp
     scenario_loader.cpp
-    scenario_printer.cpp)
+    scenario_printer.cpp
+    scenario_monte_carlo.cpp
+    scenario_variation.cpp)
 add_library(formation::scenario_io ALIAS formation_scenario_io)
 target_include_directories(formation_scenario_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # Its headers hold the resolved Scenario; yaml-cpp appears in yaml_tree.cpp only.

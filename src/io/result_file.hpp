@@ -3,6 +3,7 @@
 // target's folder, renamed into place only after a complete, closed write. Throws IoError.
 // Writer: io/result_writer.cpp, reader: io/result_reader.cpp.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct ResultFile {
   RunMetadata metadata;
   std::string format;  // "formation-sim/1"
   std::vector<ControllerResult> controllers;
+  /// The /monte_carlo group of a Monte Carlo file (docs/monte-carlo.md), read as an entry with
+  /// the datasets seed, <controller>/<metric> and varied/<key>; not among `controllers`.
+  std::optional<ControllerResult> monte_carlo;
 };
 ResultFile read_result_file(const std::string& path);
 

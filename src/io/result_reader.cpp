@@ -291,6 +291,10 @@ ResultFile read_result_file(const std::string& path) {
                         "cannot open " + squote(name));
       if (H5Iget_type(obj.get()) != H5I_GROUP) continue;
       std::vector<std::string> followers;
+      if (name == "monte_carlo") {
+        out.monte_carlo = read_controller(obj.get(), name);
+        continue;
+      }
       out.controllers.push_back(read_controller(obj.get(), name, &followers));
       for (const std::string& follower : followers) {  // right after their formation entry
         const std::string entry = name + "/" + follower;

@@ -290,6 +290,9 @@ std::vector<unsigned char> build_hdf5_image(const std::string& file_name, const 
     write_string_attribute(r, "created_utc", meta.created_utc, ctx, "/");
     write_scalar_attribute(r, "seed", H5T_STD_U64LE, H5T_NATIVE_UINT64, meta.seed, "/");
     write_scalar_attribute(r, "dt", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, meta.dt_s, "/");
+    for (const auto& [name, value] : meta.root_integers) {
+      write_scalar_attribute(r, name, H5T_STD_I64LE, H5T_NATIVE_INT64, value, "/");
+    }
     for (const ControllerResult& c : controllers) write_controller(r, c, ctx);
     root.close("cannot close the root group");
   }

@@ -234,6 +234,7 @@ LoadedScenario load_scenario_from_string(const std::string& text, const std::str
   loaded.scenario_yaml = text;
   loaded.resolved_yaml = to_yaml(loaded.scenario);
   collect_key_locations(root, "", loaded.key_locations);
+  loaded.tree = std::move(root);
   return loaded;
 }
 

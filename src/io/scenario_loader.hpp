@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/errors.hpp"
+#include "io/yaml_tree.hpp"
 #include "scenario/scenario.hpp"
 
 namespace formation {
@@ -20,6 +21,8 @@ struct LoadedScenario {
   /// "FILE:LINE:COLUMN" (or "--set KEY=VALUE") of every key given in the merged input, by dotted
   /// path ("mpc.lambda_turn"), for errors found after loading.
   std::map<std::string, std::string> key_locations;
+  /// The merged tree the scenario was read from (Monte Carlo runs set their draws in it).
+  yaml::Node tree;
 
   /// The location of `dotted_key`, or of the scenario file when the key was not given.
   std::string location_of(const std::string& dotted_key) const;

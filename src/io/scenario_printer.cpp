@@ -123,6 +123,11 @@ std::string to_yaml(const Scenario& s) {
     if (name == "plant") return print_section(out, name, schema::plant_fields(), s.plant);
     if (name == "sensors") return print_section(out, name, schema::sensors_fields(), s.sensors);
     if (name == "metrics") return print_section(out, name, schema::metrics_fields(), s.metrics);
+    if (name == "monte_carlo") {
+      if (!s.monte_carlo.is_default())
+        print_section(out, name, schema::monte_carlo_fields(), s.monte_carlo);
+      return;
+    }
     unprinted(name);
   });
   return out;

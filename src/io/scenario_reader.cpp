@@ -362,6 +362,9 @@ Scenario read_scenario(const Node& root, const std::string& default_name) {
   read_checked(sensors, sensors_fields(), scenario.sensors);
   const Section metrics(top.get("metrics"), metrics_schema(), "metrics", top.where());
   read_checked(metrics, metrics_fields(), scenario.metrics);
+  const Section monte_carlo(top.get("monte_carlo"), monte_carlo_schema(), "monte_carlo",
+                            top.where());
+  read_checked(monte_carlo, monte_carlo_fields(), scenario.monte_carlo);
 
   if (const Node* n = top.get("controllers")) read_controllers(*n, scenario.controllers);
 

@@ -340,6 +340,8 @@ const Fields<Scenario>& top_fields() {
                    "model mismatch of the follower's simulated airframe"),
         section<S>("sensors", sensors_schema(), "", "the leader-position sensor"),
         section<S>("metrics", metrics_schema(), "", "how runs are scored"),
+        section<S>("monte_carlo", monte_carlo_schema(), "",
+                   "many paired runs in one process (docs/monte-carlo.md)"),
         controllers,
     });
   }();

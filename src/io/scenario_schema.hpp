@@ -74,6 +74,7 @@ const Fields<MpcSettings>& mpc_fields();
 const Fields<PlantSettings>& plant_fields();
 const Fields<SensorSettings>& sensors_fields();
 const Fields<MetricsSettings>& metrics_fields();
+const Fields<MonteCarloSettings>& monte_carlo_fields();  // scenario_monte_carlo.cpp
 
 /// The metadata of a section (the keys of its fields, in order).
 const SchemaMap& scenario_schema();  // the top level
@@ -89,6 +90,7 @@ const SchemaMap& mpc_schema();
 const SchemaMap& plant_schema();
 const SchemaMap& sensors_schema();
 const SchemaMap& metrics_schema();
+const SchemaMap& monte_carlo_schema();
 
 /// The schema entry for `key` (either spelling of an angle key), or nullptr.
 const SchemaKey* find_key(const SchemaMap& schema, std::string_view key);

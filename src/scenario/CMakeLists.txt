@@ -1,6 +1,6 @@
 # formation_scenario (formation::scenario): the resolved scenario (scenario.hpp), shared by the
 # loader (io) and the simulation (sim), and what a run produces for the writers (run_result.hpp).
-add_library(formation_scenario scenario.cpp)
+add_library(formation_scenario scenario.cpp monte_carlo_settings.cpp variation.cpp)
 add_library(formation::scenario ALIAS formation_scenario)
 target_include_directories(formation_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # scenario.hpp holds the plant's and the controllers' settings and names (model/plant.hpp,

@@ -41,6 +41,8 @@ struct RunMetadata {
   std::string created_utc;     // ISO 8601
   std::uint64_t seed = 0;
   double dt_s = 0.0;
+  /// More integer attributes of the root, in order (monte_carlo_runs, docs/monte-carlo.md).
+  std::vector<std::pair<std::string, std::int64_t>> root_integers;
 };
 
 }  // namespace formation

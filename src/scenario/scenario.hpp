@@ -14,6 +14,7 @@
 #include "model/settings_error.hpp"
 #include "mpc/controller_kind.hpp"  // known_controller_names(): the names `controllers` takes
 #include "mpc/mpc_settings.hpp"
+#include "scenario/monte_carlo_settings.hpp"
 
 namespace formation {
 
@@ -138,6 +139,7 @@ struct Scenario {
   SensorSettings sensors;
   MetricsSettings metrics;
   std::vector<std::string> controllers = {"smpc", "mmpc"};
+  MonteCarloSettings monte_carlo;  // runs = 1: a single run (docs/monte-carlo.md)
 
   /// Number of samples K = round(duration/dt).
   int num_steps() const;

@@ -1,7 +1,7 @@
 # formation_sim (formation::sim): the closed-loop simulation: leader program, sensors, controllers
 # in the loop, metrics, and the export of a run to the writers' form (result_export).
 add_library(formation_sim leader_program.cpp closed_loop.cpp fault_injection.cpp convexity_check.cpp
-                          metrics.cpp result_export.cpp)
+                          metrics.cpp result_export.cpp monte_carlo.cpp)
 add_library(formation::sim ALIAS formation_sim)
 target_include_directories(formation_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The headers include scenario/, mpc/, reference/ and model/ headers and Eigen; qp/ headers only

@@ -1,0 +1,232 @@
+#include "monte_carlo_run.hpp"
+
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+#include "analysis/monte_carlo_compare.hpp"
+#include "io/result_file.hpp"
+#include "io/scenario_variation.hpp"
+#include "io/summary_csv.hpp"
+#include "progress.hpp"
+#include "signals.hpp"
+#include "sim/convexity_check.hpp"
+#include "sim/monte_carlo.hpp"
+#include "version.hpp"
+
+namespace formation {
+namespace {
+
+std::string fmt(double v, const char* f = "%.4g") {
+  if (std::isnan(v)) return "NaN";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+/// A choice's drawn value as a number when it is one, else its index.
+double varied_value(const VaryEntry& v, const VaryDraw& d) {
+  if (v.kind != VaryEntry::Kind::kChoice) return d.values[0];
+  const std::string& text = d.yaml;
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  return (end != text.c_str() && *end == '\0') ? x : d.values[0];
+}
+
+std::vector<std::string> compared_metrics() {
+  std::vector<std::string> out;
+  for (const SummaryMetric& m : monte_carlo_metrics()) {
+    if (m.compared) out.push_back(m.name);
+  }
+  return out;
+}
+
+bool has(const std::vector<std::string>& names, const char* name) {
+  for (const std::string& n : names) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool wants_monte_carlo(const RunOptions& options, const Scenario& scenario) {
+  return options.runs.has_value() || options.first_seed.has_value() ||
+         !scenario.monte_carlo.is_default();
+}
+
+int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
+                    const std::string& output) {
+  const Scenario& base = loaded.scenario;
+  const MonteCarloSettings& mc = base.monte_carlo;
+  const int runs = options.runs ? *options.runs : mc.runs;
+  const std::uint64_t first_seed =
+      options.first_seed ? *options.first_seed : mc.first_seed ? *mc.first_seed : base.seed;
+  if (runs < 1 || runs > MonteCarloSettings::kRunsRange.max) {
+    std::cerr << "formation-sim: --runs: expected an integer in [1, 1e7], found " << runs << "\n";
+    return 2;
+  }
+  if (base.has_follower_list) {
+    std::cerr << "formation-sim: " << base.name
+              << ": Monte Carlo runs take the single follower: form, found followers:\n";
+    return 2;
+  }
+  // Every run's scenario is drawn and validated before anything flies.
+  std::vector<Scenario> scenarios;
+  std::vector<std::vector<VaryDraw>> draws;
+  std::vector<std::uint64_t> seeds;
+  scenarios.reserve(static_cast<std::size_t>(runs));
+  try {
+    for (int i = 0; i < runs; ++i) {
+      const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
+      draws.push_back(draw_variation(mc.vary, seed));
+      scenarios.push_back(varied_scenario(loaded, draws.back(), i, seed));
+      if (auto problem = strict_convexity_problem(scenarios.back())) {
+        throw InputError("monte_carlo run " + std::to_string(i) + ": " + problem->key + ": " +
+                         problem->message);
+      }
+      seeds.push_back(seed);
+    }
+  } catch (const InputError& e) {
+    std::cerr << "formation-sim: " << e.what() << "\n";
+    return 2;
+  }
+
+  const unsigned cores = std::thread::hardware_concurrency();
+  const int jobs = options.jobs > 0 ? options.jobs : (cores == 0 ? 1 : static_cast<int>(cores));
+  const std::atomic<bool>& stop = install_stop_signal_handlers();
+  ProgressBar bar(progress_bar_wanted(options.quiet), 1);
+  bar.begin_controller(0, "runs");
+  const MonteCarloOutcome outcome =
+      run_monte_carlo(scenarios, jobs, &stop, [&](int done, int total) { bar.update(done, total); });
+  bar.clear();
+  const int stop_signal = stop.load() ? received_stop_signal() : 0;
+  const int n = outcome.runs_completed;
+  if (stop_signal != 0) {
+    std::cerr << "formation-sim: interrupted by " << (stop_signal == SIGINT ? "SIGINT" : "SIGTERM")
+              << ": writing the " << n << " of " << runs << " runs completed to " << output
+              << "\n";
+  }
+
+  // /monte_carlo: seed, <controller>/<metric>, varied/<key> (docs/monte-carlo.md).
+  ControllerResult group;
+  group.controller = "monte_carlo";
+  group.completed = !outcome.interrupted;
+  group.status_text = outcome.interrupted ? "interrupted: " + std::to_string(n) + " of " +
+                                                std::to_string(runs) + " runs completed"
+                                          : "ok";
+  group.metrics = {{"runs_requested", runs}, {"runs_completed", n}, {"first_seed", static_cast<double>(first_seed)}};
+  Dataset seed_ds{"seed", "", {}, 1};
+  for (int i = 0; i < n; ++i) seed_ds.values.push_back(static_cast<double>(seeds[i]));
+  group.datasets.push_back(seed_ds);
+  const auto& metric_list = monte_carlo_metrics();
+  for (std::size_t c = 0; c < outcome.controllers.size(); ++c) {
+    for (std::size_t m = 0; m < metric_list.size(); ++m) {
+      group.datasets.push_back(Dataset{outcome.controllers[c] + "/" + metric_list[m].name,
+                                       metric_list[m].units, outcome.values[c][m], 1});
+    }
+  }
+  for (std::size_t v = 0; v < mc.vary.size(); ++v) {
+    const VaryEntry& entry = mc.vary[v];
+    Dataset d{"varied/" + entry.key, "", {}, entry.dimension() == 2 ? 2 : 1};
+    for (int i = 0; i < n; ++i) {
+      const VaryDraw& draw = draws[static_cast<std::size_t>(i)][v];
+      if (entry.dimension() == 2) {
+        d.values.push_back(draw.values[0]);
+        d.values.push_back(draw.values[1]);
+      } else {
+        d.values.push_back(varied_value(entry, draw));
+      }
+    }
+    group.datasets.push_back(std::move(d));
+  }
+
+  std::vector<ControllerResult> results = outcome.run0;
+  results.push_back(group);
+  RunMetadata metadata;
+  metadata.scenario_name = base.name;
+  metadata.scenario_yaml = loaded.scenario_yaml;
+  metadata.resolved_yaml = loaded.resolved_yaml;
+  metadata.version = version_string();
+  metadata.dependencies = dependency_versions();
+  metadata.created_utc = utc_now_iso8601();
+  metadata.seed = first_seed;
+  metadata.dt_s = base.dt_s;
+  metadata.root_integers = {{"monte_carlo_runs", n}};
+
+  const std::vector<std::string> compared = compared_metrics();
+  const bool paired = has(outcome.controllers, "smpc") && has(outcome.controllers, "mmpc") && n > 0;
+  MonteCarloComparison cmp;
+  if (paired) cmp = compare_monte_carlo(group, {"iae_m_s"}, 0.01, 0.02);
+  try {
+    write_result_file(output, metadata, results);
+    if (!options.summary_csv_path.empty() && stop_signal == 0) {
+      std::vector<std::pair<std::string, std::string>> sets;
+      for (const std::string& o : options.overrides) {
+        const auto eq = o.find('=');
+        sets.emplace_back(o.substr(0, eq), eq == std::string::npos ? "" : o.substr(eq + 1));
+      }
+      std::vector<ControllerResult> rows;
+      for (std::size_t c = 0; c < outcome.controllers.size(); ++c) {
+        ControllerResult row;
+        row.controller = outcome.controllers[c];
+        row.completed = true;
+        row.metrics.emplace_back("runs", n);
+        for (std::size_t m = 0; m < metric_list.size(); ++m) {
+          if (!metric_list[m].compared) continue;
+          std::vector<double> finite;
+          for (double x : outcome.values[c][m]) if (std::isfinite(x)) finite.push_back(x);
+          row.metrics.emplace_back(metric_list[m].name + "_mean", mean_of(finite));
+          row.metrics.emplace_back(metric_list[m].name + "_median", median_of(finite));
+        }
+        row.metrics.emplace_back("iae_p_value",
+                                 paired ? cmp.metrics.front().p_value : std::nan(""));
+        rows.push_back(row);
+      }
+      append_summary_csv(options.summary_csv_path, base.name, sets, rows);
+    }
+  } catch (const InputError& e) {
+    std::cerr << "formation-sim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "formation-sim: " << e.what() << std::endl;
+    return 3;
+  }
+  if (stop_signal != 0) return 128 + stop_signal;
+  if (!options.quiet) {
+    std::cout << "Monte Carlo: " << n << " runs, seeds " << first_seed << " .. "
+              << first_seed + static_cast<std::uint64_t>(n) - 1 << ", " << jobs << " jobs\n";
+    std::printf("%-20s", "metric");
+    for (const std::string& c : outcome.controllers) std::printf(" %-32s", (c + ": mean +- sd, median").c_str());
+    std::printf("\n");
+    for (std::size_t m = 0; m < metric_list.size(); ++m) {
+      if (!metric_list[m].compared) continue;
+      std::printf("%-20s", metric_list[m].name.c_str());
+      for (std::size_t c = 0; c < outcome.controllers.size(); ++c) {
+        std::vector<double> finite;
+        for (double x : outcome.values[c][m]) if (std::isfinite(x)) finite.push_back(x);
+        std::string cell = fmt(mean_of(finite)) + " +- " + fmt(sd_of(finite)) + ", " +
+                           fmt(median_of(finite));
+        if (finite.size() < outcome.values[c][m].size()) {
+          cell += " (" + std::to_string(outcome.values[c][m].size() - finite.size()) + " NaN)";
+        }
+        std::printf(" %-32s", cell.c_str());
+      }
+      std::printf("\n");
+    }
+    std::fflush(stdout);
+    if (paired) std::cout << "verdict: " << *cmp.verdict << " (" << cmp.reason << ")\n";
+    std::cout << "results: " << output << "\n";
+  }
+  bool all_completed = true;
+  for (const auto& per_controller : outcome.values) {
+    for (double x : per_controller[9]) all_completed = all_completed && x == 1.0;
+  }
+  (void)compared;
+  return all_completed ? 0 : 3;
+}
+
+}  // namespace formation

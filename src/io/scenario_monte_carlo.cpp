@@ -1,0 +1,192 @@
+// The `monte_carlo:` section of the schema table (docs/monte-carlo.md): runs, first_seed and the
+// `vary:` map of scenario key paths to distributions, with its reader and printer.
+
+#include <limits>
+
+#include "io/scenario_fields.hpp"
+#include "io/scenario_schema.hpp"
+#include "io/scenario_values.hpp"
+
+namespace formation::scenario_schema {
+
+using yaml::Node;
+using namespace factories;
+
+namespace {
+
+/// "leader.path[1].turn_rate" -> the schema key it names; fails at `where` otherwise. Indexed
+/// components must name a list of maps; the path must end at a value (not a section).
+void check_vary_key(const std::string& key, const Node& where, const std::string& path) {
+  const SchemaMap* schema = &scenario_schema();
+  const SchemaKey* found = nullptr;
+  std::size_t start = 0;
+  std::string done;
+  for (;;) {
+    const std::size_t dot = key.find('.', start);
+    std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    bool indexed = false;
+    const std::size_t bracket = part.find('[');
+    if (bracket != std::string::npos) {
+      const std::string index = part.substr(bracket + 1);
+      if (index.size() < 2 || index.back() != ']' ||
+          index.find_first_not_of("0123456789") != index.size() - 1) {
+        fail(where.where, path, "a key path such as leader.path[1].turn_rate",
+             yaml::quote(key));
+      }
+      part = part.substr(0, bracket);
+      indexed = true;
+    }
+    if (schema == nullptr || part.empty()) {
+      fail(where.where, path, "a key path that names a scenario value", yaml::quote(key));
+    }
+    found = find_key(*schema, part);
+    if (found == nullptr) {
+      fail(where.where, path, done.empty() ? "a scenario key" : "a key of " + done,
+           unknown_key_message(*schema, part));
+    }
+    if (part == "monte_carlo" || part == "include" || part == "name" || part == "controllers") {
+      fail(where.where, path, "a key other than " + part, yaml::quote(key));
+    }
+    if (indexed != (found->list_items != nullptr)) {
+      fail(where.where, path,
+           indexed ? "[i] only after a list of maps" : "an item index [i] after " + part,
+           yaml::quote(key));
+    }
+    schema = indexed ? found->list_items : found->section;
+    done += (done.empty() ? "" : ".") + part;
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (schema != nullptr) {
+    fail(where.where, path, "a key path that ends at a value, not at the section " + done,
+         yaml::quote(key));
+  }
+}
+
+std::vector<double> read_bounds(const Node& node, const std::string& path) {
+  if (node.is_sequence()) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < node.items.size(); ++i) {
+      out.push_back(read_number(node.items[i], path + "[" + std::to_string(i) + "]", "a number"));
+    }
+    if (out.size() == 2) return out;
+  } else if (auto v = yaml::to_double(node)) {
+    return {*v};
+  }
+  fail(node.where, path, "a number or [x, y]", yaml::describe(node));
+}
+
+VaryEntry read_vary_entry(const std::string& key, const Node& value, const std::string& path) {
+  if (!value.is_map() || value.entries.size() != 1) {
+    fail(value.where, path, "one of {uniform: [lo, hi]}, {normal: [mean, sd]}, {choice: [...]}",
+         yaml::describe(value));
+  }
+  const yaml::MapEntry& e = value.entries.front();
+  const std::string inner = path + "." + e.key;
+  VaryEntry v;
+  v.key = key;
+  if (e.key == "choice") {
+    v.kind = VaryEntry::Kind::kChoice;
+    if (!e.value.is_sequence() || e.value.items.empty()) {
+      fail(e.value.where, inner, "a non-empty list of values", yaml::describe(e.value));
+    }
+    for (std::size_t i = 0; i < e.value.items.size(); ++i) {
+      const Node& item = e.value.items[i];
+      if (item.is_scalar()) {
+        v.choices.push_back(yaml::scalar_type(item) == yaml::ScalarType::kString
+                                ? yaml::quote(item.scalar)
+                                : item.scalar);
+      } else {
+        const std::vector<double> b =
+            read_bounds(item, inner + "[" + std::to_string(i) + "]");
+        v.choices.push_back(b.size() == 1 ? print_number(b[0]) : print_pair(b[0], b[1]));
+      }
+    }
+    return v;
+  }
+  if (e.key != "uniform" && e.key != "normal") {
+    fail(e.key_where, inner, "uniform, normal or choice", yaml::quote(e.key));
+  }
+  v.kind = e.key == "uniform" ? VaryEntry::Kind::kUniform : VaryEntry::Kind::kNormal;
+  if (!e.value.is_sequence() || e.value.items.size() != 2) {
+    fail(e.value.where, inner, e.key == "uniform" ? "[lo, hi]" : "[mean, sd]",
+         yaml::describe(e.value));
+  }
+  v.lo = read_bounds(e.value.items[0], inner + "[0]");
+  v.hi = read_bounds(e.value.items[1], inner + "[1]");
+  if (v.lo.size() != v.hi.size()) {
+    fail(e.value.where, inner, "both bounds numbers or both [x, y]", yaml::describe(e.value));
+  }
+  if (v.kind == VaryEntry::Kind::kNormal && v.lo.size() != 1) {
+    fail(e.value.where, inner, "[mean, sd] (numbers)", yaml::describe(e.value));
+  }
+  return v;
+}
+
+std::string print_bounds(const std::vector<double>& b) {
+  return b.size() == 1 ? print_number(b[0]) : print_pair(b[0], b[1]);
+}
+
+}  // namespace
+
+const Fields<MonteCarloSettings>& monte_carlo_fields() {
+  using S = MonteCarloSettings;
+  static const Fields<S> fields = [] {
+    Field<S> first_seed =
+        special<S>("first_seed", "integer", "", "seed",
+                   "in [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]",
+                   "seed of run 0; run i uses first_seed + i for everything random in it",
+                   {"first_seed"});
+    first_seed.read = [](const Node& node, const std::string& path, double, S& s) {
+      s.first_seed = read_uint64(node, path);
+    };
+    first_seed.print = [](const S& s) -> std::optional<std::string> {
+      if (!s.first_seed) return std::nullopt;
+      return std::to_string(*s.first_seed);
+    };
+    Field<S> vary = special<S>(
+        "vary", "map of key path to distribution", "", "{} (none)",
+        "{uniform: [lo, hi]}, [[lo_x, lo_y], [hi_x, hi_y]], {normal: [mean, sd]}, {choice: [...]}",
+        "scenario keys drawn anew for every run (follower.relative, leader.path[1].turn_rate)",
+        {"vary"});
+    vary.read = [](const Node& node, const std::string& path, double, S& s) {
+      if (node.is_null()) return;
+      if (!node.is_map()) fail(node.where, path, "a map of key paths", yaml::describe(node));
+      for (const yaml::MapEntry& e : node.entries) {
+        const std::string key_path = path + "." + e.key;
+        check_vary_key(e.key, e.value, key_path);
+        s.vary.push_back(read_vary_entry(e.key, e.value, key_path));
+      }
+    };
+    vary.print = [](const S& s) -> std::optional<std::string> {
+      std::string text = "{";
+      for (std::size_t i = 0; i < s.vary.size(); ++i) {
+        const VaryEntry& v = s.vary[i];
+        text += (i ? ", " : "") + print_text(v.key) + ": {";
+        if (v.kind == VaryEntry::Kind::kChoice) {
+          text += "choice: [";
+          for (std::size_t c = 0; c < v.choices.size(); ++c) text += (c ? ", " : "") + v.choices[c];
+          text += "]}";
+        } else {
+          text += std::string(v.kind == VaryEntry::Kind::kUniform ? "uniform" : "normal") + ": [" +
+                  print_bounds(v.lo) + ", " + print_bounds(v.hi) + "]}";
+        }
+      }
+      return text + "}";
+    };
+    return finish<S>({
+        integer<S>("runs", &S::runs, "runs", "", S::kRunsRange,
+                   "paired runs; every controller flies each with the same draws"),
+        first_seed,
+        vary,
+    });
+  }();
+  return fields;
+}
+
+const SchemaMap& monte_carlo_schema() {
+  static const SchemaMap map = schema_of(monte_carlo_fields());
+  return map;
+}
+
+}  // namespace formation::scenario_schema

@@ -1,0 +1,52 @@
+#pragma once
+// Many paired runs in one process (docs/monte-carlo.md): run i's scenario (its own seed and
+// drawn values) flown by every controller, on `jobs` threads. Each worker takes the next run
+// index; results land at their index, so the output does not depend on `jobs` (timings aside).
+// Only the per-run summaries are kept, plus the full results of run 0.
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scenario/run_result.hpp"
+#include "scenario/scenario.hpp"
+
+namespace formation {
+
+/// The per-run summary values kept for every controller, in this order, with their units:
+/// settle_time_s (NaN: never settles), iae_m_s, final_error_m, overshoot_x_m, overshoot_y_m,
+/// min_separation_m, qp_failures, solve_time_p50_us, solve_time_p99_us, completed, then the
+/// pairing checks initial_relative_x_m, initial_relative_y_m (the true state at t_0) and
+/// first_noise_x_m, first_noise_y_m (measured minus true leader position at t_0).
+struct SummaryMetric {
+  std::string name;
+  std::string units;
+  bool higher_is_better = false;  // min_separation_m and completed
+  bool compared = true;           // false: a pairing check, not a performance metric
+};
+const std::vector<SummaryMetric>& monte_carlo_metrics();
+
+struct MonteCarloOutcome {
+  int runs_requested = 0;
+  /// Runs 0 .. runs_completed-1 all finished (with or without a failing controller); an
+  /// interrupt keeps only that prefix.
+  int runs_completed = 0;
+  bool interrupted = false;
+  std::vector<std::string> controllers;
+  /// [controller][metric][run], runs_completed long.
+  std::vector<std::vector<std::vector<double>>> values;
+  /// Run 0's groups, as a single run would write them.
+  std::vector<ControllerResult> run0;
+  /// CPU time of the control steps (sum of solve_time_us of every step of every run).
+  double control_step_cpu_s = 0.0;
+};
+
+/// Flies runs[i] for every controller of runs[0] (single `follower:` form), on `jobs` >= 1
+/// threads. `stop` (may be null) ends it early: runs not finished are dropped, the prefix kept.
+/// `progress` (may be empty) is called with (runs finished, total) from the workers, serialised.
+MonteCarloOutcome run_monte_carlo(const std::vector<Scenario>& runs, int jobs,
+                                  const std::atomic<bool>* stop,
+                                  const std::function<void(int, int)>& progress);
+
+}  // namespace formation
