@@ -493,8 +493,10 @@ TEST(ScenarioLoader, ResolvedYamlFollowsTheSchemaOrderWithEveryKey) {
     for (const yaml::MapEntry& entry : map.entries) printed.push_back(entry.key);
     std::vector<std::string> expected;
     for (const auto& key : schema.keys) {
-      // `followers` replaces `follower`; `events` is printed only when there are some.
-      if (key.name != "include" && key.name != "followers" && key.name != "events") {
+      // `followers` replaces `follower`; `events` is printed only when there are some,
+      // `monte_carlo` only when it is not the single run.
+      if (key.name != "include" && key.name != "followers" && key.name != "events" &&
+          key.name != "monte_carlo") {
         expected.emplace_back(key.name);
       }
     }
@@ -503,7 +505,7 @@ TEST(ScenarioLoader, ResolvedYamlFollowsTheSchemaOrderWithEveryKey) {
   const SchemaMap& top = scenario_schema::scenario_schema();
   expect_keys(*tree, top, "top level");
   for (const auto& key : top.keys) {
-    if (key.section == nullptr) continue;
+    if (key.section == nullptr || key.name == "monte_carlo") continue;
     const yaml::Node* section = tree->find(key.name);
     ASSERT_NE(section, nullptr) << key.name;
     if (key.name == "follower") continue;  // relative or position, not both
@@ -623,7 +625,7 @@ TEST(ScenarioLoaderErrors, ExactLocationsAndText) {
   EXPECT_EQ(LoadError(std::string(kMinimal) + "zzzzzz: 1\n"),
             "test.yaml:9:1: zzzzzz: expected a scenario key, found unknown key 'zzzzzz' (valid keys: "
             "name, description, include, duration, dt, seed, leader, follower, followers, formation, "
-            "events, reference, limits, mpc, plant, sensors, metrics, controllers)");
+            "events, reference, limits, mpc, plant, sensors, metrics, monte_carlo, controllers)");
   EXPECT_EQ(LoadError(std::string(kMinimal) + "dt: 0.3\n"),
             "test.yaml:1:11: duration: expected a multiple of dt = 0.3, found 100 (333.3333333 steps)");
 }
