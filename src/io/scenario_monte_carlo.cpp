@@ -162,7 +162,7 @@ const Fields<MonteCarloSettings>& monte_carlo_fields() {
       std::string text = "{";
       for (std::size_t i = 0; i < s.vary.size(); ++i) {
         const VaryEntry& v = s.vary[i];
-        text += (i ? ", " : "") + print_text(v.key) + ": {";
+        text += (i ? ", " : "") + yaml::quote(v.key) + ": {";
         if (v.kind == VaryEntry::Kind::kChoice) {
           text += "choice: [";
           for (std::size_t c = 0; c < v.choices.size(); ++c) text += (c ? ", " : "") + v.choices[c];

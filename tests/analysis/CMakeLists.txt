@@ -33,3 +33,12 @@ add_test(NAME golden_verdicts
                  ${fresh_dir} ${golden_dir})
 set_tests_properties(golden_verdicts PROPERTIES LABELS "golden" TIMEOUT 120
                      FIXTURES_REQUIRED golden_fresh)
+
+# Monte Carlo: paired statistics against scipy fixtures, and the CLI end to end (docs/monte-carlo.md).
+formation_add_test(test_paired_stats
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/paired_stats_test.cpp
+    LIBS formation::analysis)
+add_test(NAME monte_carlo_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monte_carlo_cli_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(monte_carlo_cli PROPERTIES LABELS "cli" TIMEOUT 120)

@@ -1,0 +1,152 @@
+#!/usr/bin/env bash
+# End-to-end tests of Monte Carlo runs (docs/monte-carlo.md): run 0 equals the single run,
+# determinism across --jobs, pairing read back from the file, invalid draws refused, SIGINT writes
+# the completed runs (marked), --summary-csv, and compare's p-value against scipy on the file.
+# Usage: monte_carlo_cli_test.sh FORMATION_SIM SOURCE_DIR
+set -uo pipefail
+exe=$1
+src=$2
+py=/usr/bin/python3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp"
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); echo "ok: $1"; }
+bad() { failed=$((failed + 1)); echo "FAILED: $1"; }
+expect_exit() {  # expect_exit CODE NAME -- command...   (stdout in out.txt, stderr in err.txt)
+  local want=$1 name=$2
+  shift 3
+  "$@" >"$tmp/out.txt" 2>"$tmp/err.txt"
+  local got=$?
+  if [ "$got" -eq "$want" ]; then ok "$name (exit $got)"; else
+    bad "$name: exit $got, expected $want"; cat "$tmp/out.txt" "$tmp/err.txt"; fi
+}
+expect_grep() {  # expect_grep FILE PATTERN NAME   (fixed string)
+  if grep -qF -- "$2" "$1"; then ok "$3"; else bad "$3: no '$2' in"; cat "$1"; fi
+}
+sc=$src/scenarios
+
+# Run 0 is the single run with seed S, bit for bit (solve times are never compared by diff).
+expect_exit 0 "single run" -- "$exe" run "$sc/paper_turn.yaml" --set seed=7 -o single.h5 --quiet
+expect_exit 0 "4 runs from seed 7" -- "$exe" run "$sc/paper_turn.yaml" --runs 4 --first-seed 7 --jobs 2 -o mc.h5 --quiet
+expect_exit 0 "run 0 equals the single run" -- "$exe" diff --rtol 0 --atol 0 single.h5 mc.h5
+
+# Determinism across --jobs: every dataset but the timings equal (lateral map: varied starts).
+expect_exit 0 "jobs 1" -- "$exe" run "$sc/lateral_map_mc.yaml" --runs 6 --jobs 1 -o j1.h5 --quiet
+expect_exit 0 "jobs 2" -- "$exe" run "$sc/lateral_map_mc.yaml" --runs 6 --jobs 2 -o j2.h5 --quiet
+expect_exit 0 "same file for jobs 1 and 2, timings aside" -- $py - j1.h5 j2.h5 <<'PY'
+import sys, h5py, numpy as np
+a, b = h5py.File(sys.argv[1]), h5py.File(sys.argv[2])
+names = []
+a.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+assert names and sorted(names) == sorted(
+    [n for n in (lambda l: (b.visititems(lambda n, o: l.append(n) if isinstance(o, h5py.Dataset) else None), l)[1])([])])
+timing = ("solve_time", "qp_time")
+for n in names:
+    if any(t in n for t in timing): continue
+    assert np.array_equal(a[n][()], b[n][()], equal_nan=True), n
+for k in a.attrs:
+    if k != "created_utc": assert a.attrs[k] == b.attrs[k], k
+assert a.attrs["monte_carlo_runs"] == 6
+PY
+
+# Pairing: run i's initial state and first noise sample are the same for both controllers,
+# the initial state is the drawn start, and the noise differs between runs.
+expect_exit 0 "pairing read back from the file" -- $py - j2.h5 <<'PY'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1]); mc = f["monte_carlo"]
+assert list(mc["seed"][()]) == [1, 2, 3, 4, 5, 6]
+for k in ("initial_relative_x_m", "initial_relative_y_m", "first_noise_x_m", "first_noise_y_m"):
+    assert np.array_equal(mc["smpc"][k][()], mc["mmpc"][k][()]), k
+v = mc["varied"]["follower.relative"][()]
+assert v.shape == (6, 2)
+assert np.allclose(mc["smpc"]["initial_relative_x_m"][()], v[:, 0], atol=1e-9)
+assert np.allclose(mc["smpc"]["initial_relative_y_m"][()], v[:, 1], atol=1e-9)
+assert len(set(mc["smpc"]["first_noise_x_m"][()])) == 6
+assert ((v[:, 0] >= -100) & (v[:, 0] <= -60) & (v[:, 1] >= -200) & (v[:, 1] <= 200)).all()
+PY
+
+# compare: the IAE p-value equals scipy.stats.wilcoxon on the file's columns.
+expect_exit 0 "compare --json" -- "$exe" compare j2.h5 --json
+cp out.txt j2.json
+expect_exit 0 "p-values equal scipy's to 1e-9" -- $py - j2.h5 j2.json <<'PY'
+import sys, json, warnings, h5py, numpy as np
+from scipy import stats
+warnings.simplefilter("ignore")
+f = h5py.File(sys.argv[1]); mc = f["monte_carlo"]; j = json.load(open(sys.argv[2]))["monte_carlo"]
+for m in ("iae_m_s", "final_error_m", "overshoot_x_m"):
+    s, q = mc["smpc"][m][()], mc["mmpc"][m][()]
+    p = stats.wilcoxon(q, s).pvalue
+    assert abs(j["metrics"][m]["p_value"] - p) <= 1e-9 * p, (m, j["metrics"][m]["p_value"], p)
+    d = q - s
+    assert abs(j["metrics"][m]["mean_diff"] - d.mean()) <= 1e-9 * abs(d.mean())
+assert j["verdict"] in ("MMPC better", "SMPC better", "no significant difference")
+PY
+
+# The block, --set and --runs: the flag overrides the block.
+expect_exit 0 "--set monte_carlo.runs=3" -- "$exe" run "$sc/paper_straight.yaml" --set monte_carlo.runs=3 -o s3.h5 --quiet --summary-csv sum.csv
+expect_exit 0 "--runs over the block" -- "$exe" run "$sc/paper_straight_mc.yaml" --runs 2 -o s2.h5 --quiet --summary-csv sum2.csv
+expect_exit 0 "run counts" -- $py -c "
+import h5py
+assert h5py.File('s3.h5').attrs['monte_carlo_runs'] == 3
+assert h5py.File('s2.h5').attrs['monte_carlo_runs'] == 2"
+expect_grep sum.csv "iae_m_s_mean" "summary CSV has the means"
+expect_grep sum.csv "iae_p_value" "summary CSV has the IAE p-value"
+expect_exit 0 "summary CSV: one row per controller" -- test "$(wc -l < sum.csv)" -eq 3
+
+# Invalid draws are refused before anything flies, naming run, key and value.
+cat > bad_draw.yaml <<YAML
+include: [$sc/paper_straight.yaml]
+monte_carlo: {runs: 5, vary: {leader.speed: {uniform: [-5, -1]}}}
+YAML
+expect_exit 2 "invalid draw refused" -- "$exe" run bad_draw.yaml -o bad.h5
+expect_grep err.txt "monte_carlo run 0: vary leader.speed drew -" "names run, key and value"
+expect_exit 0 "no file written" -- test ! -e bad.h5
+cat > bad_key.yaml <<YAML
+include: [$sc/paper_straight.yaml]
+monte_carlo: {vary: {leader.sped: {uniform: [20, 30]}}}
+YAML
+expect_exit 2 "unknown vary key" -- "$exe" run bad_key.yaml -o bad.h5
+expect_grep err.txt "did you mean 'speed'" "suggests the key"
+cat > bad_index.yaml <<YAML
+include: [$sc/paper_turn.yaml]
+monte_carlo:
+  runs: 2
+  vary:
+    "leader.path[7].turn_rate": {normal: [0.015, 0.001]}
+YAML
+expect_exit 2 "missing list item" -- "$exe" run bad_index.yaml -o bad.h5
+expect_grep err.txt "monte_carlo run 0: vary leader.path[7].turn_rate" "names the item"
+cat > good_index.yaml <<YAML
+include: [$sc/paper_turn.yaml]
+monte_carlo:
+  runs: 2
+  vary:
+    leader.path[1].turn_rate: {normal: [0.015, 0.001]}
+    sensors.leader_position_noise: {choice: [0.25, 0.5]}
+YAML
+expect_exit 0 "list item and choice varied" -- "$exe" run good_index.yaml -o good.h5 --quiet
+expect_exit 0 "check prints the block" -- "$exe" check good_index.yaml
+expect_grep out.txt "\"leader.path[1].turn_rate\": {normal: [0.015, 0.001]}" "resolved YAML keeps vary"
+
+# SIGINT: the runs completed so far are written, marked; exit 130.
+"$exe" run "$sc/paper_turn.yaml" --runs 100000 --jobs 2 -o int.h5 --quiet 2>int_err.txt &
+pid=$!
+sleep 1.5
+kill -INT $pid
+wait $pid
+rc=$?
+if [ $rc -eq 130 ]; then ok "SIGINT exit 130"; else bad "SIGINT exit $rc"; cat int_err.txt; fi
+expect_exit 0 "interrupted file marked" -- $py -c "
+import h5py
+f = h5py.File('int.h5'); mc = f['monte_carlo']; n = f.attrs['monte_carlo_runs']
+assert 0 < n < 100000, n
+assert mc.attrs['completed'] == 0 and mc.attrs['status_text'].startswith('interrupted'), mc.attrs['status_text']
+assert len(mc['seed']) == n and len(mc['smpc']['iae_m_s']) == n
+assert (mc['smpc']['completed'][()] == 1).all()"
+expect_exit 0 "compare reads the interrupted file" -- "$exe" compare int.h5
+expect_grep out.txt "interrupted" "compare says it was interrupted"
+
+echo "monte carlo cli: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
