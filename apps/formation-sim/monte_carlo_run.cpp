@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <chrono>
 #include <thread>
 
 #include "analysis/monte_carlo_compare.hpp"
@@ -100,6 +101,7 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
   const std::atomic<bool>& stop = install_stop_signal_handlers();
   ProgressBar bar(progress_bar_wanted(options.quiet), 1);
   bar.begin_controller(0, "runs");
+  const auto start = std::chrono::steady_clock::now();
   const MonteCarloOutcome outcome =
       run_monte_carlo(scenarios, jobs, &stop, [&](int done, int total) { bar.update(done, total); });
   bar.clear();
@@ -196,6 +198,8 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
     return 3;
   }
   if (stop_signal != 0) return 128 + stop_signal;
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!options.quiet) {
     std::cout << "Monte Carlo: " << n << " runs, seeds " << first_seed << " .. "
               << first_seed + static_cast<std::uint64_t>(n) - 1 << ", " << jobs << " jobs\n";
@@ -219,6 +223,14 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
     }
     std::fflush(stdout);
     if (paired) std::cout << "verdict: " << *cmp.verdict << " (" << cmp.reason << ")\n";
+    // Throughput (docs/performance.md): the control steps' own time against the wall time.
+    const double per_run_ms = 1e3 * wall_s * jobs / n;
+    const double step_ms = 1e3 * outcome.control_step_cpu_s / n;
+    std::cout << "timing: " << n << " runs in " << fmt(wall_s) << " s wall (" << fmt(n / wall_s)
+              << " runs/s, " << jobs << " jobs); control steps " << fmt(step_ms)
+              << " ms per run, wall x jobs " << fmt(per_run_ms) << " ms per run (overhead "
+              << fmt(per_run_ms - step_ms) << " ms per run, ratio "
+              << fmt(per_run_ms / step_ms, "%.2f") << ")\n";
     std::cout << "results: " << output << "\n";
   }
   bool all_completed = true;
