@@ -837,6 +837,8 @@ def main(argv=None):
     try:
         os.makedirs(args.output, exist_ok=True)
         written = make_figures(result, args.output, args.format, args.dpi)
+        import plot_monte_carlo  # beside this script; docs/monte-carlo.md
+        written += plot_monte_carlo.figures(args.result, args.output, args.format, args.dpi, save)
     except OSError as err:
         print(f"plot.py: cannot write figures to {args.output}: {err}", file=sys.stderr)
         return EXIT_IO

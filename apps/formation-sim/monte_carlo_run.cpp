@@ -162,7 +162,15 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
   const std::vector<std::string> compared = compared_metrics();
   const bool paired = has(outcome.controllers, "smpc") && has(outcome.controllers, "mmpc") && n > 0;
   MonteCarloComparison cmp;
-  if (paired) cmp = compare_monte_carlo(group, {"iae_m_s"}, 0.01, 0.02);
+  if (paired) {
+    cmp = compare_monte_carlo(group, {"iae_m_s"}, 0.01, 0.02);
+    // The IAE test as `compare` gives it with the default alpha and tolerance (for plot.py).
+    const PairedMetric& iae = cmp.metrics.front();
+    group.metrics.emplace_back("iae_diff_mean_m_s", iae.mean_diff);
+    group.metrics.emplace_back("iae_diff_ci95_lo_m_s", iae.ci95.lo);
+    group.metrics.emplace_back("iae_diff_ci95_hi_m_s", iae.ci95.hi);
+    group.metrics.emplace_back("iae_p_value", iae.p_value);
+  }
   try {
     write_result_file(output, metadata, results);
     if (!options.summary_csv_path.empty() && stop_signal == 0) {
