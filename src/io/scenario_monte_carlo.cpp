@@ -28,9 +28,9 @@ void check_vary_key(const std::string& key, const Node& where, const std::string
     const std::size_t bracket = part.find('[');
     if (bracket != std::string::npos) {
       const std::string index = part.substr(bracket + 1);
-      if (index.size() < 2 || index.back() != ']' ||
+      if (index.size() < 2 || index.size() > 7 || index.back() != ']' ||
           index.find_first_not_of("0123456789") != index.size() - 1) {
-        fail(where.where, path, "a key path such as leader.path[1].turn_rate",
+        fail(where.where, path, "a key path such as leader.path[1].turn_rate (index < 10^6)",
              yaml::quote(key));
       }
       part = part.substr(0, bracket);
