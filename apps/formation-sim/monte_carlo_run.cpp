@@ -37,14 +37,6 @@ double varied_value(const VaryEntry& v, const VaryDraw& d) {
   return (end != text.c_str() && *end == '\0') ? x : d.values[0];
 }
 
-std::vector<std::string> compared_metrics() {
-  std::vector<std::string> out;
-  for (const SummaryMetric& m : monte_carlo_metrics()) {
-    if (m.compared) out.push_back(m.name);
-  }
-  return out;
-}
-
 bool has(const std::vector<std::string>& names, const char* name) {
   for (const std::string& n : names) {
     if (n == name) return true;
@@ -75,13 +67,15 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
               << ": Monte Carlo runs take the single follower: form, found followers:\n";
     return 2;
   }
+  // From here on SIGINT/SIGTERM stop the preparation or the runs; what finished is written.
+  const std::atomic<bool>& stop = install_stop_signal_handlers();
   // Every run's scenario is drawn and validated before anything flies.
   std::vector<Scenario> scenarios;
   std::vector<std::vector<VaryDraw>> draws;
   std::vector<std::uint64_t> seeds;
   scenarios.reserve(static_cast<std::size_t>(runs));
   try {
-    for (int i = 0; i < runs; ++i) {
+    for (int i = 0; i < runs && !stop.load(); ++i) {
       const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
       draws.push_back(draw_variation(mc.vary, seed));
       scenarios.push_back(varied_scenario(loaded, draws.back(), i, seed));
@@ -98,7 +92,6 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
 
   const unsigned cores = std::thread::hardware_concurrency();
   const int jobs = options.jobs > 0 ? options.jobs : (cores == 0 ? 1 : static_cast<int>(cores));
-  const std::atomic<bool>& stop = install_stop_signal_handlers();
   ProgressBar bar(progress_bar_wanted(options.quiet), 1);
   bar.begin_controller(0, "runs");
   const auto start = std::chrono::steady_clock::now();
@@ -159,7 +152,6 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
   metadata.dt_s = base.dt_s;
   metadata.root_integers = {{"monte_carlo_runs", n}};
 
-  const std::vector<std::string> compared = compared_metrics();
   const bool paired = has(outcome.controllers, "smpc") && has(outcome.controllers, "mmpc") && n > 0;
   MonteCarloComparison cmp;
   if (paired) {
@@ -245,7 +237,6 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
   for (const auto& per_controller : outcome.values) {
     for (double x : per_controller[9]) all_completed = all_completed && x == 1.0;
   }
-  (void)compared;
   return all_completed ? 0 : 3;
 }
 

@@ -131,9 +131,9 @@ expect_exit 0 "check prints the block" -- "$exe" check good_index.yaml
 expect_grep out.txt "\"leader.path[1].turn_rate\": {normal: [0.015, 0.001]}" "resolved YAML keeps vary"
 
 # SIGINT: the runs completed so far are written, marked; exit 130.
-"$exe" run "$sc/paper_turn.yaml" --runs 100000 --jobs 2 -o int.h5 --quiet 2>int_err.txt &
+"$exe" run "$sc/paper_turn.yaml" --runs 3000 --jobs 2 -o int.h5 --quiet 2>int_err.txt &
 pid=$!
-sleep 1.5
+sleep 3
 kill -INT $pid
 wait $pid
 rc=$?
@@ -141,7 +141,7 @@ if [ $rc -eq 130 ]; then ok "SIGINT exit 130"; else bad "SIGINT exit $rc"; cat i
 expect_exit 0 "interrupted file marked" -- $py -c "
 import h5py
 f = h5py.File('int.h5'); mc = f['monte_carlo']; n = f.attrs['monte_carlo_runs']
-assert 0 < n < 100000, n
+assert 0 < n < 3000, n
 assert mc.attrs['completed'] == 0 and mc.attrs['status_text'].startswith('interrupted'), mc.attrs['status_text']
 assert len(mc['seed']) == n and len(mc['smpc']['iae_m_s']) == n
 assert (mc['smpc']['completed'][()] == 1).all()"
