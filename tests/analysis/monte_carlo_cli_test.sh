@@ -84,6 +84,12 @@ for m in ("iae_m_s", "final_error_m", "overshoot_x_m"):
 assert j["verdict"] in ("MMPC better", "SMPC better", "no significant difference")
 PY
 
+# plot.py adds the Monte Carlo figures, the map over the varied start among them.
+expect_exit 0 "plot.py on a Monte Carlo file" -- $py "$src/scripts/plot.py" j2.h5 -o figs
+for f in mc_iae_difference mc_metrics mc_map_follower_relative; do
+  expect_exit 0 "figure $f" -- test -s "figs/$f.png"
+done
+
 # The block, --set and --runs: the flag overrides the block.
 expect_exit 0 "--set monte_carlo.runs=3" -- "$exe" run "$sc/paper_straight.yaml" --set monte_carlo.runs=3 -o s3.h5 --quiet --summary-csv sum.csv
 expect_exit 0 "--runs over the block" -- "$exe" run "$sc/paper_straight_mc.yaml" --runs 2 -o s2.h5 --quiet --summary-csv sum2.csv
