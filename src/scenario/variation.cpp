@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <random>
 
+#include "model/angles.hpp"
+
 namespace formation {
 namespace {
 
@@ -44,7 +46,7 @@ std::vector<VaryDraw> draw_variation(const std::vector<VaryEntry>& vary, std::ui
         } else {
           const double u1 = 1.0 - unit(g);  // (0, 1]: the log is finite
           const double u2 = unit(g);
-          x = v.lo[i] + v.hi[i] * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+          x = v.lo[i] + v.hi[i] * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
         }
         d.values.push_back(x);
       }
