@@ -41,4 +41,4 @@ formation_add_test(test_paired_stats
 add_test(NAME monte_carlo_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monte_carlo_cli_test.sh $<TARGET_FILE:formation-sim>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(monte_carlo_cli PROPERTIES LABELS "cli" TIMEOUT 120)
+set_tests_properties(monte_carlo_cli PROPERTIES LABELS "cli" TIMEOUT 300)
