@@ -7,6 +7,8 @@ add_executable(formation-sim
     output_path.cpp
     stdout_check.cpp
     terminal_text.cpp
+    monte_carlo_run.cpp
+    monte_carlo_compare.cpp
     schema_command.cpp
     signals.cpp
     progress.cpp

@@ -30,6 +30,10 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_flag("--force", run.force, "replace an existing result even if it is read-only");
   run_cmd->add_flag("--confine-includes", run.confine_includes,
                     "refuse includes outside the scenario file's folder tree");
+  run_cmd->add_option("--runs", run.runs, "Monte Carlo: paired runs (docs/monte-carlo.md)");
+  run_cmd->add_option("--first-seed", run.first_seed, "Monte Carlo: seed of run 0 (default seed)");
+  run_cmd->add_option("--jobs", run.jobs, "Monte Carlo: threads (default: the number of cores)")
+      ->check(CLI::NonNegativeNumber);
 
   std::string check_path;
   std::vector<std::string> check_overrides;

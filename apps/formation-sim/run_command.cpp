@@ -12,6 +12,7 @@
 #include "io/scenario_loader.hpp"
 #include "io/summary_csv.hpp"
 #include "output_path.hpp"
+#include "monte_carlo_run.hpp"
 #include "progress.hpp"
 #include "signals.hpp"
 #include "sim/closed_loop.hpp"
@@ -128,6 +129,7 @@ int run_command(const RunOptions& options) {
     std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
     return 3;
   }
+  if (wants_monte_carlo(options, scenario)) return monte_carlo_run(options, loaded, output);
 
   // SIGINT/SIGTERM from here on: the loop stops at the next step, the results so far are
   // written (completed = 0), and the exit code is 128 + the signal's number.

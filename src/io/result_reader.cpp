@@ -308,7 +308,9 @@ ControllerResult read_controller(hid_t group, const std::string& name, Visited& 
     }
   }
   collect_datasets(group, "", name, visited, c.datasets, followers);
-  bool has_time = false;
+  // Every controller or follower entry has its time; the Monte Carlo group holds per-run
+  // summaries instead (docs/result-format.md).
+  bool has_time = name == "monte_carlo";
   for (const Dataset& d : c.datasets) has_time = has_time || d.path == "time";
   if (!has_time) throw Failure(squote(name + "/time") + ": missing (every entry has its time)");
   if (link_exists(group, kSolverGroup, name + "/" + kSolverGroup)) {
@@ -369,6 +371,10 @@ ResultFile read_result_file(const std::string& path) {
                         "cannot open " + squote(name));
       if (H5Iget_type(obj.get()) != H5I_GROUP) continue;
       std::vector<std::string> followers;
+      if (name == "monte_carlo") {
+        out.monte_carlo = read_controller(obj.get(), name, visited);
+        continue;
+      }
       out.controllers.push_back(read_controller(obj.get(), name, visited, &followers));
       for (const std::string& follower : followers) {  // right after their formation entry
         const std::string entry = name + "/" + follower;

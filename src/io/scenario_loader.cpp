@@ -242,6 +242,7 @@ LoadedScenario load_scenario_from_string(const std::string& text, const std::str
   loaded.resolved_yaml = to_yaml(loaded.scenario);
   collect_key_locations(root, "", loaded.key_locations);
   loaded.include_files = std::move(chain.read);
+  loaded.tree = std::move(root);
   return loaded;
 }
 

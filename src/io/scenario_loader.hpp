@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/errors.hpp"
+#include "io/yaml_tree.hpp"
 #include "scenario/scenario.hpp"
 
 namespace formation {
@@ -22,6 +23,8 @@ struct LoadedScenario {
   std::map<std::string, std::string> key_locations;
   /// Every include file read (as resolved, outermost first); the top-level file is not here.
   std::vector<std::string> include_files;
+  /// The merged tree the scenario was read from (Monte Carlo runs set their draws in it).
+  yaml::Node tree;
 
   /// The location of `dotted_key`, or of the scenario file when the key was not given.
   std::string location_of(const std::string& dotted_key) const;

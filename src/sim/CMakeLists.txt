@@ -2,7 +2,8 @@
 # in the loop, metrics, the export of a run to the writers' form (result_export), and the size
 # limits checked before a run (run_budget).
 add_library(formation_sim leader_program.cpp closed_loop.cpp fault_injection.cpp convexity_check.cpp
-                          metrics.cpp result_export.cpp run_budget.cpp)
+                          metrics.cpp result_export.cpp run_budget.cpp
+                          monte_carlo.cpp)
 add_library(formation::sim ALIAS formation_sim)
 target_include_directories(formation_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The headers include scenario/, mpc/, reference/ and model/ headers and Eigen; qp/ headers only
