@@ -100,8 +100,11 @@ inline RecordedRun record_run(const Scenario& scenario, ControllerKind kind) {
   }
   qp::QpSettings settings;
   settings.max_iterations = scenario.mpc.qp_max_iterations;
+  // The recorded QPs are the condensed path's (mpc.qp_formulation = condensed at every N).
+  ControllerConfig config = controller_config(scenario, kind);
+  config.mpc.qp_formulation = QpFormulation::kCondensed;
   const std::unique_ptr<FormationController> controller = make_controller(
-      controller_config(scenario, kind),
+      config,
       std::make_unique<RecordingSolver>(std::make_unique<qp::ActiveSetSolver>(settings), &out.qps));
   out.qps.reserve(static_cast<std::size_t>(scenario.num_steps()));
   fly_recorded(scenario, *controller, out);

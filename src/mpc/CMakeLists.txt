@@ -3,7 +3,7 @@
 add_library(formation_mpc
   controller_kind.cpp controller_base.cpp controller_factory.cpp step_memory.cpp
   input_constraints.cpp tracking_cost.cpp
-  condensed_qp.cpp affine_condensed_qp.cpp qp_step.cpp
+  condensed_qp.cpp affine_condensed_qp.cpp qp_step.cpp structured_qp.cpp structured_step.cpp
   model_set_controller.cpp ampc_controller.cpp
   nmpc_cost.cpp nmpc_controller.cpp)
 add_library(formation::mpc ALIAS formation_mpc)

@@ -15,10 +15,15 @@ AmpcController::AmpcController(const ControllerConfig& config,
                                 to_string(config.kind));
   }
   const int n = config.mpc.horizon;
-  affine_condensed_.setup(n);
   affine_prediction_.resize(n, 1);
   affine_prediction_.dt_s = config.dt_s;
-  qp_step_.setup(n);
+  structured_ = uses_structured_qp(config.mpc);
+  if (structured_) {
+    structured_step_.setup(n, 1);
+  } else {
+    affine_condensed_.setup(n);
+    qp_step_.setup(n);
+  }
   memory_.resize(n);
 }
 
@@ -44,9 +49,19 @@ StepResult AmpcController::step(int k, const RelativeState& measured, double lea
   for (int m = 0; m < n; ++m) {
     affine_prediction_.reference_m.col(m) = reference_.position((k + m + 1) * dt);
   }
-  affine_condensed_.build(affine_prediction_, config_.mpc, config_.limits, qp_step_.problem());
-
-  qp_step_.solve(affine_condensed_.constant_term(), config_.mpc, config_.limits, memory_, result);
+  if (structured_) {
+    StageProblem& stages = structured_step_.problem();
+    stages.initial_state = measured;
+    stages.correction_m = result.correction_m;
+    stages.previous_speed_mps = memory_.previous_speed_mps;
+    stages.reference_m = affine_prediction_.reference_m;  // same size: no allocation
+    stages.models[0] = affine_prediction_.models[0];
+    structured_step_.solve(config_.mpc, config_.limits, memory_, result);
+  } else {
+    affine_condensed_.build(affine_prediction_, config_.mpc, config_.limits, qp_step_.problem());
+    qp_step_.solve(affine_condensed_.constant_term(), config_.mpc, config_.limits, memory_,
+                   result);
+  }
 
   previous_model_ = affine_prediction_.models[0];
   memory_.remember(measured, leader_speed_mps, result);

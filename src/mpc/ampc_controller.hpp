@@ -15,6 +15,7 @@
 #include "mpc/controller_base.hpp"
 #include "mpc/qp_step.hpp"
 #include "mpc/step_memory.hpp"
+#include "mpc/structured_step.hpp"
 #include "qp/qp_problem.hpp"
 #include "reference/reference.hpp"
 
@@ -31,11 +32,16 @@ class AmpcController final : public ControllerBase {
 
 
  private:
-  void on_start() override { qp_step_.clear_warm_start(); }  // a new run starts cold
+  void on_start() override {  // a new run starts cold
+    qp_step_.clear_warm_start();
+    structured_step_.clear_warm_start();
+  }
 
   AffineCondensedQp affine_condensed_;
   AffinePrediction affine_prediction_;  // one model for every transition
   QpStep qp_step_;
+  bool structured_ = false;         // mpc.qp_formulation: the stage-structured path
+  StructuredStep structured_step_;  // allocated only when structured_
   LinearModel previous_model_{};  // the model of the last step, for (37)
 };
 

@@ -30,8 +30,13 @@ ModelSetController::ModelSetController(const ControllerConfig& config,
         to_string(config.kind));
   }
   const int n = config.mpc.horizon;
-  condensed_.setup(n);
-  qp_step_.setup(n);
+  structured_ = uses_structured_qp(config.mpc);
+  if (structured_) {
+    structured_step_.setup(n, n);
+  } else {
+    condensed_.setup(n);
+    qp_step_.setup(n);
+  }
   prediction_.dt_s = config.dt_s;
   prediction_.linearization_points_m.setZero(2, n);
   prediction_.reference_m.setZero(2, n);
@@ -114,9 +119,22 @@ StepResult ModelSetController::step(int k, const RelativeState& measured,
             : linearization_point(grid_index, weights);
     prediction_.reference_m.col(m) = reference_.position(grid_index * dt);
   }
-  condensed_.build(prediction_, config_.mpc, config_.limits, qp_step_.problem());
-
-  qp_step_.solve(condensed_.constant_term(), config_.mpc, config_.limits, memory_, result);
+  if (structured_) {
+    // The same prediction as stages: local model (27)-(31) of transition m at its point.
+    StageProblem& stages = structured_step_.problem();
+    stages.initial_state = measured;
+    stages.correction_m = result.correction_m;
+    stages.previous_speed_mps = memory_.previous_speed_mps;
+    stages.reference_m = prediction_.reference_m;  // same size: no allocation
+    for (int m = 0; m < n; ++m) {
+      stages.models[static_cast<std::size_t>(m)] =
+          local_model(prediction_.linearization_points_m.col(m), leader_speed_mps, dt);
+    }
+    structured_step_.solve(config_.mpc, config_.limits, memory_, result);
+  } else {
+    condensed_.build(prediction_, config_.mpc, config_.limits, qp_step_.problem());
+    qp_step_.solve(condensed_.constant_term(), config_.mpc, config_.limits, memory_, result);
+  }
 
   previous_point_m_ = prediction_.linearization_points_m.col(0);
   memory_.remember(measured, leader_speed_mps, result);

@@ -15,6 +15,7 @@
 #include "mpc/mpc_settings.hpp"
 #include "mpc/qp_step.hpp"
 #include "mpc/step_memory.hpp"
+#include "mpc/structured_step.hpp"
 #include "qp/qp_problem.hpp"
 #include "reference/model_set.hpp"
 #include "reference/reference.hpp"
@@ -46,7 +47,10 @@ class ModelSetController final : public ControllerBase {
   /// point from there.
   void begin_leg(int k, const Eigen::Vector2d& measured_position_m,
                  const Eigen::Vector2d& target_m) override;
-  void on_start() override { qp_step_.clear_warm_start(); }  // a new run starts cold
+  void on_start() override {  // a new run starts cold
+    qp_step_.clear_warm_start();
+    structured_step_.clear_warm_start();
+  }
   Eigen::Vector2d linearization_point(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const;
   /// mpc.schedule = state: the relative positions the step predicts, column m at the end of
   /// transition m, from the measured state with the previous plan shifted one sample (the
@@ -58,6 +62,8 @@ class ModelSetController final : public ControllerBase {
   CondensedQp condensed_;
   PredictionProblem prediction_;
   QpStep qp_step_;
+  bool structured_ = false;          // mpc.qp_formulation: the stage-structured path
+  StructuredStep structured_step_;   // allocated only when structured_
   Eigen::Matrix2Xd scheduled_positions_m_;  // state schedule: 2 x N predicted positions
   Eigen::VectorXd weights_scratch_;
   Eigen::VectorXd first_weights_;

@@ -21,6 +21,12 @@ enum class SolverKind { kActiveSet, kNlopt };
 /// the reference at tau_i = t_k + i dt (32); `state`, the distance of the predicted relative
 /// position from each characteristic point.
 enum class Schedule { kTime, kState };
+/// How SMPC, MMPC and AMPC pose their QP (docs/performance.md, Long horizons): `condensed`, the
+/// dense QP in the 2N inputs (O(N^3) per solve); `structured`, the stage problem with a Riccati
+/// recursion per active-set iteration (O(N)); `auto`, structured from the measured crossover
+/// horizon kStructuredCrossoverHorizon on.
+enum class QpFormulation { kAuto, kCondensed, kStructured };
+inline constexpr int kStructuredCrossoverHorizon = 10;
 
 struct ReferenceSettings {
   static constexpr NumberRange kXiRange = open_range(0.0, 1.0);
@@ -75,6 +81,7 @@ struct MpcSettings {
   int qp_max_iterations = 1000;  // iteration cap of either backend (a safety net)
   bool warm_start = true;  // mpc.warm_start: start each QP from the previous step's active set
   Schedule schedule = Schedule::kTime;  // mpc.schedule (MMPC only)
+  QpFormulation qp_formulation = QpFormulation::kAuto;  // mpc.qp_formulation
   // NMPC: NLopt SLSQP on the nonlinear prediction, bounded by evaluations and time.
   int nmpc_max_iterations = 200;   // mpc.nmpc_max_iterations: cost evaluations per step
   double nmpc_max_time_s = 0.5;    // mpc.nmpc_max_time: wall-clock cap per step (0 = none); far
@@ -97,6 +104,13 @@ inline const char* to_string(SmpcPoint point) {
 }
 inline const char* to_string(Schedule schedule) {
   return schedule == Schedule::kState ? "state" : "time";
+}
+inline const char* to_string(QpFormulation formulation) {
+  switch (formulation) {
+    case QpFormulation::kCondensed: return "condensed";
+    case QpFormulation::kStructured: return "structured";
+    default: return "auto";
+  }
 }
 inline const char* to_string(SolverKind solver) {
   return solver == SolverKind::kNlopt ? "nlopt" : "active_set";
@@ -125,6 +139,11 @@ inline std::optional<SettingsError> MpcSettings::validate() const {
   if (auto e = check_integer("qp_max_iterations", qp_max_iterations, kIterationsRange)) return e;
   if (schedule != Schedule::kTime && schedule != Schedule::kState) {
     return enum_error("schedule", "time, state", static_cast<int>(schedule));
+  }
+  if (qp_formulation != QpFormulation::kAuto && qp_formulation != QpFormulation::kCondensed &&
+      qp_formulation != QpFormulation::kStructured) {
+    return enum_error("qp_formulation", "auto, condensed, structured",
+                      static_cast<int>(qp_formulation));
   }
   if (auto e = check_integer("nmpc_max_iterations", nmpc_max_iterations, kIterationsRange)) {
     return e;

@@ -560,6 +560,7 @@ mpc:
   qp_max_iterations: 1000
   warm_start: true
   schedule: time
+  qp_formulation: auto
   nmpc_max_iterations: 200
   nmpc_max_time: 0.5
   nmpc_tolerance: 1e-10

@@ -1,6 +1,6 @@
 # src/mpc: the condensings (SMPC/MMPC and AMPC), NMPC, and the allocation-free control step.
 formation_add_test(test_mpc
-  SOURCES condensed_qp_test.cpp affine_condensed_qp_test.cpp nmpc_test.cpp
+  SOURCES condensed_qp_test.cpp affine_condensed_qp_test.cpp nmpc_test.cpp structured_qp_test.cpp
   LIBS formation::mpc formation::model)
 # It interposes glibc's malloc family to count allocations, which AddressSanitizer's own
 # allocator owns: not built in the sanitizer build (FORMATION_SANITIZE, docs/testing.md).
@@ -22,6 +22,7 @@ if(NOT FORMATION_SANITIZE)
             ${src}/mpc/step_memory.cpp ${src}/mpc/input_constraints.cpp
             ${src}/mpc/tracking_cost.cpp ${src}/mpc/condensed_qp.cpp
             ${src}/mpc/affine_condensed_qp.cpp ${src}/mpc/qp_step.cpp
+            ${src}/mpc/structured_qp.cpp ${src}/mpc/structured_step.cpp
             ${src}/mpc/model_set_controller.cpp ${src}/mpc/ampc_controller.cpp
             ${src}/mpc/nmpc_cost.cpp ${src}/mpc/nmpc_controller.cpp
     LIBS Eigen3::Eigen NLopt::nlopt)

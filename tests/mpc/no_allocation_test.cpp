@@ -85,6 +85,7 @@ TEST_P(NoAllocation, ControlStepAfterStart) {
   config.mpc.schedule = std::get<2>(GetParam());
   config.num_steps = 500;
   config.target_m = {-50.0, -50.0};
+  config.mpc.qp_formulation = QpFormulation::kCondensed;  // the stage path: the test below
   // The default backend, held here too so the test can see which path each solve took.
   auto backend = std::make_unique<qp::ActiveSetSolver>();
   const qp::ActiveSetSolver* solver = backend.get();
@@ -118,6 +119,41 @@ TEST_P(NoAllocation, ControlStepAfterStart) {
   EXPECT_GT(warm_steps, 0) << "the warm-start path was never exercised";
 }
 
+// The stage-structured path (mpc.qp_formulation = structured, mpc/structured_qp.hpp).
+class NoAllocationStructured
+    : public ::testing::TestWithParam<std::tuple<ControllerKind, int, Schedule>> {};
+
+TEST_P(NoAllocationStructured, ControlStepAfterStart) {
+  ControllerConfig config;
+  config.kind = std::get<0>(GetParam());
+  config.mpc.horizon = std::get<1>(GetParam());
+  config.mpc.schedule = std::get<2>(GetParam());
+  config.mpc.qp_formulation = QpFormulation::kStructured;
+  config.num_steps = 500;
+  config.target_m = {-50.0, -50.0};
+  const std::unique_ptr<FormationController> owner =
+      make_controller(config, std::make_unique<qp::ActiveSetSolver>());
+  FormationController& controller = *owner;
+  controller.start({-100.0, -100.0}, 40.0, 0.0);
+  RelativeState s(-100.0, -100.0, 0.0);
+  g_allocations = 0;
+  int one_iteration_steps = 0;  // solved by the warm guess's single Riccati recursion
+  for (int k = 0; k < 200; ++k) {
+    g_counting = true;
+    Eigen::internal::set_is_malloc_allowed(false);
+    const StepResult step = controller.step(k, s, 40.0);
+    Eigen::internal::set_is_malloc_allowed(true);
+    g_counting = false;
+    ASSERT_EQ(g_allocations.load(), 0) << "step " << k;
+    ASSERT_EQ(step.status, qp::QpStatus::kOptimal) << "step " << k;
+    one_iteration_steps += step.iterations == 1 ? 1 : 0;
+    s(0) += 0.2 * (step.speed_mps - 40.0 + step.turn_rate_rps * s(1));
+    s(1) += 0.2 * (40.0 * std::sin(s(2)) - step.turn_rate_rps * s(0));
+    s(2) += 0.2 * step.turn_rate_rps;
+  }
+  EXPECT_GT(one_iteration_steps, 0) << "the warm-start path was never exercised";
+}
+
 std::string param_name(const ::testing::TestParamInfo<NoAllocation::ParamType>& info) {
   return std::string(to_string(std::get<0>(info.param))) + "_" +
          to_string(std::get<2>(info.param)) + "_N" + std::to_string(std::get<1>(info.param));
@@ -135,6 +171,15 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values(ControllerKind::kMmpc), ::testing::Values(5, 40),
                        ::testing::Values(Schedule::kState)),
     param_name);
+INSTANTIATE_TEST_SUITE_P(
+    Controllers, NoAllocationStructured,
+    ::testing::Combine(::testing::Values(ControllerKind::kSmpc, ControllerKind::kMmpc,
+                                         ControllerKind::kAmpc),
+                       ::testing::Values(5, 40, 200), ::testing::Values(Schedule::kTime)),
+    [](const ::testing::TestParamInfo<NoAllocationStructured::ParamType>& info) {
+      return std::string(to_string(std::get<0>(info.param))) + "_N" +
+             std::to_string(std::get<1>(info.param));
+    });
 
 }  // namespace
 }  // namespace formation

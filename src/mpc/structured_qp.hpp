@@ -1,0 +1,97 @@
+#pragma once
+// The MPC problem (39)-(40) solved in its stage structure, O(N) per iteration, instead of the
+// dense condensed QP (docs/performance.md, Long horizons). The same problem as CondensedQp /
+// AffineCondensedQp, in the same variables u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}):
+//   s_{m+1} = A_m s_m + B_m u_m + c_m,  y_hat_i = (x_i, y_i) + e(k)             (37)-(38)
+//   J = sum_i ||y_hat_i - r_i||^2 + sum_m lambda_speed (v_m - v_prev)^2 + lambda_turn omega_m^2
+//   bounds on v_m, omega_m (v_0 within v_prev +- dv), rows v_m - v_{m-1} in [-dv, dv]       (40)
+// Method: a primal active-set method whose every equality-constrained subproblem is solved by a
+// Riccati recursion on the augmented state z_m = (x, y, psi, v_{m-1}) (the speed-step row becomes
+// the stage constraint v_m - z_m(3) = +-dv); the multipliers come from an adjoint pass. Working
+// sets and multipliers use the condensed QP's convention (qp/qp_problem.hpp), so the warm start
+// (the last optimum's active set shifted one sample, shift_active_set) and the result are the
+// condensed path's. Allocation-free after setup.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "model/linear_model.hpp"
+#include "mpc/mpc_settings.hpp"
+#include "qp/qp_problem.hpp"
+
+namespace formation {
+
+/// One control step's stage problem. Model m and column m of reference_m belong to transition m.
+struct StageProblem {
+  Eigen::Vector3d initial_state = Eigen::Vector3d::Zero();  // s_0
+  Eigen::Vector2d correction_m = Eigen::Vector2d::Zero();   // e(k) of (37)
+  double previous_speed_mps = 0.0;                          // v_prev of (39)-(40)
+  Eigen::Matrix2Xd reference_m;                             // 2 x N
+  std::vector<LinearModel> models;  // N models, or 1 used for every transition
+
+  /// Allocates reference_m (2 x N) and `num_models` models (N or 1).
+  void resize(int horizon, int num_models);
+};
+
+class StructuredQp {
+ public:
+  /// Allocates every workspace for horizon N >= 1.
+  void setup(int horizon);
+  int horizon() const { return n_; }
+
+  /// Solves the stage problem; on kOptimal, solution() holds u, the multipliers (condensed
+  /// convention) and objective = J of (39) (the whole cost, by forward simulation). Statuses as
+  /// the condensed path's: kInfeasible when v_0's interval of (40) is empty, kIterationLimit at
+  /// max_iterations, kNumericalError on a singular stage system or a non-finite value.
+  /// Allocation-free.
+  qp::QpStatus solve(const StageProblem& problem, const MpcSettings& mpc,
+                     const LimitsSettings& limits, int max_iterations);
+  const qp::QpSolution& solution() const { return solution_; }
+
+  /// Warm start: a guess of the optimal active set (condensed convention: 2N bounds, N-1 rows).
+  void set_warm_start(const qp::QpActiveSet& guess);
+  void clear_warm_start() { has_guess_ = false; }
+  /// The active set at the last optimum (condensed convention), into out (already sized).
+  void active_set(qp::QpActiveSet& out) const;
+
+ private:
+  using Vec4 = Eigen::Matrix<double, 4, 1>;
+  using Mat4 = Eigen::Matrix<double, 4, 4>;
+  using Mat42 = Eigen::Matrix<double, 4, 2>;
+  using Mat24 = Eigen::Matrix<double, 2, 4>;
+
+  const LinearModel& model(const StageProblem& p, int m) const {
+    return p.models.size() == 1 ? p.models[0] : p.models[static_cast<std::size_t>(m)];
+  }
+  /// The equality-constrained subproblem of the working set: u_eqp_ by the Riccati recursion.
+  bool solve_working_set(const StageProblem& p, const MpcSettings& mpc);
+  /// Gradient of J at u (2N) by the adjoint of the prediction, into grad_.
+  void gradient(const StageProblem& p, const MpcSettings& mpc, const Eigen::VectorXd& u);
+  /// Multipliers of the working set from grad_ (condensed convention) into solution_.
+  void working_set_multipliers();
+  double cost(const StageProblem& p, const MpcSettings& mpc, const Eigen::VectorXd& u) const;
+  /// Drops the bounds of a chain of active rows beyond its first one (independence).
+  void make_independent();
+
+  int n_ = 0;
+  // Constraint data of this solve (condensed convention).
+  Eigen::VectorXd lb_, ub_;     // 2N
+  double row_lo_ = 0.0, row_hi_ = 0.0;
+  // Working set: bounds 2N (-1, 0, +1), rows N-1.
+  Eigen::VectorXi w_bounds_, w_rows_;
+  // Stage form of the working set: v kind 0 free, 1 constant, 2 v_{m-1} + offset; omega fixed?
+  Eigen::VectorXi v_kind_;
+  Eigen::VectorXd v_value_;     // the constant or the offset
+  // Riccati workspace.
+  std::vector<Mat4> P_;         // N+1
+  std::vector<Vec4> p_;         // N+1
+  std::vector<Mat24> L_;        // N
+  Eigen::Matrix2Xd l_;          // 2 x N
+  Eigen::VectorXd u_, u_eqp_, step_, grad_;  // 2N
+  Eigen::Matrix3Xd states_;     // 3 x (N+1)
+  qp::QpSolution solution_;
+  qp::QpActiveSet guess_;
+  bool has_guess_ = false;
+};
+
+}  // namespace formation
