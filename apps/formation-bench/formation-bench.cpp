@@ -74,12 +74,15 @@ struct Variant {
   const char* name;  // the benchmark's label
   ControllerKind kind;
   Schedule schedule;
+  QpFormulation formulation = QpFormulation::kCondensed;  // mpc.qp_formulation of the replay
 };
 constexpr Variant kSmpc{"smpc", ControllerKind::kSmpc, Schedule::kTime};
 constexpr Variant kMmpc{"mmpc", ControllerKind::kMmpc, Schedule::kTime};  // the paper's (32)
 constexpr Variant kMmpcState{"mmpc_state", ControllerKind::kMmpc, Schedule::kState};
 constexpr Variant kAmpc{"ampc", ControllerKind::kAmpc, Schedule::kTime};
 constexpr Variant kNmpc{"nmpc", ControllerKind::kNmpc, Schedule::kTime};
+constexpr Variant kMmpcStructured{"mmpc_structured", ControllerKind::kMmpc, Schedule::kTime,
+                                  QpFormulation::kStructured};
 
 /// The paper-turn scenario (seed 1, noise 0.5 m, horizon N) as `variant` flies it. NMPC's
 /// wall-clock cap per step (mpc.nmpc_max_time) is off so that what is computed does not depend
@@ -88,12 +91,15 @@ Scenario turn_scenario(const Variant& variant, int horizon) {
   Scenario s = with(paper_scenarios()[0], horizon, 0.5, 1);
   s.mpc.schedule = variant.schedule;
   s.mpc.nmpc_max_time_s = 0.0;
+  s.mpc.qp_formulation = variant.formulation;
   return s;
 }
 
 const RecordedRun& turn_run(const Variant& variant, int horizon) {
   static std::map<std::pair<std::string, int>, RecordedRun> cache;
-  const auto key = std::make_pair(std::string(variant.name), horizon);
+  // One recording per controller and schedule: the recorded run is the condensed path's.
+  const auto key =
+      std::make_pair(std::string(to_string(variant.kind)) + to_string(variant.schedule), horizon);
   auto it = cache.find(key);
   if (it == cache.end()) {
     it = cache.emplace(key, record_run(turn_scenario(variant, horizon), variant.kind)).first;
@@ -327,6 +333,39 @@ void BM_ControlStep(benchmark::State& state, Variant variant) {
   state.counters["optimal_fraction"] = replay.optimal_fraction();
 }
 
+// The horizon series (docs/performance.md, Long horizons): MMPC's control step along the
+// paper-turn replay on both QP paths, passes interleaved one for one on the thread's CPU clock.
+// The benchmark's time is both passes; the counters condensed_us and structured_us per step, and
+// structured_over_condensed their ratio. The replays are checked against the recorded
+// (condensed) run: structured_max_speed_diff is the largest command difference of the paths.
+void BM_Horizon(benchmark::State& state) {
+  const int horizon = static_cast<int>(state.range(0));
+  Replay condensed(kMmpc, horizon);
+  Replay structured(kMmpcStructured, horizon);
+  double condensed_s = 0.0, structured_s = 0.0;
+  long passes = 0;
+  for (auto _ : state) {
+    condensed.restart();
+    const double c0 = thread_cpu_s();
+    condensed.pass();
+    condensed_s += thread_cpu_s() - c0;
+    structured.restart();
+    const double s0 = thread_cpu_s();
+    structured.pass();
+    structured_s += thread_cpu_s() - s0;
+    ++passes;
+  }
+  const double steps = static_cast<double>(condensed.steps()) * passes;
+  state.counters["condensed_us"] = 1e6 * condensed_s / steps;
+  state.counters["structured_us"] = 1e6 * structured_s / steps;
+  state.counters["structured_over_condensed"] = structured_s / condensed_s;
+  state.counters["structured_max_speed_diff"] = structured.max_speed_diff();
+  state.counters["structured_max_turn_rate_diff"] = structured.max_turn_rate_diff();
+  state.counters["structured_mean_iterations"] = structured.mean_iterations();
+  state.counters["structured_optimal_fraction"] = structured.optimal_fraction();
+  state.counters["condensed_optimal_fraction"] = condensed.optimal_fraction();
+}
+
 void BM_QpReplay(benchmark::State& state, Variant variant) {
   const int horizon = static_cast<int>(state.range(0));
   const RecordedRun& run = turn_run(variant, horizon);
@@ -414,6 +453,8 @@ BENCHMARK_CAPTURE(BM_QpReplay, mmpc_state, kMmpcState)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK_CAPTURE(BM_QpReplay, ampc, kAmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
+BENCHMARK(BM_Horizon)->Arg(5)->Arg(6)->Arg(7)->Arg(8)->Arg(10)->Arg(20)->Arg(40)->Arg(100)->Arg(200)
+    ->Unit(benchmark::kMillisecond)->ArgName("N")->Iterations(1);
 BENCHMARK(BM_PaperTurnRun)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Set to 1, registers BM_ControlStep/nmpc/N:40 too (the recording plus 5 repetitions: about

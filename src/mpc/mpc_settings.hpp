@@ -26,7 +26,7 @@ enum class Schedule { kTime, kState };
 /// recursion per active-set iteration (O(N)); `auto`, structured from the measured crossover
 /// horizon kStructuredCrossoverHorizon on.
 enum class QpFormulation { kAuto, kCondensed, kStructured };
-inline constexpr int kStructuredCrossoverHorizon = 10;
+inline constexpr int kStructuredCrossoverHorizon = 8;  // measured: docs/performance.md
 
 struct ReferenceSettings {
   static constexpr NumberRange kXiRange = open_range(0.0, 1.0);
