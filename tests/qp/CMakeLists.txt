@@ -22,6 +22,6 @@ target_compile_features(test_qp_no_malloc PRIVATE cxx_std_17)
 # and the structured condensing against the dense product. The instance recorder is shared with
 # the benchmark (apps/formation-bench/qp_instances.hpp).
 formation_add_test(test_qp_warm_start
-  SOURCES warm_start_test.cpp condensing_structure_test.cpp
+  SOURCES warm_start_test.cpp condensing_structure_test.cpp structured_recorded_test.cpp
   LIBS formation::sim formation::scenario_io)
 target_include_directories(test_qp_warm_start PRIVATE ${PROJECT_SOURCE_DIR}/apps/formation-bench)
