@@ -15,10 +15,63 @@ find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 
+# Process start (docs/performance.md, "The process"): link HDF5 (Debian's libhdf5_serial.a
+# without its optional ROS3/S3 driver, so no curl, GnuTLS or Kerberos), its filters' archives,
+# yaml-cpp and libstdc++ statically where the archives exist, with --as-needed and hidden
+# visibility: a run then loads 4 shared objects instead of ~40. NLopt stays shared (Debian ships
+# no archive). Off under the sanitizers, whose runtimes want the shared libstdc++.
+option(FORMATION_STATIC_DEPS "Link HDF5, yaml-cpp and libstdc++ statically where the archives exist" ON)
+set(formation_static OFF)
+if(FORMATION_STATIC_DEPS AND NOT FORMATION_SANITIZE AND NOT FORMATION_FUZZ)
+  set(formation_static ON)
+endif()
+set(formation_hdf5_static "")
+set(formation_yaml_static "")
+if(formation_static)
+  get_filename_component(formation_hdf5_dir "${HDF5_C_LIBRARY_hdf5}" DIRECTORY)
+  find_library(FORMATION_HDF5_ARCHIVE NAMES libhdf5_serial.a libhdf5.a
+               HINTS ${formation_hdf5_dir} ${HDF5_C_LIBRARY_DIRS} NO_CMAKE_SYSTEM_PATH)
+  if(NOT FORMATION_HDF5_ARCHIVE)
+    find_library(FORMATION_HDF5_ARCHIVE NAMES libhdf5_serial.a libhdf5.a)
+  endif()
+  find_library(FORMATION_SZ_ARCHIVE NAMES libsz.a)
+  find_library(FORMATION_AEC_ARCHIVE NAMES libaec.a)
+  find_library(FORMATION_Z_ARCHIVE NAMES libz.a)
+  find_library(FORMATION_YAML_ARCHIVE NAMES libyaml-cpp.a)
+  if(FORMATION_HDF5_ARCHIVE AND FORMATION_SZ_ARCHIVE AND FORMATION_AEC_ARCHIVE AND FORMATION_Z_ARCHIVE)
+    set(formation_hdf5_static ${FORMATION_HDF5_ARCHIVE} ${FORMATION_SZ_ARCHIVE}
+        ${FORMATION_AEC_ARCHIVE} ${FORMATION_Z_ARCHIVE} ${CMAKE_DL_LIBS} m)
+  endif()
+  if(FORMATION_YAML_ARCHIVE)
+    set(formation_yaml_static ${FORMATION_YAML_ARCHIVE})
+  endif()
+  add_link_options(-static-libstdc++ -static-libgcc -Wl,--as-needed -Wl,-O1)
+  set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+  set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+  message(STATUS "formation: static HDF5: ${formation_hdf5_static}; static yaml-cpp: ${formation_yaml_static}")
+endif()
+find_package(Threads REQUIRED)
+
+# yaml-cpp as one target: the archive (above) or the package's target.
+add_library(formation_yaml_cpp INTERFACE)
+if(formation_yaml_static)
+  get_target_property(formation_yaml_inc yaml-cpp INTERFACE_INCLUDE_DIRECTORIES)
+  if(formation_yaml_inc)
+    target_include_directories(formation_yaml_cpp INTERFACE ${formation_yaml_inc})
+  endif()
+  target_link_libraries(formation_yaml_cpp INTERFACE ${formation_yaml_static})
+else()
+  target_link_libraries(formation_yaml_cpp INTERFACE yaml-cpp)
+endif()
+
 # HDF5's C library as one target: CMake's imported hdf5::hdf5 (FindHDF5 of CMake 3.19+), else
 # FindHDF5's variables.
 add_library(formation_hdf5 INTERFACE)
-if(TARGET hdf5::hdf5)
+if(formation_hdf5_static)
+  target_link_libraries(formation_hdf5 INTERFACE ${formation_hdf5_static} Threads::Threads)
+  target_include_directories(formation_hdf5 INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(formation_hdf5 INTERFACE ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})
+elseif(TARGET hdf5::hdf5)
   target_link_libraries(formation_hdf5 INTERFACE hdf5::hdf5)
 else()
   target_link_libraries(formation_hdf5 INTERFACE ${HDF5_C_LIBRARIES})

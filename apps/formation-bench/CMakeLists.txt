@@ -18,3 +18,10 @@ target_link_libraries(formation-qp-count PRIVATE formation::sim formation::scena
 target_include_directories(formation-qp-count PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(formation-qp-count PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_features(formation-qp-count PRIVATE cxx_std_17)
+
+# formation-phases: the phases of one `formation-sim run` (parse, simulate, metrics, export,
+# write) timed in one process, for scripts/process_breakdown.sh.
+add_executable(formation-phases process_phases.cpp)
+target_link_libraries(formation-phases PRIVATE formation::sim formation::scenario_io
+                      formation::results_io formation_warnings)
+target_compile_features(formation-phases PRIVATE cxx_std_17)

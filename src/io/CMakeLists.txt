@@ -19,7 +19,7 @@ target_include_directories(formation_scenario_io PUBLIC ${PROJECT_SOURCE_DIR}/sr
 # Its headers hold the resolved Scenario; yaml-cpp appears in yaml_tree.cpp only.
 target_link_libraries(formation_scenario_io
     PUBLIC formation::scenario
-    PRIVATE yaml-cpp formation_warnings)
+    PRIVATE formation_yaml_cpp formation_warnings)
 target_compile_features(formation_scenario_io PUBLIC cxx_std_17)
 
 # formation_results_io (formation::results_io): the HDF5 result file (docs/result-format.md;
