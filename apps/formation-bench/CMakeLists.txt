@@ -25,3 +25,27 @@ add_executable(formation-phases process_phases.cpp)
 target_link_libraries(formation-phases PRIVATE formation::sim formation::scenario_io
                       formation::results_io formation_warnings)
 target_compile_features(formation-phases PRIVATE cxx_std_17)
+
+# formation-daqp-bench: our solver against DAQP on the same instances (docs/performance.md). Only
+# with -DFORMATION_DAQP_DIR=<a DAQP source folder with build/libdaqpstat.a>; off by default and
+# never needed to build or test.
+set(FORMATION_DAQP_DIR "" CACHE PATH "DAQP source folder, built in <dir>/build (optional benchmark)")
+if(FORMATION_DAQP_DIR)
+  find_library(FORMATION_DAQP_LIB NAMES daqpstat PATHS ${FORMATION_DAQP_DIR}/build NO_DEFAULT_PATH)
+  if(NOT FORMATION_DAQP_LIB)
+    message(FATAL_ERROR "FORMATION_DAQP_DIR: no libdaqpstat.a in ${FORMATION_DAQP_DIR}/build")
+  endif()
+  add_executable(formation-daqp-bench daqp_side_by_side.cpp)
+  target_include_directories(formation-daqp-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${FORMATION_DAQP_DIR}/include)
+  target_link_libraries(formation-daqp-bench PRIVATE formation::sim formation::scenario_io
+                        formation::mpc formation::qp ${FORMATION_DAQP_LIB} m formation_warnings)
+  target_compile_definitions(formation-daqp-bench PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_features(formation-daqp-bench PRIVATE cxx_std_17)
+endif()
+
+# formation-step-tails: p50 / p99 / max of the control step and what the slow steps are.
+add_executable(formation-step-tails step_tails.cpp)
+target_link_libraries(formation-step-tails PRIVATE formation::sim formation::scenario_io
+                      formation_warnings)
+target_compile_features(formation-step-tails PRIVATE cxx_std_17)

@@ -18,7 +18,25 @@ constexpr double kFeasibilityTol = 1e-12;
 // definite: its condition number would exceed ~1e13.
 constexpr double kPivotRelTol = 64 * std::numeric_limits<double>::epsilon();
 
-/// Every entry of `a` finite.
+/// Every entry of a dense matrix or vector finite: v - v is 0 for a finite v and NaN for +-inf
+/// or NaN, so the sums below are 0 exactly when every entry is finite (four sums and no early
+/// exit: this check runs on H, g and C in every solve).
+inline bool all_finite(const double* v, Eigen::Index size) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Eigen::Index i = 0;
+  for (; i + 4 <= size; i += 4) {
+    s0 += v[i] - v[i];
+    s1 += v[i + 1] - v[i + 1];
+    s2 += v[i + 2] - v[i + 2];
+    s3 += v[i + 3] - v[i + 3];
+  }
+  for (; i < size; ++i) s0 += v[i] - v[i];
+  return (s0 + s1) + (s2 + s3) == 0.0;
+}
+inline bool all_finite(const Eigen::MatrixXd& a) { return all_finite(a.data(), a.size()); }
+inline bool all_finite(const Eigen::VectorXd& a) { return all_finite(a.data(), a.size()); }
+
+/// Every entry of `a` finite (any expression, e.g. a block).
 template <typename Derived>
 bool all_finite(const Eigen::DenseBase<Derived>& a) {
   for (Eigen::Index j = 0; j < a.cols(); ++j)

@@ -399,7 +399,9 @@ QpStatus ActiveSetSolver::solve(const QpProblem& problem, QpSolution& solution) 
       }
     }
     if (p < 0) {
-      if (polished) break;
+      // No step taken (nothing active at the unconstrained minimizer): polish() would recompute
+      // the same x = J (-J' g) bit for bit (negation is exact), so it is skipped.
+      if (polished || iterations == 0) break;
       polish(problem);
       polished = true;
       continue;

@@ -115,12 +115,15 @@ bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) 
       ++nr;
     }
     if (nr > nf) return false;  // more equations than free variables: dependent
-    // h = g_F + H_FB x_B and H_FF (lower triangle) into Lf_.
+    // h = g_F + H_FB x_B and H_FF (lower triangle) into Lf_ (no bound in the set: h = g).
+    const bool any_bound = nf < n;
     for (int a = 0; a < nf; ++a) {
       const int i = free_[a];
       double s = problem.g(i);
-      for (int j = 0; j < n; ++j) {
-        if (trial_.bounds(j) != 0) s += H(i, j) * x_(j);
+      if (any_bound) {
+        for (int j = 0; j < n; ++j) {
+          if (trial_.bounds(j) != 0) s += H(i, j) * x_(j);
+        }
       }
       h_(a) = s;
       for (int b = a; b < nf; ++b) Lf_(b, a) = H(free_[b], i);
@@ -199,10 +202,11 @@ bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) 
       }
     }
     // grad = H x + g + C_R' y_R; scale = |H||x| + |g| + |C_R'||y_R| entrywise, for the sign test.
-    grad_.noalias() = H * x_;
+    // H x stays in work_ for the objective of an accepted point.
+    work_.noalias() = H * x_;
     for (int i = 0; i < n; ++i) {
       if (trial_.bounds(i) == 0) continue;
-      double g_i = grad_(i) + problem.g(i);
+      double g_i = work_(i) + problem.g(i);
       double scale = std::abs(problem.g(i));
       for (int j = 0; j < n; ++j) scale += std::abs(H(i, j) * x_(j));
       for (int k = 0; k < nr; ++k) {
@@ -257,7 +261,6 @@ bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) 
   for (int i = 0; i < n; ++i)
     if (trial_.bounds(i) != 0) solution.y_bounds(i) = grad_(i);
   for (int k = 0; k < nr; ++k) solution.y_rows(rows_[k]) = yr_(k);
-  work_.noalias() = H * x_;
   solution.objective = 0.5 * x_.dot(work_) + problem.g.dot(x_);
   solution.iterations = 0;
   solution.status = QpStatus::kOptimal;
