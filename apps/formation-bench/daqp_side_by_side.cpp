@@ -25,6 +25,7 @@
 
 extern "C" {
 #include "api.h"
+#include "utils.h"
 }
 
 #include "io/scenario_loader.hpp"
