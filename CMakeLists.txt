@@ -98,6 +98,7 @@ if(FORMATION_WERROR)
 endif()
 
 include(cmake/sanitize.cmake)  # FORMATION_SANITIZE, FORMATION_FUZZ
+include(cmake/formation_library.cmake)  # formation_add_library(): one library of src/
 
 # Layering (lower never includes higher):
 #   model < reference < qp < mpc < scenario < sim < io < analysis < apps

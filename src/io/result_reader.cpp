@@ -22,18 +22,7 @@
 namespace formation {
 namespace {
 
-using h5::kFormatPrefix;
-using h5::kSolverGroup;
-using h5::kStatusNames;
-using h5::kCompleted;
-using h5::kStatusText;
-using h5::kUnits;
-using h5::check;
-using h5::checked;
-using h5::Failure;
-using h5::Hid;
-using h5::link_exists;
-using h5::squote;
+using namespace h5;  // the private HDF5 helpers and layout names (io/hdf5_handles.hpp)
 
 /// Objects already read, by file address: each is read once, so a hard-link cycle or a second
 /// link to an object is an error naming its path instead of endless recursion.

@@ -23,20 +23,7 @@
 namespace formation {
 namespace {
 
-using h5::kFormat;
-using h5::kSolverGroup;
-using h5::kStatusNames;
-using h5::kCompleted;
-using h5::kStatusText;
-using h5::kUnits;
-using h5::check;
-using h5::checked;
-using h5::Failure;
-using h5::Hid;
-using h5::link_exists;
-using h5::scalar_space;
-using h5::squote;
-using h5::vlen_utf8_string_type;
+using namespace h5;  // the private HDF5 helpers and layout names (io/hdf5_handles.hpp)
 
 /// Creation properties shared by groups (and the root, through the file creation list): track
 /// link and attribute creation order; no modification times.

@@ -1,5 +1,3 @@
-add_library(formation_model unicycle.cpp relative.cpp plant.cpp linear_model.cpp relative_step.cpp)
-add_library(formation::model ALIAS formation_model)
-target_include_directories(formation_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(formation_model PUBLIC Eigen3::Eigen PRIVATE formation_warnings)
-target_compile_features(formation_model PUBLIC cxx_std_17)
+formation_add_library(model
+  SOURCES unicycle.cpp relative.cpp plant.cpp linear_model.cpp relative_step.cpp
+  PUBLIC Eigen3::Eigen)

@@ -13,6 +13,11 @@ struct LinearModel {
   Eigen::Matrix3d A;
   Eigen::Matrix<double, 3, 2> B;
   Eigen::Vector3d c;
+
+  /// A = 0, B = 0, c = 0: the placeholder a prediction is sized with before its models are set.
+  static LinearModel Zero() {
+    return {Eigen::Matrix3d::Zero(), Eigen::Matrix<double, 3, 2>::Zero(), Eigen::Vector3d::Zero()};
+  }
 };
 
 /// The local model (27)-(31): the linearization at the characteristic point (x^j, y^j), psi = 0,

@@ -24,11 +24,7 @@ const LinearModel& model_of(const AffinePrediction& p, int m) {
 
 void AffinePrediction::resize(int horizon, int num_models) {
   reference_m.setZero(2, horizon);
-  LinearModel zero;
-  zero.A.setZero();
-  zero.B.setZero();
-  zero.c.setZero();
-  models.assign(static_cast<std::size_t>(num_models), zero);
+  models.assign(static_cast<std::size_t>(num_models), LinearModel::Zero());
 }
 
 void AffineCondensedQp::setup(int horizon) {

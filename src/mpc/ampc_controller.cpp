@@ -51,10 +51,7 @@ StepResult AmpcController::step(int k, const RelativeState& measured, double lea
   }
   if (structured_) {
     StageProblem& stages = structured_step_.problem();
-    stages.initial_state = measured;
-    stages.correction_m = result.correction_m;
-    stages.previous_speed_mps = memory_.previous_speed_mps;
-    stages.reference_m = affine_prediction_.reference_m;  // same size: no allocation
+    stages.set_step(measured, result.correction_m, memory_.previous_speed_mps, affine_prediction_.reference_m);
     stages.models[0] = affine_prediction_.models[0];
     structured_step_.solve(config_.mpc, config_.limits, memory_, result);
   } else {

@@ -122,10 +122,7 @@ StepResult ModelSetController::step(int k, const RelativeState& measured,
   if (structured_) {
     // The same prediction as stages: local model (27)-(31) of transition m at its point.
     StageProblem& stages = structured_step_.problem();
-    stages.initial_state = measured;
-    stages.correction_m = result.correction_m;
-    stages.previous_speed_mps = memory_.previous_speed_mps;
-    stages.reference_m = prediction_.reference_m;  // same size: no allocation
+    stages.set_step(measured, result.correction_m, memory_.previous_speed_mps, prediction_.reference_m);
     for (int m = 0; m < n; ++m) {
       stages.models[static_cast<std::size_t>(m)] =
           local_model(prediction_.linearization_points_m.col(m), leader_speed_mps, dt);

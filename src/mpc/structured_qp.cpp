@@ -18,11 +18,7 @@ constexpr double kStepTol = 1e-13;     // relative size of a null step
 
 void StageProblem::resize(int horizon, int num_models) {
   reference_m.setZero(2, horizon);
-  LinearModel zero;
-  zero.A.setZero();
-  zero.B.setZero();
-  zero.c.setZero();
-  models.assign(static_cast<std::size_t>(num_models), zero);
+  models.assign(static_cast<std::size_t>(num_models), LinearModel::Zero());
 }
 
 void StructuredQp::setup(int horizon) {
@@ -59,12 +55,24 @@ void StructuredQp::active_set(qp::QpActiveSet& out) const {
   out.rows = w_rows_;
 }
 
+int StructuredQp::chain_end(int m) const {
+  int k = m;
+  while (k + 1 < n_ && w_rows_(k) != 0) ++k;
+  return k;
+}
+
+int StructuredQp::chain_speed_bound(int m, int k) const {
+  for (int i = m; i <= k; ++i) {
+    if (w_bounds_(2 * i) != 0) return i;
+  }
+  return -1;
+}
+
 void StructuredQp::make_independent() {
   // A chain of speeds joined by working rows may hold one bound: a second one would repeat it.
   int m = 0;
   while (m < n_) {
-    int k = m;
-    while (k + 1 < n_ && w_rows_(k) != 0) ++k;
+    const int k = chain_end(m);
     bool has_bound = false;
     for (int i = m; i <= k; ++i) {
       if (w_bounds_(2 * i) == 0) continue;
@@ -80,12 +88,8 @@ bool StructuredQp::solve_working_set(const StageProblem& p, const MpcSettings& m
   // Stage form of the working set: chains of speeds joined by working rows.
   int m = 0;
   while (m < n) {
-    int k = m;
-    while (k + 1 < n && w_rows_(k) != 0) ++k;
-    int b = -1;
-    for (int i = m; i <= k && b < 0; ++i) {
-      if (w_bounds_(2 * i) != 0) b = i;
-    }
+    const int k = chain_end(m);
+    const int b = chain_speed_bound(m, k);
     const auto row_value = [&](int r) { return w_rows_(r) > 0 ? row_hi_ : row_lo_; };
     if (b < 0) {
       v_kind_(m) = 0;
@@ -245,12 +249,8 @@ void StructuredQp::working_set_multipliers() {
   // H u + g + y_b + C' y_r = 0 along each chain: at speed i, grad_i + yb_i + yr_{i-1} - yr_i = 0.
   int m = 0;
   while (m < n) {
-    int k = m;
-    while (k + 1 < n && w_rows_(k) != 0) ++k;
-    int b = -1;
-    for (int i = m; i <= k && b < 0; ++i) {
-      if (w_bounds_(2 * i) != 0) b = i;
-    }
+    const int k = chain_end(m);
+    const int b = chain_speed_bound(m, k);
     const int top_end = b < 0 ? m : b;
     for (int i = k; i > top_end; --i) {  // yr_{i-1} = yr_i - grad_i (yr_k absent: 0)
       yr(i - 1) = (i < k ? yr(i) : 0.0) - grad_(2 * i);

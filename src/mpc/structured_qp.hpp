@@ -31,6 +31,14 @@ struct StageProblem {
 
   /// Allocates reference_m (2 x N) and `num_models` models (N or 1).
   void resize(int horizon, int num_models);
+  /// One step's data besides the models; `reference` must be 2 x N (copied, no allocation).
+  void set_step(const Eigen::Vector3d& measured, const Eigen::Vector2d& correction,
+                double previous_speed, const Eigen::Matrix2Xd& reference) {
+    initial_state = measured;
+    correction_m = correction;
+    previous_speed_mps = previous_speed;
+    reference_m = reference;
+  }
 };
 
 class StructuredQp {
@@ -55,6 +63,11 @@ class StructuredQp {
   void active_set(qp::QpActiveSet& out) const;
 
  private:
+  /// The last speed of the chain that starts at speed m: speeds joined by working speed-step rows.
+  int chain_end(int m) const;
+  /// The first speed in m..k with a working bound, or -1.
+  int chain_speed_bound(int m, int k) const;
+
   using Vec4 = Eigen::Matrix<double, 4, 1>;
   using Mat4 = Eigen::Matrix<double, 4, 4>;
   using Mat42 = Eigen::Matrix<double, 4, 2>;

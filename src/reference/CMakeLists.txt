@@ -1,5 +1,3 @@
-add_library(formation_reference reference.cpp model_set.cpp)
-add_library(formation::reference ALIAS formation_reference)
-target_include_directories(formation_reference PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(formation_reference PUBLIC formation::model Eigen3::Eigen PRIVATE formation_warnings)
-target_compile_features(formation_reference PUBLIC cxx_std_17)
+formation_add_library(reference
+  SOURCES reference.cpp model_set.cpp
+  PUBLIC formation::model Eigen3::Eigen)

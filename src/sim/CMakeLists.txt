@@ -1,14 +1,10 @@
 # formation_sim (formation::sim): the closed-loop simulation: leader program, sensors, controllers
 # in the loop, metrics, the export of a run to the writers' form (result_export), and the size
 # limits checked before a run (run_budget).
-add_library(formation_sim leader_program.cpp closed_loop.cpp fault_injection.cpp convexity_check.cpp
-                          metrics.cpp result_export.cpp run_budget.cpp
-                          monte_carlo.cpp)
-add_library(formation::sim ALIAS formation_sim)
-target_include_directories(formation_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The headers include scenario/, mpc/, reference/ and model/ headers and Eigen; qp/ headers only
 # closed_loop.cpp and result_export.cpp.
-target_link_libraries(formation_sim
-    PUBLIC formation::scenario formation::mpc formation::reference formation::model Eigen3::Eigen
-    PRIVATE formation::qp formation_warnings)
-target_compile_features(formation_sim PUBLIC cxx_std_17)
+formation_add_library(sim
+  SOURCES leader_program.cpp closed_loop.cpp fault_injection.cpp convexity_check.cpp metrics.cpp
+          result_export.cpp run_budget.cpp monte_carlo.cpp
+  PUBLIC formation::scenario formation::mpc formation::reference formation::model Eigen3::Eigen
+  PRIVATE formation::qp)
