@@ -328,6 +328,9 @@ stop() {
   trap '' INT TERM
   for pid in "${!running[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
   for pid in "${!running[@]}"; do wait "$pid" 2>/dev/null || true; done
+  # Every point has ended: what an interrupted point left under its temporary names goes too
+  # (a point's own trap removes them, but not when the signal came as it was being reaped).
+  rm -f "$out_dir/points"/.*.tmp.h5 "$out_dir/points"/.*.tmp.csv "$out_dir/points"/.*.tmp.partial.h5
   ((tty)) && echo >&2
   echo "sweep.sh: interrupted; rerun the same command to resume" >&2
   exit 130

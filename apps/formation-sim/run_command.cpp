@@ -184,6 +184,7 @@ int run_command(const RunOptions& options) {
   metadata.seed = scenario.seed;
   metadata.dt_s = scenario.dt_s;
   try {
+    raise_injected_write_signal();
     write_result_file(output, metadata, results);
     // An interrupted run adds no summary row: a sweep must not take it for a finished point.
     if (!options.summary_csv_path.empty() && stop_signal == 0) {

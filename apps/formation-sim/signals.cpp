@@ -1,6 +1,8 @@
 #include "signals.hpp"
 
 #include <csignal>
+#include <cstdlib>
+#include <cstring>
 
 namespace formation {
 namespace {
@@ -28,5 +30,12 @@ const std::atomic<bool>& install_stop_signal_handlers() {
 }
 
 int received_stop_signal() { return static_cast<int>(g_signal); }
+
+void raise_injected_write_signal() {
+  const char* which = std::getenv("FORMATION_FAULT_SIGNAL_DURING_WRITE");
+  if (which == nullptr) return;
+  if (std::strcmp(which, "INT") == 0) std::raise(SIGINT);
+  if (std::strcmp(which, "TERM") == 0) std::raise(SIGTERM);
+}
 
 }  // namespace formation

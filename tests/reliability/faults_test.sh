@@ -167,6 +167,22 @@ if cmp -s d1/clean.h5 ow/result.h5; then ok "SIGTERM: the complete old file is i
 if "${check[@]}" stopped ow/result.partial.h5 smpc any interrupted; then ok "SIGTERM: partial result beside it"; else bad "SIGTERM: partial result"; fi
 only_files ow result.h5 result.partial.h5
 
+# 5b. A signal during the final write (injected at its start): the complete result is written
+#     where it was going, equal to a clean run, and the run still exits as interrupted.
+for sig in INT TERM; do
+  mkdir "late$sig"
+  want=143; [[ $sig == INT ]] && want=130
+  FORMATION_FAULT_SIGNAL_DURING_WRITE=$sig "$exe" run "$turn" -o "late$sig/out.h5" --quiet 2>err
+  expect_rc "SIG$sig during the final write" $want $?
+  if grep -q "interrupted by SIG$sig while writing" err; then ok "SIG$sig while writing: said on stderr"; else bad "SIG$sig while writing: stderr: $(cat err)"; fi
+  if "${check[@]}" completed "late$sig/out.h5" smpc && "${check[@]}" completed "late$sig/out.h5" mmpc &&
+     "${check[@]}" same_group "late$sig/out.h5" smpc d1/clean.h5 smpc &&
+     "${check[@]}" same_group "late$sig/out.h5" mmpc d1/clean.h5 mmpc; then
+    ok "SIG$sig while writing: the complete result, equal to a clean run"
+  else bad "SIG$sig while writing: result"; fi
+  only_files "late$sig" out.h5
+done
+
 # 6. Output folder missing or unwritable: exit 3 before the simulation, nothing left.
 "$exe" run "$turn" -o missing/out.h5 --quiet 2>err
 expect_rc "missing output folder" 3 $?

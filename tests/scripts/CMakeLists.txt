@@ -14,5 +14,9 @@ add_test(NAME scripts_sweep
 add_test(NAME scripts_sweep_slurm
          COMMAND bash ${scripts_test_dir}/slurm_test.sh $<TARGET_FILE:formation-sim>
                  ${PROJECT_SOURCE_DIR})
+# Ctrl-C (SIGINT) and SIGTERM while points run: no child outlives the sweep, nothing left behind.
+add_test(NAME scripts_sweep_interrupt
+         COMMAND /usr/bin/python3 ${scripts_test_dir}/sweep_interrupt_test.py
+                 $<TARGET_FILE:formation-sim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts_plot scripts_plot_yaml scripts_sweep scripts_sweep_slurm
-                     PROPERTIES LABELS scripts TIMEOUT 120)
+                     scripts_sweep_interrupt PROPERTIES LABELS scripts TIMEOUT 120)

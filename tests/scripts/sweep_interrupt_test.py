@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+"""scripts/sweep.sh interrupted (SIGINT, as Ctrl-C sends it, and SIGTERM, as a job killer does)
+while points are running: it exits 130 only after every formation-sim it started has ended, leaves
+no temporary file behind, nothing changes in its folder afterwards, and a rerun completes the
+sweep.   Usage: sweep_interrupt_test.py FORMATION_SIM SOURCE_DIR"""
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+exe, src = sys.argv[1], sys.argv[2]
+sweep = os.path.join(src, "scripts", "sweep.sh")
+scenario = os.path.join(src, "scenarios", "paper_turn.yaml")
+failures = 0
+
+
+def check(ok, what):
+    global failures
+    print(("ok: " if ok else "FAILED: ") + what)
+    failures += 0 if ok else 1
+
+
+def processes_naming(text):
+    """PIDs of the processes whose command line contains text."""
+    found = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                if text.encode() in f.read():
+                    found.append(int(pid))
+        except OSError:
+            pass
+    return found
+
+
+def snapshot(folder):
+    out = {}
+    for root, _, files in os.walk(folder):
+        for name in files:
+            path = os.path.join(root, name)
+            try:
+                st = os.stat(path)
+                out[path] = (st.st_size, st.st_mtime_ns)
+            except FileNotFoundError:
+                pass
+    return out
+
+
+# NMPC at N = 10 takes about a second per point: the signal lands while points are running.
+args = [sweep, scenario, "--grid", "mpc.e_max=1,2,3,4", "--set", "controllers=[nmpc]",
+        "--set", "mpc.horizon=10", "--jobs", "2", "--exe", exe]
+
+for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
+    with tempfile.TemporaryDirectory() as work:
+        out = os.path.join(work, "sw")
+        sweep_proc = subprocess.Popen(args + ["-o", out], stdout=subprocess.DEVNULL,
+                                      stderr=subprocess.PIPE, start_new_session=True)
+        deadline = time.time() + 20
+        running = []
+        while time.time() < deadline and not running:
+            running = [p for p in processes_naming(out) if p != sweep_proc.pid and
+                       "formation-sim" in open(f"/proc/{p}/cmdline", "rb").read().decode(
+                           errors="replace")] if os.path.isdir(out) else []
+            time.sleep(0.05)
+        check(bool(running), f"{name}: points are running before the signal")
+        time.sleep(0.3)
+        sweep_proc.send_signal(sig)
+        try:
+            _, err = sweep_proc.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            sweep_proc.kill()
+            _, err = sweep_proc.communicate()
+        check(sweep_proc.returncode == 130, f"{name}: sweep exits 130 (got {sweep_proc.returncode})")
+        left = processes_naming(out)
+        check(not left, f"{name}: no process of the sweep outlives it (left: {left})")
+        before = snapshot(out)
+        temporaries = [p for p in before if ".tmp." in os.path.basename(p)]
+        check(not temporaries, f"{name}: no temporary file left ({temporaries})")
+        time.sleep(1.0)
+        check(snapshot(out) == before, f"{name}: nothing in the folder changes after the exit")
+        check(b"interrupted" in err, f"{name}: says it was interrupted")
+        if sig == signal.SIGTERM:
+            # Resume: the same command completes the sweep.
+            rerun = subprocess.run(args + ["-o", out],
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+            check(rerun.returncode == 0, f"rerun completes (exit {rerun.returncode})")
+
+print(f"sweep interrupt: {failures} failed")
+sys.exit(1 if failures else 0)
