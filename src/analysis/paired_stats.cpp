@@ -118,11 +118,14 @@ Interval bootstrap_mean_ci95(const std::vector<double>& values, int resamples,
   std::mt19937_64 g(seed);
   const std::size_t n = values.size();
   std::vector<double> means(static_cast<std::size_t>(resamples));
+  // u = ldexp(g(), -64), written as the product by 2^-64: exact (a power of two, no underflow
+  // for these magnitudes), the same bits, and no libm call in the loop of 10,000 n draws.
+  constexpr double kTwoToMinus64 = 0x1p-64;
+  const double count = static_cast<double>(n);
   for (double& m : means) {
     double sum = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      auto k = static_cast<std::size_t>(std::ldexp(static_cast<double>(g()), -64) *
-                                        static_cast<double>(n));
+      auto k = static_cast<std::size_t>(static_cast<double>(g()) * kTwoToMinus64 * count);
       if (k >= n) k = n - 1;
       sum += values[k];
     }
