@@ -141,15 +141,7 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
 
   std::vector<ControllerResult> results = outcome.run0;
   results.push_back(group);
-  RunMetadata metadata;
-  metadata.scenario_name = base.name;
-  metadata.scenario_yaml = loaded.scenario_yaml;
-  metadata.resolved_yaml = loaded.resolved_yaml;
-  metadata.version = version_string();
-  metadata.dependencies = dependency_versions();
-  metadata.created_utc = utc_now_iso8601();
-  metadata.seed = first_seed;
-  metadata.dt_s = base.dt_s;
+  RunMetadata metadata = run_metadata(loaded, first_seed);
   metadata.root_integers = {{"monte_carlo_runs", n}};
 
   const bool paired = has(outcome.controllers, "smpc") && has(outcome.controllers, "mmpc") && n > 0;

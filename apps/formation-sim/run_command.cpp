@@ -174,15 +174,7 @@ int run_command(const RunOptions& options) {
               << ": writing the results so far to " << terminal_safe(output) << "\n";
   }
 
-  RunMetadata metadata;
-  metadata.scenario_name = scenario.name;
-  metadata.scenario_yaml = loaded.scenario_yaml;
-  metadata.resolved_yaml = loaded.resolved_yaml;
-  metadata.version = version_string();
-  metadata.dependencies = dependency_versions();
-  metadata.created_utc = utc_now_iso8601();
-  metadata.seed = scenario.seed;
-  metadata.dt_s = scenario.dt_s;
+  const RunMetadata metadata = run_metadata(loaded, scenario.seed);
   try {
     raise_injected_write_signal();
     write_result_file(output, metadata, results);

@@ -37,4 +37,17 @@ std::string utc_now_iso8601() {
   return buffer;
 }
 
+RunMetadata run_metadata(const LoadedScenario& loaded, std::uint64_t seed) {
+  RunMetadata metadata;
+  metadata.scenario_name = loaded.scenario.name;
+  metadata.scenario_yaml = loaded.scenario_yaml;
+  metadata.resolved_yaml = loaded.resolved_yaml;
+  metadata.version = version_string();
+  metadata.dependencies = dependency_versions();
+  metadata.created_utc = utc_now_iso8601();
+  metadata.seed = seed;
+  metadata.dt_s = loaded.scenario.dt_s;
+  return metadata;
+}
+
 }  // namespace formation

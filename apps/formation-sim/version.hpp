@@ -1,5 +1,9 @@
 #pragma once
+#include <cstdint>
 #include <string>
+
+#include "io/scenario_loader.hpp"
+#include "scenario/run_result.hpp"
 
 namespace formation {
 /// "0.1.0 (git abcdef123456)" when built from a checkout.
@@ -8,4 +12,7 @@ std::string version_string();
 std::string dependency_versions();
 /// The current time as ISO 8601 UTC, e.g. "2026-12-14T01:02:03Z".
 std::string utc_now_iso8601();
+/// What made a result file: the scenario's name, its text as read and resolved, this version,
+/// the libraries, the time now, the seed (of run 0 for Monte Carlo) and dt.
+RunMetadata run_metadata(const LoadedScenario& loaded, std::uint64_t seed);
 }  // namespace formation
