@@ -297,11 +297,6 @@ ControllerResult read_controller(hid_t group, const std::string& name, Visited& 
     }
   }
   collect_datasets(group, "", name, visited, c.datasets, followers);
-  // Every controller or follower entry has its time; the Monte Carlo group holds per-run
-  // summaries instead (docs/result-format.md).
-  bool has_time = name == "monte_carlo";
-  for (const Dataset& d : c.datasets) has_time = has_time || d.path == "time";
-  if (!has_time) throw Failure(squote(name + "/time") + ": missing (every entry has its time)");
   if (link_exists(group, kSolverGroup, name + "/" + kSolverGroup)) {
     const std::string solver_where = name + "/" + kSolverGroup;
     Hid solver = checked(H5Oopen(group, kSolverGroup, H5P_DEFAULT), H5Oclose,
@@ -313,6 +308,17 @@ ControllerResult read_controller(hid_t group, const std::string& name, Visited& 
           attr.get(), "attribute " + squote(kStatusNames) + " of " + squote(solver_where));
     }
   }
+  return c;
+}
+
+/// A controller or follower entry: its group with its time (docs/result-format.md). The Monte
+/// Carlo group, which holds per-run summaries and no time, is read with read_controller alone.
+ControllerResult read_entry(hid_t group, const std::string& name, Visited& visited,
+                            std::vector<std::string>* followers = nullptr) {
+  ControllerResult c = read_controller(group, name, visited, followers);
+  bool has_time = false;
+  for (const Dataset& d : c.datasets) has_time = has_time || d.path == "time";
+  if (!has_time) throw Failure(squote(name + "/time") + ": missing (every entry has its time)");
   return c;
 }
 
@@ -364,12 +370,12 @@ ResultFile read_result_file(const std::string& path) {
         out.monte_carlo = read_controller(obj.get(), name, visited);
         continue;
       }
-      out.controllers.push_back(read_controller(obj.get(), name, visited, &followers));
+      out.controllers.push_back(read_entry(obj.get(), name, visited, &followers));
       for (const std::string& follower : followers) {  // right after their formation entry
         const std::string entry = name + "/" + follower;
         Hid child = checked(H5Gopen2(obj.get(), follower.c_str(), H5P_DEFAULT), H5Gclose,
                             "cannot open " + squote(entry));
-        out.controllers.push_back(read_controller(child.get(), entry, visited));
+        out.controllers.push_back(read_entry(child.get(), entry, visited));
       }
     }
     return out;

@@ -10,21 +10,7 @@ fixture="/usr/bin/python3 $src/tests/analysis/result_fixture.py"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok: $1"; }
-bad() { failed=$((failed + 1)); echo "FAILED: $1"; }
-expect_exit() {  # expect_exit CODE NAME -- command...   (stdout in out.txt, stderr in err.txt)
-  local want=$1 name=$2
-  shift 3
-  "$@" >"$tmp/out.txt" 2>"$tmp/err.txt"
-  local got=$?
-  if [ "$got" -eq "$want" ]; then ok "$name (exit $got)"; else
-    bad "$name: exit $got, expected $want"; cat "$tmp/out.txt" "$tmp/err.txt"; fi
-}
-expect_grep() {  # expect_grep FILE PATTERN NAME   (fixed string)
-  if grep -qF -- "$2" "$1"; then ok "$3"; else bad "$3: no '$2' in"; cat "$1"; fi
-}
+source "$src/tests/cli_checks.sh"  # passed/failed, ok, bad, expect_exit, expect_grep
 verdict_case() {  # verdict_case FILE VERDICT EXIT_MMPC_BETTER EXIT_NO_WORSE [compare options]
   local file=$1 verdict=$2 e_better=$3 e_noworse=$4
   shift 4

@@ -10,21 +10,7 @@ py=/usr/bin/python3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok: $1"; }
-bad() { failed=$((failed + 1)); echo "FAILED: $1"; }
-expect_exit() {  # expect_exit CODE NAME -- command...   (stdout in out.txt, stderr in err.txt)
-  local want=$1 name=$2
-  shift 3
-  "$@" >"$tmp/out.txt" 2>"$tmp/err.txt"
-  local got=$?
-  if [ "$got" -eq "$want" ]; then ok "$name (exit $got)"; else
-    bad "$name: exit $got, expected $want"; cat "$tmp/out.txt" "$tmp/err.txt"; fi
-}
-expect_grep() {  # expect_grep FILE PATTERN NAME   (fixed string)
-  if grep -qF -- "$2" "$1"; then ok "$3"; else bad "$3: no '$2' in"; cat "$1"; fi
-}
+source "$src/tests/cli_checks.sh"  # passed/failed, ok, bad, expect_exit, expect_grep
 sc=$src/scenarios
 
 # Run 0 is the single run with seed S, bit for bit (solve times are never compared by diff).

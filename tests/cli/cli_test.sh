@@ -8,18 +8,7 @@ check="/usr/bin/python3 $src/tests/cli/check_result.py"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok: $1"; }
-bad() { failed=$((failed + 1)); echo "FAILED: $1"; }
-expect_exit() {  # expect_exit CODE NAME -- command...
-  local want=$1 name=$2
-  shift 3
-  "$@" >"$tmp/out.txt" 2>"$tmp/err.txt"
-  local got=$?
-  if [ "$got" -eq "$want" ]; then ok "$name (exit $got)"; else
-    bad "$name: exit $got, expected $want"; cat "$tmp/out.txt" "$tmp/err.txt"; fi
-}
+source "$src/tests/cli_checks.sh"  # passed/failed, ok, bad, expect_exit, expect_grep
 
 # 1. The paper's turn scenario: the whole result layout of docs/result-format.md.
 expect_exit 0 "run paper_turn" -- "$exe" run "$src/scenarios/paper_turn.yaml" -o out.h5
