@@ -10,6 +10,7 @@ add_executable(formation-sim
     monte_carlo_run.cpp
     monte_carlo_compare.cpp
     schema_command.cpp
+    help_command.cpp
     signals.cpp
     progress.cpp
     summary_table.cpp

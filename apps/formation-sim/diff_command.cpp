@@ -67,7 +67,8 @@ int diff_command(const DiffCommandOptions& options) {
     std::cout << c << ": only in the baseline " << options.baseline_path << '\n';
   }
   for (const std::string& c : report.only_in_candidate) {
-    std::cout << c << ": only in the candidate " << options.candidate_path << '\n';
+    std::cout << c << ": added: only in the candidate " << options.candidate_path
+              << (o.strict ? " (a regression with --strict)" : "") << '\n';
   }
   std::size_t datasets = 0, metrics = 0;
   std::string failing;
@@ -106,6 +107,10 @@ int diff_command(const DiffCommandOptions& options) {
   if (report.regression()) {
     std::cout << "diff: REGRESSION: " << options.candidate_path << " differs from "
               << options.baseline_path;
+    if (o.strict) {
+      for (const std::string& c : report.only_in_candidate) failing += (failing.empty() ? "" : ", ") + c;
+    }
+    for (const std::string& c : report.only_in_baseline) failing += (failing.empty() ? "" : ", ") + c;
     if (!failing.empty()) std::cout << " in " << failing;
     std::cout << " (" << tol << ")\n";
     return 1;
@@ -114,8 +119,13 @@ int diff_command(const DiffCommandOptions& options) {
   std::cout << "diff: equal within tolerance: " << report.controllers.size()
             << (report.controllers.size() == 1 ? " group, " : " groups, ")
             << metrics << " metrics"
-            << (o.metrics_only ? "" : ", " + std::to_string(datasets) + " datasets") << " ("
-            << tol << ")\n";
+            << (o.metrics_only ? "" : ", " + std::to_string(datasets) + " datasets");
+  if (!report.only_in_candidate.empty()) {
+    std::cout << "; " << report.only_in_candidate.size()
+              << (report.only_in_candidate.size() == 1 ? " group" : " groups")
+              << " added in the candidate";
+  }
+  std::cout << " (" << tol << ")\n";
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "analysis_commands.hpp"
+#include "help_command.hpp"
 #include "run_command.hpp"
 #include "schema_command.hpp"
 #include "stdout_check.hpp"
@@ -13,17 +14,18 @@
 namespace {
 
 int dispatch(int argc, char** argv) {
-  CLI::App app{"formation-sim: leader-follower UAV formation flight under SMPC and MMPC"};
+  CLI::App app{formation::top_level_description()};
   app.set_version_flag("--version", formation::version_string());
   app.require_subcommand(1);
 
   formation::RunOptions run;
   std::string controllers;
   CLI::App* run_cmd = app.add_subcommand("run", "fly a scenario's closed loops, write HDF5");
+  run_cmd->footer(formation::run_help_footer());
   run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")->required();
   run_cmd->add_option("-o,--output", run.output_path, "result file (default results/<name>.h5)");
-  run_cmd->add_option("--controllers", controllers, "comma-separated subset, e.g. smpc,mmpc");
-  run_cmd->add_option("--set", run.overrides, "KEY=VALUE override (dotted key, YAML value)")
+  run_cmd->add_option("--controllers", controllers, "comma-separated subset, e.g. smpc,mmpc (default: the scenario's controllers:)");
+  run_cmd->add_option("--set", run.overrides, "KEY=VALUE override (dotted key, [i] into lists: leader.path[1].turn_rate; YAML value)")
       ->take_all();
   run_cmd->add_option("--summary-csv", run.summary_csv_path, "append one row per controller");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
@@ -52,6 +54,8 @@ int dispatch(int argc, char** argv) {
       "angle keys also as their _deg twin. docs/scenario-format.md holds the same table.");
 
   const std::function<int()> run_analysis = formation::add_analysis_commands(app);
+  std::string help_topic;
+  CLI::App* help_cmd = formation::add_help_command(app, help_topic);
 
   try {
     app.parse(argc, argv);
@@ -85,6 +89,7 @@ int dispatch(int argc, char** argv) {
   }
   if (*check_cmd) return formation::check_command(check_path, check_overrides, check_confine);
   if (*schema_cmd) return formation::schema_command();
+  if (*help_cmd) return formation::help_command(app, help_topic);
   return run_analysis();
 }
 

@@ -14,6 +14,7 @@
 #include "output_path.hpp"
 #include "monte_carlo_run.hpp"
 #include "progress.hpp"
+#include "scenario/feasibility_warnings.hpp"
 #include "signals.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/convexity_check.hpp"
@@ -76,6 +77,14 @@ LoadedScenario load_checked(const std::string& path, const std::vector<std::stri
   if (auto problem = run_budget_problem(loaded.scenario)) {
     throw InputError(loaded.location_of(problem->key) + ": " + problem->key + ": " +
                      problem->message);
+  }
+  // Valid but unable to reach the formation: said on stderr, the exit code unchanged.
+  for (const FeasibilityWarning& w : feasibility_warnings(loaded.scenario)) {
+    const auto given = loaded.key_locations.find(w.key);
+    std::cerr << "warning: "
+              << terminal_safe((given != loaded.key_locations.end() ? given->second : path) +
+                               ": " + w.message)
+              << "\n";
   }
   return loaded;
 }

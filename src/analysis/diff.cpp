@@ -121,7 +121,7 @@ bool is_excluded_metric(const std::string& name) {
 }
 
 bool DiffReport::regression() const {
-  if (!only_in_baseline.empty() || !only_in_candidate.empty()) return true;
+  if (!only_in_baseline.empty() || (strict && !only_in_candidate.empty())) return true;
   return std::any_of(controllers.begin(), controllers.end(),
                      [](const ControllerDiff& c) { return !c.equal(); });
 }
@@ -132,6 +132,7 @@ DiffReport diff_results(const ResultFile& baseline, const ResultFile& candidate,
   // is compared like any other; its datasets are its own (read_result_file keeps them
   // out of the formation entry "smpc"), and formation entries have no status_names.
   DiffReport report;
+  report.strict = options.strict;
   const auto name_of = [](const ControllerResult& c) -> const std::string& { return c.controller; };
   for (const ControllerResult& b : baseline.controllers) {
     const ControllerResult* c = find_by(candidate.controllers, b.controller, name_of);

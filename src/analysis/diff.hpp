@@ -2,6 +2,7 @@
 // `diff`: regression check of a candidate result file against a baseline (docs/testing.md).
 // Same controllers, same datasets with the same shapes and units, every value and every metric
 // within |a - b| <= atol + rtol |a| (a = baseline; NaN equals NaN), solve times excluded.
+// A controller group only in the candidate is an addition, not a regression, unless strict.
 
 #include <cstddef>
 #include <string>
@@ -15,6 +16,7 @@ struct DiffOptions {
   double rtol = 1e-9;   // relative to the baseline value
   double atol = 1e-12;  // absolute, in the dataset's own units
   bool metrics_only = false;  // compare the group attributes only, not the datasets
+  bool strict = false;        // a controller group only in the candidate is a regression too
 };
 
 /// |a - b| <= atol + rtol |a|; NaN equals NaN; infinities equal only themselves.
@@ -47,9 +49,12 @@ struct ControllerDiff {
 
 struct DiffReport {
   std::vector<std::string> only_in_baseline;   // controller groups
-  std::vector<std::string> only_in_candidate;
+  std::vector<std::string> only_in_candidate;  // added: a regression only when strict
   std::vector<ControllerDiff> controllers;     // the common ones, baseline order
   std::vector<std::string> notes;              // informative only (e.g. scenario text differs)
+  bool strict = false;                         // the options' strict
+  /// A group missing from the candidate, any difference in a common group, or (strict) a group
+  /// only in the candidate.
   bool regression() const;
 };
 

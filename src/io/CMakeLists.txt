@@ -10,7 +10,7 @@
 formation_add_library(scenario_io
   SOURCES yaml_tree.cpp scenario_values.cpp scenario_schema.cpp scenario_keys.cpp
           scenario_reader.cpp scenario_loader.cpp scenario_printer.cpp safe_read.cpp
-          scenario_monte_carlo.cpp scenario_variation.cpp
+          scenario_monte_carlo.cpp scenario_variation.cpp scenario_key_path.cpp
   PUBLIC formation::scenario
   PRIVATE formation_yaml_cpp)
 

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "io/safe_read.hpp"
+#include "io/scenario_key_path.hpp"
 #include "io/scenario_schema.hpp"
 #include "io/yaml_tree.hpp"
 
@@ -157,37 +158,18 @@ void apply_override(Node& root, const std::string& text) {
          "no '='");
   }
   const std::string key = trim(std::string_view(text).substr(0, equals));
-  std::vector<std::string> components;
-  for (std::size_t start = 0;;) {
-    const std::size_t dot = key.find('.', start);
-    components.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-    if (dot == std::string::npos) break;
-    start = dot + 1;
+  scenario_schema::KeyPath key_path;
+  if (auto problem = scenario_schema::parse_key_path(key, key_path)) {
+    fail(where, problem->at, problem->expected, problem->found);
   }
-  const scenario_schema::SchemaMap* schema = &scenario_schema::scenario_schema();
-  std::string path;
-  for (const std::string& component : components) {
-    if (component.empty()) {
-      fail(where, key, "a dotted key path such as mpc.horizon", yaml::quote(key));
-    }
-    const std::string next = path.empty() ? component : path + "." + component;
-    if (schema == nullptr) {
-      fail(where, next, "a key path that ends at '" + path + "'",
-           "'" + component + "' under it ('" + path + "' is not a map of keys)");
-    }
-    if (scenario_schema::find_key(*schema, component) == nullptr) {
-      fail(where, next, path.empty() ? "a scenario key" : "a key of " + path,
-           scenario_schema::unknown_key_message(*schema, component));
-    }
-    if (next == "include") {
-      fail(where, next, "a key other than include (includes belong in the file)", "include");
-    }
-    schema = scenario_schema::find_key(*schema, component)->section;
-    path = next;
+  const std::string path = key_path.text(key_path.steps.size());
+  if (key_path.steps.front().name == "include") {
+    fail(where, path, "a key other than include (includes belong in the file)", "include");
   }
+  const bool ends_at_map = key_path.below() != nullptr;
 
   std::optional<Node> value = yaml::parse(text.substr(equals + 1), where.origin, false);
-  if (schema != nullptr && (!value || value->is_null())) {
+  if (ends_at_map && (!value || value->is_null())) {
     // A null section would silently reset every key of it to its default.
     fail(where, path, "a map of keys of " + path + " (or --set " + path + ".KEY=VALUE)",
          "null");
@@ -195,14 +177,29 @@ void apply_override(Node& root, const std::string& text) {
   Node over;  // an empty VALUE is null
   over.where = where;
   if (value) over = std::move(*value);
-  for (auto it = components.rbegin(); it != components.rend(); ++it) {
+  // Into a list: the item the last index names, which must exist; the rest merges into it.
+  Node* base = &root;
+  std::size_t first = 0;
+  for (std::size_t i = key_path.steps.size(); i-- > 0;) {
+    if (!key_path.steps[i].indexed) continue;
+    scenario_schema::KeyPathProblem problem;
+    base = scenario_schema::find_list_item(root, key_path, i, problem);
+    if (base == nullptr) fail(where, problem.at, problem.expected, problem.found);
+    if (i + 1 == key_path.steps.size() && !over.is_map()) {
+      fail(where, path, "a map of keys of " + path + " (or --set " + path + ".KEY=VALUE)",
+           yaml::describe(over));
+    }
+    first = i + 1;
+    break;
+  }
+  for (std::size_t i = key_path.steps.size(); i-- > first;) {
     Node map;
     map.kind = Node::Kind::kMap;
     map.where = where;
-    map.entries.push_back(yaml::MapEntry{*it, where, std::move(over)});
+    map.entries.push_back(yaml::MapEntry{key_path.steps[i].name, where, std::move(over)});
     over = std::move(map);
   }
-  yaml::merge_into(root, over);
+  yaml::merge_into(*base, over);
 }
 
 /// Records where every map key of the merged tree came from, by dotted path.

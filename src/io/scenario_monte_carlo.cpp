@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "io/scenario_fields.hpp"
+#include "io/scenario_key_path.hpp"
 #include "io/scenario_schema.hpp"
 #include "io/scenario_values.hpp"
 
@@ -14,51 +15,28 @@ using namespace factories;
 
 namespace {
 
-/// "leader.path[1].turn_rate" -> the schema key it names; fails at `where` otherwise. Indexed
-/// components must name a list of maps; the path must end at a value (not a section).
+/// "leader.path[1].turn_rate" -> the schema key it names (the one key-path parser,
+/// scenario_key_path.hpp); fails at `where` otherwise. Lists must be indexed (a draw is one
+/// value); the path must end at a value (not a section).
 void check_vary_key(const std::string& key, const Node& where, const std::string& path) {
-  const SchemaMap* schema = &scenario_schema();
-  const SchemaKey* found = nullptr;
-  std::size_t start = 0;
-  std::string done;
-  for (;;) {
-    const std::size_t dot = key.find('.', start);
-    std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    bool indexed = false;
-    const std::size_t bracket = part.find('[');
-    if (bracket != std::string::npos) {
-      const std::string index = part.substr(bracket + 1);
-      if (index.size() < 2 || index.size() > 7 || index.back() != ']' ||
-          index.find_first_not_of("0123456789") != index.size() - 1) {
-        fail(where.where, path, "a key path such as leader.path[1].turn_rate (index < 10^6)",
-             yaml::quote(key));
-      }
-      part = part.substr(0, bracket);
-      indexed = true;
-    }
-    if (schema == nullptr || part.empty()) {
-      fail(where.where, path, "a key path that names a scenario value", yaml::quote(key));
-    }
-    found = find_key(*schema, part);
-    if (found == nullptr) {
-      fail(where.where, path, done.empty() ? "a scenario key" : "a key of " + done,
-           unknown_key_message(*schema, part));
-    }
+  KeyPath parsed;
+  if (auto problem = parse_key_path(key, parsed)) {
+    fail(where.where, path, problem->at + ": " + problem->expected, problem->found);
+  }
+  for (std::size_t i = 0; i < parsed.steps.size(); ++i) {
+    const KeyPathStep& step = parsed.steps[i];
+    const std::string& part = step.key->name;
     if (part == "monte_carlo" || part == "include" || part == "name" || part == "controllers") {
       fail(where.where, path, "a key other than " + part, yaml::quote(key));
     }
-    if (indexed != (found->list_items != nullptr)) {
-      fail(where.where, path,
-           indexed ? "[i] only after a list of maps" : "an item index [i] after " + part,
-           yaml::quote(key));
+    if (step.key->list_items != nullptr && !step.indexed) {
+      fail(where.where, path, "an item index [i] after " + parsed.text(i + 1), yaml::quote(key));
     }
-    schema = indexed ? found->list_items : found->section;
-    done += (done.empty() ? "" : ".") + part;
-    if (dot == std::string::npos) break;
-    start = dot + 1;
   }
-  if (schema != nullptr) {
-    fail(where.where, path, "a key path that ends at a value, not at the section " + done,
+  if (parsed.below() != nullptr) {
+    fail(where.where, path,
+         "a key path that ends at a value, not at the section " +
+             parsed.text(parsed.steps.size()),
          yaml::quote(key));
   }
 }

@@ -280,6 +280,8 @@ const Fields<MetricsSettings>& metrics_fields() {
                 "formation error within which the follower counts as settled"),
       number<S>("steady_window", &S::steady_window_s, "steady_window_s", "s", S::kSteadyWindowRange,
                 "final window of the steady-state RMS error"),
+      number<S>("settle_hold", &S::settle_hold_s, "settle_hold_s", "s", S::kSettleHoldRange,
+                "settled only if the error stays within settle_tolerance this long before the end"),
   });
   return fields;
 }

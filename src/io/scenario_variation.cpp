@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "io/scenario_key_path.hpp"
 #include "io/scenario_schema.hpp"
 
 namespace formation {
@@ -24,45 +25,40 @@ Node* child(Node& map, const std::string& key) {
   return &map.entries.back().value;
 }
 
-/// Sets `value` at the key path `key` ("a.b[1].c") of `root`; an empty string when done, else
-/// why not.
+/// Sets `value` at the key path `key` ("a.b[1].c", checked when the file was read) of `root`;
+/// an empty string when done, else why not.
 std::string set_at(Node& root, const std::string& key, const Node& value) {
-  Node* node = &root;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t dot = key.find('.', start);
-    std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    const bool last = dot == std::string::npos;
-    const std::size_t bracket = part.find('[');
-    if (bracket == std::string::npos && last) {
-      if (node->is_null()) node->kind = Node::Kind::kMap;
-      if (!node->is_map()) return "the scenario has no map to hold it";
-      // X and X_deg name one slot: the drawn spelling replaces either.
-      const std::string base = part.size() > 4 && part.compare(part.size() - 4, 4, "_deg") == 0
-                                   ? part.substr(0, part.size() - 4)
-                                   : part;
-      node->erase(base);
-      node->erase(base + "_deg");
-      node->entries.push_back(yaml::MapEntry{part, value.where, value});
-      return "";
-    }
-    if (bracket == std::string::npos) {
-      node = child(*node, part);
-      if (node == nullptr) return "the scenario's value before " + part + " is not a map";
-    } else {
-      const std::string name = part.substr(0, bracket);
-      const std::size_t index = std::stoul(part.substr(bracket + 1));
-      Node* list = node->is_map() ? node->find(name) : nullptr;
-      const std::size_t size = list != nullptr && list->is_sequence() ? list->items.size() : 0;
-      if (index >= size) {
-        return "the scenario's " + name + " has " + std::to_string(size) + " items, no [" +
-               std::to_string(index) + "]";
-      }
-      node = &list->items[index];
-      if (last) return "a list item is not a value";
-    }
-    start = dot + 1;
+  scenario_schema::KeyPath path;
+  if (auto problem = scenario_schema::parse_key_path(key, path)) {
+    return problem->at + ": expected " + problem->expected + ", found " + problem->found;
   }
+  // The list item the last index names (it must exist), then maps below it, made when absent.
+  Node* node = &root;
+  std::size_t first = 0;
+  for (std::size_t i = path.steps.size(); i-- > 0;) {
+    if (!path.steps[i].indexed) continue;
+    scenario_schema::KeyPathProblem problem;
+    node = scenario_schema::find_list_item(root, path, i, problem);
+    if (node == nullptr) return problem.at + ": expected " + problem.expected + ", found " + problem.found;
+    first = i + 1;
+    break;
+  }
+  if (first == path.steps.size()) return "a list item is not a value";
+  for (std::size_t i = first; i + 1 < path.steps.size(); ++i) {
+    node = child(*node, path.steps[i].name);
+    if (node == nullptr) return "the scenario's value before " + path.steps[i].name + " is not a map";
+  }
+  const std::string& part = path.steps.back().name;
+  if (node->is_null()) node->kind = Node::Kind::kMap;
+  if (!node->is_map()) return "the scenario has no map to hold it";
+  // X and X_deg name one slot: the drawn spelling replaces either.
+  const std::string base = part.size() > 4 && part.compare(part.size() - 4, 4, "_deg") == 0
+                               ? part.substr(0, part.size() - 4)
+                               : part;
+  node->erase(base);
+  node->erase(base + "_deg");
+  node->entries.push_back(yaml::MapEntry{part, value.where, value});
+  return "";
 }
 
 }  // namespace

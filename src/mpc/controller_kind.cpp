@@ -6,26 +6,39 @@
 namespace formation {
 namespace {
 
-// The one list of controllers and their names.
-constexpr std::array<std::pair<ControllerKind, const char*>, 4> kControllers = {{
-    {ControllerKind::kSmpc, "smpc"},
-    {ControllerKind::kMmpc, "mmpc"},
-    {ControllerKind::kAmpc, "ampc"},
-    {ControllerKind::kNmpc, "nmpc"},
+struct KindEntry {
+  ControllerKind kind;
+  const char* name;
+  const char* description;
+};
+
+// The one list of controllers, their names and one line on each (docs/model.md).
+constexpr std::array<KindEntry, 4> kControllers = {{
+    {ControllerKind::kSmpc, "smpc", "single-model MPC, linearized at one point (paper)"},
+    {ControllerKind::kMmpc, "mmpc", "multi-model MPC with fuzzy weights (paper)"},
+    {ControllerKind::kAmpc, "ampc", "successive linearization at each step (baseline)"},
+    {ControllerKind::kNmpc, "nmpc", "nonlinear kinematics, solved with NLopt (baseline)"},
 }};
 
 }  // namespace
 
 const char* to_string(ControllerKind kind) {
-  for (const auto& [k, name] : kControllers) {
-    if (k == kind) return name;
+  for (const KindEntry& e : kControllers) {
+    if (e.kind == kind) return e.name;
   }
   return "unknown";
 }
 
+const char* description(ControllerKind kind) {
+  for (const KindEntry& e : kControllers) {
+    if (e.kind == kind) return e.description;
+  }
+  return "";
+}
+
 std::optional<ControllerKind> controller_kind_from_name(const std::string& name) {
-  for (const auto& [kind, known] : kControllers) {
-    if (name == known) return kind;
+  for (const KindEntry& e : kControllers) {
+    if (name == e.name) return e.kind;
   }
   return std::nullopt;
 }
@@ -33,7 +46,7 @@ std::optional<ControllerKind> controller_kind_from_name(const std::string& name)
 const std::vector<std::string>& known_controller_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> all;
-    for (const auto& entry : kControllers) all.emplace_back(entry.second);
+    for (const KindEntry& entry : kControllers) all.emplace_back(entry.name);
     return all;
   }();
   return names;

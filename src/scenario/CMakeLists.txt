@@ -3,5 +3,5 @@
 # scenario.hpp holds the plant's and the controllers' settings and names (model/plant.hpp,
 # mpc/mpc_settings.hpp, mpc/controller_kind.hpp) and Eigen vectors.
 formation_add_library(scenario
-  SOURCES scenario.cpp monte_carlo_settings.cpp variation.cpp
+  SOURCES scenario.cpp monte_carlo_settings.cpp variation.cpp feasibility_warnings.cpp
   PUBLIC formation::mpc formation::model Eigen3::Eigen)

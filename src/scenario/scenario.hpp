@@ -97,15 +97,20 @@ struct SensorSettings {
 struct MetricsSettings {
   static constexpr NumberRange kSettleToleranceRange = kPositive;
   static constexpr NumberRange kSteadyWindowRange = kPositive;
+  static constexpr NumberRange kSettleHoldRange = kNonNegative;
 
   double settle_tolerance_m = 2.0;
   double steady_window_s = 20.0;
+  /// Settled only when the error stays within the tolerance for at least this long before the
+  /// end of the run (docs/result-format.md, settle_time_s).
+  double settle_hold_s = 5.0;
 
   std::optional<SettingsError> validate() const {
     if (auto e = check_number("settle_tolerance_m", settle_tolerance_m, kSettleToleranceRange)) {
       return e;
     }
-    return check_number("steady_window_s", steady_window_s, kSteadyWindowRange);
+    if (auto e = check_number("steady_window_s", steady_window_s, kSteadyWindowRange)) return e;
+    return check_number("settle_hold_s", settle_hold_s, kSettleHoldRange);
   }
 };
 

@@ -66,14 +66,17 @@ Metrics compute_metrics(const Scenario& scenario, const ClosedLoopRun& run) {
     m.overshoot_x_m = m.overshoot_y_m = m.min_separation_m = kNaN;
   } else {
     const std::size_t last = e.size() - 1;
-    // Settle time: the smallest t_k after which the error stays within the tolerance.
+    // Settle time: the smallest t_k after which the error stays within the tolerance, provided
+    // it stays there for at least settle_hold before the end (else an error entering the band
+    // at the last sample would "settle" at the end); NaN when not settled.
     const double tol = scenario.metrics.settle_tolerance_m;
     if (e[last] > tol || !run.completed) {
       m.settle_time_s = kNaN;
     } else {
       std::size_t k = last;
       while (k > 0 && e[k - 1] <= tol) --k;
-      m.settle_time_s = r.time_s[k];
+      const double held_s = r.time_s[last] - r.time_s[k];
+      m.settle_time_s = held_s >= scenario.metrics.settle_hold_s - 1e-9 ? r.time_s[k] : kNaN;
     }
     for (std::size_t k = 0; k < last; ++k) m.iae_m_s += e[k] * dt;  // sum_{k=0}^{K-1} e_k dt
     m.final_error_m = e[last];

@@ -128,6 +128,12 @@ expect_grep out.txt "smpc: metric iae_m_s: baseline " "metric change named"
 # A missing controller is a regression; unusable input is exit 2.
 expect_exit 1 "a missing controller" -- "$exe" diff base.h5 only_mmpc.h5
 expect_grep out.txt "smpc: only in the baseline" "missing controller named"
+# A controller only in the candidate is an addition (exit 0), a regression with --strict.
+expect_exit 0 "an added controller is not a regression" -- "$exe" diff only_mmpc.h5 base.h5
+expect_grep out.txt "smpc: added: only in the candidate" "added controller named"
+expect_grep out.txt "1 group added in the candidate" "added controller counted"
+expect_exit 1 "an added controller with --strict" -- "$exe" diff only_mmpc.h5 base.h5 --strict
+expect_grep out.txt "differs from only_mmpc.h5 in smpc" "strict regression names the added controller"
 expect_exit 2 "diff a non-result HDF5 file" -- "$exe" diff base.h5 other.h5
 expect_grep err.txt "'other.h5': not a formation-sim result file" "diff non-result message"
 expect_exit 2 "diff a text file" -- "$exe" diff text.h5 base.h5

@@ -405,6 +405,16 @@ TEST(Diff, LayoutChangesAreRegressions) {
   EXPECT_EQ(r.only_in_baseline, std::vector<std::string>{"mmpc"});
   r = diff_results(only_smpc, a, {});
   EXPECT_EQ(r.only_in_candidate, std::vector<std::string>{"mmpc"});
+  EXPECT_FALSE(r.regression());  // an added controller is not a regression
+  DiffOptions strict;
+  strict.strict = true;
+  r = diff_results(only_smpc, a, strict);
+  EXPECT_TRUE(r.regression());  // unless --strict
+  b = only_smpc;
+  b.controllers[0].metrics[0].second += 1.0;  // added mmpc and a changed smpc value
+  EXPECT_TRUE(diff_results(only_smpc, a, {}).controllers[0].equal());
+  r = diff_results(b, a, {});
+  EXPECT_TRUE(r.regression());
 
   b = a;
   b.controllers[0].completed = false;

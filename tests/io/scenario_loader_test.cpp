@@ -575,6 +575,7 @@ sensors:
 metrics:
   settle_tolerance: 2
   steady_window: 20
+  settle_hold: 5
 controllers: [smpc, mmpc]
 )");
 }

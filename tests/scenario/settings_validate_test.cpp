@@ -98,7 +98,12 @@ TEST(SettingsValidate, SensorsAndMetrics) {
       {}, {{"leader_position_noise_m", [](auto& s) { s.leader_position_noise_m = -0.1; }}});
   ExpectRejects<MetricsSettings>(
       {}, {{"settle_tolerance_m", [](auto& s) { s.settle_tolerance_m = 0.0; }},
-           {"steady_window_s", [](auto& s) { s.steady_window_s = -20.0; }}});
+           {"steady_window_s", [](auto& s) { s.steady_window_s = -20.0; }},
+           {"settle_hold_s", [](auto& s) { s.settle_hold_s = -1.0; }},
+           {"settle_hold_s", [](auto& s) { s.settle_hold_s = kNaN; }}});
+  MetricsSettings zero_hold;
+  zero_hold.settle_hold_s = 0.0;  // >= 0: no hold asked
+  EXPECT_FALSE(zero_hold.validate().has_value());
 }
 
 LeaderSettings ValidLeader() {

@@ -53,6 +53,7 @@ TEST(Metrics, SettleIaeOvershootSeparation) {
   s.target_m = {-50.0, 0.0};
   s.metrics.settle_tolerance_m = 2.0;
   s.metrics.steady_window_s = 2.0;
+  s.metrics.settle_hold_s = 0.0;  // the band reached at any sample counts (see SettleHold)
   // x: -60 -> -55 -> -51 -> -47 (3 past the target, direction +x) -> -49 -> -50.5 -> -50.
   const ClosedLoopRun run = run_with_errors({-60, -55, -51, -47, -49, -50.5, -50});
   const Metrics m = compute_metrics(s, run);
@@ -77,6 +78,7 @@ TEST(Metrics, ErrorsFollowTheTargetInForceAndOvershootTheLastLeg) {
   s.duration_s = 6.0;
   s.metrics.settle_tolerance_m = 2.0;
   s.metrics.steady_window_s = 2.0;
+  s.metrics.settle_hold_s = 2.0;  // t = 5 to 6 only: not settled
   // Target -50 until sample 3, then -20: x -60, -52, -49 (1 past -50: not the last leg),
   // then -45, -30, -18 (2 past -20, direction +x from -45), -20.
   const ClosedLoopRun run = run_with_errors({-60, -52, -49, -45, -30, -18, -20}, {-50.0, 0.0}, 3,
@@ -84,8 +86,35 @@ TEST(Metrics, ErrorsFollowTheTargetInForceAndOvershootTheLastLeg) {
   const Metrics m = compute_metrics(s, run);
   // Errors 10, 2, 1 | 25, 10, 2, 0: within 2 m for good from t = 5.
   EXPECT_DOUBLE_EQ(m.iae_m_s, 10 + 2 + 1 + 25 + 10 + 2);
-  EXPECT_EQ(m.settle_time_s, 5.0);
+  EXPECT_TRUE(std::isnan(m.settle_time_s));
+  s.metrics.settle_hold_s = 1.0;  // exactly the 1 s from t = 5 to the end
+  EXPECT_EQ(compute_metrics(s, run).settle_time_s, 5.0);
   EXPECT_DOUBLE_EQ(m.overshoot_x_m, 2.0);
+}
+
+// metrics.settle_hold: settled only when the error stays within the tolerance for at least that
+// long before the end.
+TEST(Metrics, SettleHold) {
+  Scenario s;
+  s.dt_s = 1.0;
+  s.duration_s = 9.0;
+  s.metrics.settle_tolerance_m = 2.0;
+  EXPECT_EQ(s.metrics.settle_hold_s, 5.0);  // the default
+  // Errors 10, 8, 6, 4, 1, 1, 1, 1, 1, 1: in the band from t = 4, 5 s before the end t = 9.
+  const ClosedLoopRun run = run_with_errors({-60, -58, -56, -54, -51, -51, -51, -51, -51, -51});
+  EXPECT_EQ(compute_metrics(s, run).settle_time_s, 4.0);
+  s.metrics.settle_hold_s = 5.5;
+  EXPECT_TRUE(std::isnan(compute_metrics(s, run).settle_time_s));
+  // The band entered at the last sample: no longer "settled at the end".
+  const ClosedLoopRun late = run_with_errors({-60, -60, -60, -60, -60, -60, -60, -60, -60, -51});
+  s.metrics.settle_hold_s = 5.0;
+  EXPECT_TRUE(std::isnan(compute_metrics(s, late).settle_time_s));
+  s.metrics.settle_hold_s = 0.0;  // the old rule: settled at the last sample
+  EXPECT_EQ(compute_metrics(s, late).settle_time_s, 9.0);
+  // Never outside the band: settled at 0 once the run lasts at least the hold.
+  s.metrics.settle_hold_s = 5.0;
+  EXPECT_EQ(compute_metrics(s, run_with_errors(std::vector<double>(10, -50.5))).settle_time_s, 0.0);
+  EXPECT_TRUE(std::isnan(compute_metrics(s, run_with_errors({-50.5, -50.5})).settle_time_s));
 }
 
 }  // namespace
