@@ -21,7 +21,7 @@ namespace {
 void check_vary_key(const std::string& key, const Node& where, const std::string& path) {
   KeyPath parsed;
   if (auto problem = parse_key_path(key, parsed)) {
-    fail(where.where, path, problem->at + ": " + problem->expected, problem->found);
+    fail(where.where, path, problem->expected + " (at " + problem->at + ")", problem->found);
   }
   for (std::size_t i = 0; i < parsed.steps.size(); ++i) {
     const KeyPathStep& step = parsed.steps[i];

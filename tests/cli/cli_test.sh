@@ -97,5 +97,68 @@ grep -q "formation totals" out.txt && grep -q "nmpc" out.txt && ok "compare show
 if diff <(grep -v '^name:' vee_resolved.yaml) <(grep -v '^name:' vee_resolved2.yaml) >/dev/null; then
   ok "followers and events round-trip through check"; else bad "followers round-trip"; fi
 
+# help [COMMAND]: the same text as --help; the controllers and exit codes in run's.
+"$exe" help run >help_run.txt 2>&1; "$exe" run --help >run_help.txt 2>&1
+cmp -s help_run.txt run_help.txt && ok "help run = run --help" || bad "help run differs from run --help"
+"$exe" help >help.txt 2>&1; "$exe" --help >top_help.txt 2>&1
+cmp -s help.txt top_help.txt && ok "help = --help" || bad "help differs from --help"
+for c in smpc mmpc ampc nmpc; do
+  grep -q "$c" top_help.txt && grep -q "^  $c " run_help.txt || bad "help names $c"
+done
+grep -q "scenario's \`controllers:\` key" run_help.txt && grep -q "^Exit codes: 0 success" run_help.txt \
+  && grep -q "130 / 143" run_help.txt && ok "run --help: the default and the exit codes" \
+  || { bad "run --help footer"; cat run_help.txt; }
+"$exe" help diff >help_diff.txt; "$exe" diff --help >diff_help.txt
+cmp -s help_diff.txt diff_help.txt && ok "help diff = diff --help" || bad "help diff"
+expect_exit 2 "help of an unknown command" -- "$exe" help frobnicate
+expect_grep err.txt "expected a command (run, check, schema, compare, diff, help), found 'frobnicate'" "help names the commands"
+
+# The summary table: step time mean, p50, p99, max; the failure column is solve_fail.
+expect_exit 0 "run with all four controllers" -- "$exe" run "$src/scenarios/paper_turn.yaml" -o four.h5 \
+  --set duration=10 --controllers smpc,mmpc,ampc,nmpc
+expect_grep out.txt "step_mean_us step_p50_us step_p99_us step_max_us solve_fail" "summary table columns"
+grep -q "qp_fail" out.txt && bad "the table still says qp_fail" || ok "no qp_fail column"
+
+# --set into lists: the item's value changes, the others stay; a bad index is exit 2 naming it.
+expect_exit 0 "--set leader.path[1].turn_rate" -- "$exe" check "$src/scenarios/paper_turn.yaml" \
+  --set 'leader.path[1].turn_rate=0.02'
+expect_grep out.txt "    - {duration: 100, turn_rate: 0.02}" "path[1] set"
+expect_grep out.txt "    - {duration: 20, turn_rate: 0}" "path[0] kept"
+expect_exit 0 "--set followers[2].target" -- "$exe" check "$src/scenarios/reconfigure_vee.yaml" \
+  --set 'followers[2].target=[-40,20]'
+/usr/bin/python3 - out.txt <<'PY' && ok "followers[2].target set, f1 kept" || bad "followers[2].target"
+import sys, yaml
+d = yaml.safe_load(open(sys.argv[1]))
+f = d["followers"]
+sys.exit(0 if f[2]["target"] == [-40, 20] and f[0]["target"] == [-40, 30] else 1)
+PY
+expect_exit 2 "--set index out of range" -- "$exe" run "$src/scenarios/paper_turn.yaml" -o bad.h5 \
+  --set 'leader.path[3].turn_rate=0.02'
+expect_grep err.txt "leader.path[3]: expected an index below 3 (leader.path has 3 items), found [3]" "out of range named"
+[ ! -e bad.h5 ] && ok "nothing written" || bad "bad.h5 written"
+
+# Settling needs metrics.settle_hold inside the band before the end (noise-free paper_turn enters it at 28.8 s).
+for hold in 0 5; do
+  "$exe" run "$src/scenarios/paper_turn.yaml" -o hold$hold.h5 --quiet --controllers smpc \
+    --set duration=32 --set metrics.settle_hold=$hold --set sensors.leader_position_noise=0
+done
+/usr/bin/python3 - hold0.h5 hold5.h5 <<'PY' && ok "settle_hold 0: 28.8 s; 5: not settled (3.2 s in the band)" || bad "settle_hold"
+import sys, math, h5py
+a = h5py.File(sys.argv[1])["smpc"].attrs["settle_time_s"]
+b = h5py.File(sys.argv[2])["smpc"].attrs["settle_time_s"]
+print("settle_time_s with hold 0:", a, "hold 5:", b)
+sys.exit(0 if abs(a - 28.8) < 1e-9 and math.isnan(b) else 1)
+PY
+
+# Warnings: a valid set-up that cannot hold the formation; the exit code is unchanged.
+expect_exit 0 "a speed band without the leader's speed warns" -- "$exe" run "$src/scenarios/paper_turn.yaml" \
+  -o warn.h5 --quiet --controllers smpc --set duration=2 --set 'limits.speed=[41,45]' --set follower.speed=42
+expect_grep err.txt "warning: --set limits.speed=[41,45]: limits.speed [41, 45] m/s does not include the leader's speed 40 m/s (leader.speed)" "speed warning"
+[ -e warn.h5 ] && ok "the run still writes its result" || bad "no warn.h5"
+expect_exit 0 "check warns too" -- "$exe" check "$src/scenarios/paper_turn.yaml" --set 'limits.turn_rate=[-0.01,0.01]'
+expect_grep err.txt "does not include the leader's turn rate 0.015707963267948967 rad/s (leader.path[1].turn_rate)" "turn-rate warning"
+expect_exit 0 "a paper scenario gives no warning" -- "$exe" check "$src/scenarios/paper_straight.yaml"
+[ ! -s err.txt ] && ok "no warning for paper_straight" || { bad "unexpected stderr"; cat err.txt; }
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

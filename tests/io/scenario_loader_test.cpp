@@ -72,6 +72,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.sensors.leader_position_noise_m, b.sensors.leader_position_noise_m);
   EXPECT_EQ(a.metrics.settle_tolerance_m, b.metrics.settle_tolerance_m);
   EXPECT_EQ(a.metrics.steady_window_s, b.metrics.steady_window_s);
+  EXPECT_EQ(a.metrics.settle_hold_s, b.metrics.settle_hold_s);
   EXPECT_EQ(a.controllers, b.controllers);
 }
 
@@ -688,6 +689,100 @@ TEST(ScenarioLoaderErrors, SetProblemsNameTheOverride) {
   // A missing required key is still reported in the file, not at an unrelated --set.
   EXPECT_EQ(LoadError("leader: {speed: 40}\nfollower: {relative: [0, 1]}\n", {"mpc.horizon=4"}),
             "test.yaml:1:1: duration: expected a number > 0, found nothing (a required key is missing)");
+}
+
+// --set into lists: item [i] of a list the scenario has, its other keys and items kept.
+const char* const kWithLists = R"(duration: 100
+leader:
+  speed: 40
+  path:
+    - {duration: 20, turn_rate: 0}
+    - {duration: 50, turn_rate: 0.01}
+followers:
+  - {name: f1, relative: [-100, 40], target: [-40, 30]}
+  - {name: f2, relative: [-100, -40], target: [-40, -30]}
+  - {name: f3, relative: [-150, 80], target: [-80, 60]}
+)";
+
+TEST(ScenarioLoader, SetReachesIntoLists) {
+  const Scenario s = Load(kWithLists, {"leader.path[1].turn_rate=0.02", "followers[2].target=[-40,20]",
+                                       "followers[0].limits.speed=[30, 50]",
+                                       "leader.path[0]={speed: 38}"});
+  ASSERT_EQ(s.leader.path.size(), 2u);
+  EXPECT_EQ(s.leader.path[1].turn_rate_rps, 0.02);
+  EXPECT_EQ(s.leader.path[1].duration_s, 50.0);  // the item's other keys are kept
+  EXPECT_EQ(s.leader.path[0].speed_mps, std::optional<double>(38.0));  // merged into the item
+  EXPECT_EQ(s.leader.path[0].duration_s, 20.0);
+  ASSERT_EQ(s.followers.size(), 3u);
+  EXPECT_EQ(s.followers[2].target_m, Eigen::Vector2d(-40, 20));
+  EXPECT_EQ(s.followers[1].target_m, Eigen::Vector2d(-40, -30));
+  EXPECT_EQ(s.followers[0].limits.speed_min_mps, 30.0);
+  EXPECT_EQ(s.followers[1].limits.speed_min_mps, 35.0);
+  // The _deg spelling of an item's angle key.
+  EXPECT_NEAR(Load(kWithLists, {"leader.path[1].turn_rate_deg=1"}).leader.path[1].turn_rate_rps,
+              M_PI / 180.0, 1e-15);
+}
+
+TEST(ScenarioLoaderErrors, SetIntoListsNamesTheIndex) {
+  EXPECT_EQ(LoadError(kWithLists, {"leader.path[2].turn_rate=0.02"}),
+            "--set leader.path[2].turn_rate=0.02: leader.path[2]: expected an index below 2 "
+            "(leader.path has 2 items), found [2]");
+  EXPECT_EQ(LoadError(kWithLists, {"followers[3].target=[0, 1]"}),
+            "--set followers[3].target=[0, 1]: followers[3]: expected an index below 3 (followers has "
+            "3 items), found [3]");
+  EXPECT_EQ(LoadError(kWithLists, {"mpc[0].horizon=3"}),
+            "--set mpc[0].horizon=3: mpc[0]: expected an index [i] only after a list of maps, found "
+            "mpc, a section (map of keys)");
+  EXPECT_EQ(LoadError(kWithLists, {"leader.speed[1]=3"}),
+            "--set leader.speed[1]=3: leader.speed[1]: expected an index [i] only after a list of "
+            "maps, found leader.speed, a value (number)");
+  EXPECT_EQ(LoadError(kWithLists, {"leader.path[x].turn_rate=1"}),
+            "--set leader.path[x].turn_rate=1: leader.path[x]: expected a list index such as "
+            "leader.path[1] (digits, below 10^6, then . or the end), found '[x]'");
+  EXPECT_EQ(LoadError(kWithLists, {"leader.path[1.turn_rate=1"}),
+            "--set leader.path[1.turn_rate=1: leader.path[1: expected a list index such as "
+            "leader.path[1] (digits, below 10^6, then . or the end), found '[1'");
+  EXPECT_EQ(LoadError(kWithLists, {"leader.path[1]x.turn_rate=1"}),
+            "--set leader.path[1]x.turn_rate=1: leader.path[1]x: expected a list index such as "
+            "leader.path[1] (digits, below 10^6, then . or the end), found '[1]x'");
+  EXPECT_EQ(LoadError(kWithLists, {"leader.path[1000000].turn_rate=1"}),
+            "--set leader.path[1000000].turn_rate=1: leader.path[1000000]: expected a list index such "
+            "as leader.path[1] (digits, below 10^6, then . or the end), found '[1000000]'");
+  EXPECT_EQ(LoadError(kWithLists, {"leader.path.turn_rate=1"}),
+            "--set leader.path.turn_rate=1: leader.path.turn_rate: expected an item index after "
+            "leader.path, such as leader.path[0].turn_rate, found 'turn_rate' under the list itself");
+  EXPECT_EQ(LoadError(kWithLists, {"leader.path[0].turnrate=1"}),
+            "--set leader.path[0].turnrate=1: leader.path[0].turnrate: expected a key of "
+            "leader.path[0], found unknown key 'turnrate'; did you mean 'turn_rate'?");
+  EXPECT_EQ(LoadError(kWithLists, {"leader.path[0]=5"}),
+            "--set leader.path[0]=5: leader.path[0]: expected a map of keys of leader.path[0] (or "
+            "--set leader.path[0].KEY=VALUE), found 5");
+  // The single follower form has no followers list to index.
+  EXPECT_EQ(LoadError(kMinimal, {"followers[0].target=[0, 1]"}),
+            "--set followers[0].target=[0, 1]: followers[0]: expected the list followers in the "
+            "scenario (give it in the file to index it), found none");
+  // A value read from a list item is still validated, named by its index.
+  EXPECT_EQ(LoadError(kWithLists, {"leader.path[1].duration=-1"}),
+            "--set leader.path[1].duration=-1: leader.path[1].duration: expected a number >= 0, "
+            "found -1");
+}
+
+// Monte Carlo `vary:` keys go through the same key-path parser as --set.
+TEST(ScenarioLoaderErrors, VaryKeysShareTheSetParser) {
+  const auto vary = [](const std::string& key) {
+    return std::string(kWithLists) + "monte_carlo: {runs: 2, vary: {\"" + key +
+           "\": {uniform: [0, 0.01]}}}\n";
+  };
+  EXPECT_NO_THROW(Load(vary("leader.path[1].turn_rate")));
+  const std::string bad_index = LoadError(vary("leader.path[x].turn_rate"));
+  EXPECT_NE(bad_index.find("leader.path[x].turn_rate: expected a list index such as leader.path[1]"),
+            std::string::npos)
+      << bad_index;
+  const std::string no_index = LoadError(vary("leader.path"));
+  EXPECT_NE(no_index.find("expected an item index [i] after leader.path"), std::string::npos)
+      << no_index;
+  const std::string unknown = LoadError(vary("leader.path[0].turnrate"));
+  EXPECT_NE(unknown.find("did you mean 'turn_rate'?"), std::string::npos) << unknown;
 }
 
 TEST(ScenarioLoaderErrors, SetMayFillRequiredKeys) {

@@ -1,3 +1,6 @@
 # src/scenario: every settings struct's validate() (the model's, the controllers' and the
 # scenario's), field by field, against its documented range.
 formation_add_test(test_scenario SOURCES settings_validate_test.cpp LIBS formation::scenario)
+# The feasibility warnings of `run` and `check` on hand-built scenarios.
+formation_add_test(test_feasibility_warnings SOURCES feasibility_warnings_test.cpp
+                   LIBS formation::scenario)
