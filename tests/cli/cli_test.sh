@@ -40,6 +40,21 @@ grep -q "expected one of smpc, mmpc, ampc, nmpc, found 'foo'" err.txt && ok "con
 lines=$(wc -l <sweep.csv)
 [ "$lines" -eq 5 ] && ok "summary csv has header + 4 rows" || { bad "summary csv has $lines lines"; cat sweep.csv; }
 head -1 sweep.csv | grep -q "^scenario,controller,mpc.e_max,completed,settle_time_s" && ok "csv header" || { bad "csv header"; head -1 sweep.csv; }
+# Every number in the shortest text that reads back to the same double (31.2, not
+# 31.200000000000003): Python's repr is that shortest form (integers without ".0").
+/usr/bin/python3 - sweep.csv <<'PY' && ok "csv numbers in the shortest round-trip form" || bad "csv number form"
+import csv, math, sys
+rows = list(csv.reader(open(sys.argv[1])))
+for row in rows[1:]:
+    for cell in row[3:]:
+        v = float(cell)
+        if math.isnan(v):
+            continue
+        r = repr(v)
+        if cell not in (r, r[:-2] if r.endswith(".0") else r):
+            print("not shortest:", cell, "vs", r)
+            sys.exit(1)
+PY
 
 # 6. check prints the resolved scenario, which loads back to itself.
 expect_exit 0 "check" -- "$exe" check "$src/scenarios/paper_turn.yaml" --set mpc.horizon=7
