@@ -107,10 +107,11 @@ int diff_command(const DiffCommandOptions& options) {
   if (report.regression()) {
     std::cout << "diff: REGRESSION: " << options.candidate_path << " differs from "
               << options.baseline_path;
-    if (o.strict) {
-      for (const std::string& c : report.only_in_candidate) failing += (failing.empty() ? "" : ", ") + c;
-    }
-    for (const std::string& c : report.only_in_baseline) failing += (failing.empty() ? "" : ", ") + c;
+    const auto add = [&failing](const std::vector<std::string>& names) {
+      for (const std::string& c : names) failing += (failing.empty() ? "" : ", ") + c;
+    };
+    if (o.strict) add(report.only_in_candidate);
+    add(report.only_in_baseline);
     if (!failing.empty()) std::cout << " in " << failing;
     std::cout << " (" << tol << ")\n";
     return 1;

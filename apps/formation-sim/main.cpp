@@ -24,8 +24,11 @@ int dispatch(int argc, char** argv) {
   run_cmd->footer(formation::run_help_footer());
   run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")->required();
   run_cmd->add_option("-o,--output", run.output_path, "result file (default results/<name>.h5)");
-  run_cmd->add_option("--controllers", controllers, "comma-separated subset, e.g. smpc,mmpc (default: the scenario's controllers:)");
-  run_cmd->add_option("--set", run.overrides, "KEY=VALUE override (dotted key, [i] into lists: leader.path[1].turn_rate; YAML value)")
+  run_cmd->add_option("--controllers", controllers,
+                      "comma-separated subset, e.g. smpc,mmpc (default: the scenario's controllers:)");
+  run_cmd->add_option("--set", run.overrides,
+                      "KEY=VALUE override (dotted key, [i] into lists: leader.path[1].turn_rate; "
+                      "YAML value)")
       ->take_all();
   run_cmd->add_option("--summary-csv", run.summary_csv_path, "append one row per controller");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");

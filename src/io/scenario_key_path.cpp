@@ -72,7 +72,8 @@ std::optional<KeyPathProblem> parse_key_path(const std::string& key, KeyPath& ou
     if (schema == nullptr) {
       const KeyPathStep& before = out.steps.back();
       if (!before.indexed && before.key->list_items != nullptr) {
-        return KeyPathProblem{here, "an item index after " + done + ", such as " + done + "[0]." + part,
+        return KeyPathProblem{here,
+                              "an item index after " + done + ", such as " + done + "[0]." + part,
                               "'" + part + "' under the list itself"};
       }
       return KeyPathProblem{here, "a key path that ends at '" + done + "'",

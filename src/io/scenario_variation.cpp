@@ -39,14 +39,18 @@ std::string set_at(Node& root, const std::string& key, const Node& value) {
     if (!path.steps[i].indexed) continue;
     scenario_schema::KeyPathProblem problem;
     node = scenario_schema::find_list_item(root, path, i, problem);
-    if (node == nullptr) return problem.at + ": expected " + problem.expected + ", found " + problem.found;
+    if (node == nullptr) {
+      return problem.at + ": expected " + problem.expected + ", found " + problem.found;
+    }
     first = i + 1;
     break;
   }
   if (first == path.steps.size()) return "a list item is not a value";
   for (std::size_t i = first; i + 1 < path.steps.size(); ++i) {
     node = child(*node, path.steps[i].name);
-    if (node == nullptr) return "the scenario's value before " + path.steps[i].name + " is not a map";
+    if (node == nullptr) {
+      return "the scenario's value before " + path.steps[i].name + " is not a map";
+    }
   }
   const std::string& part = path.steps.back().name;
   if (node->is_null()) node->kind = Node::Kind::kMap;
