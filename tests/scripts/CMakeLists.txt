@@ -5,6 +5,9 @@ set(scripts_test_dir ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME scripts_plot
          COMMAND bash ${scripts_test_dir}/plot_test.sh $<TARGET_FILE:formation-sim>
                  ${PROJECT_SOURCE_DIR})
+add_test(NAME scripts_plot_overlay
+         COMMAND bash ${scripts_test_dir}/plot_overlay_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts_plot_yaml
          COMMAND /usr/bin/python3 ${scripts_test_dir}/test_plot_yaml.py
                  ${PROJECT_SOURCE_DIR}/scripts/plot.py)
@@ -18,5 +21,5 @@ add_test(NAME scripts_sweep_slurm
 add_test(NAME scripts_sweep_interrupt
          COMMAND /usr/bin/python3 ${scripts_test_dir}/sweep_interrupt_test.py
                  $<TARGET_FILE:formation-sim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(scripts_plot scripts_plot_yaml scripts_sweep scripts_sweep_slurm
+set_tests_properties(scripts_plot scripts_plot_overlay scripts_plot_yaml scripts_sweep scripts_sweep_slurm
                      scripts_sweep_interrupt PROPERTIES LABELS scripts TIMEOUT 120)

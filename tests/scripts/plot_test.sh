@@ -2,7 +2,8 @@
 # scripts/plot.py end to end on a real short result: every expected figure written as a valid,
 # non-blank PNG; the limits read from the file's resolved YAML; all four controllers; a
 # synthetic `followers:` file built with h5py; exit 2 on files that are not
-# formation-sim results.   Usage: plot_test.sh FORMATION_SIM SOURCE_DIR
+# formation-sim results (several files, options: plot_overlay_test.sh).
+# Usage: plot_test.sh FORMATION_SIM SOURCE_DIR
 set -euo pipefail
 exe=$1 src=$2
 py=/usr/bin/python3
