@@ -320,15 +320,17 @@ def save(fig, folder, filename, dpi, written):
     written.append(final)
 
 
-def legend(where, axes=None, **kwargs):
-    """A legend on `where` (an axes, or a figure collecting `axes`) with each label once."""
+def legend(where, axes=None, last=(), **kwargs):
+    """A legend on `where` collecting the entries of `axes` (default: where itself), each
+    label once, those starting with a prefix in `last` at the end."""
     seen = {}
     for ax in axes if axes is not None else [where]:
         for handle, label in zip(*ax.get_legend_handles_labels()):
             if label and not label.startswith("_") and label not in seen:
                 seen[label] = handle
-    if seen:
-        where.legend(list(seen.values()), list(seen), **kwargs)
+    labels = sorted(seen, key=lambda lab: any(lab.startswith(p) for p in last))   # stable
+    if labels:
+        where.legend([seen[lab] for lab in labels], labels, **kwargs)
 
 
 def leader_frame(c):
@@ -472,8 +474,8 @@ class _Figures:
         else:
             for ax, label in zip(axes, runs):
                 ax.set_title(label, fontsize="medium", loc="left")
-            legend(axes[0], axes, loc="upper left", bbox_to_anchor=(1.01, 1.0),
-                   fontsize="small")
+            legend(axes[0], axes, ("leader", "yaw-rate limits"), loc="upper left",
+                   bbox_to_anchor=(1.01, 1.0), fontsize="small")
         self.save(fig, f"turn_rate{suffix}")
 
     def formation_error(self, runs, target, suffix="", who=""):
