@@ -204,9 +204,8 @@ def _run(path, r, controller, follower):
     points = r.model_set(controller, follower)
     if points is not None:   # MMPC only; SMPC, AMPC and NMPC have none
         cols = [f"model_set/weights[{j}]" for j in range(len(points))]
-        missing = [col for col in cols if col not in df.columns]
-        if missing or any(col.startswith("model_set/weights[") and col not in cols
-                          for col in df.columns):
+        stored = [col for col in df.columns if col.startswith("model_set/weights[")]
+        if stored != cols:   # one column per characteristic point
             raise InputError(f"{path}: {where}/model_set/weights: expected ({len(c['time']) - 1}, "
                              f"{len(points)}) values, one column per characteristic point")
         c["weights"] = np.column_stack([df[col].to_numpy(dtype=float)[:-1] for col in cols])

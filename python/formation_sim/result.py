@@ -180,8 +180,8 @@ class Result:
             raise NotAResultError(f"{self.path}: {where}/time: expected 1 dimension, found "
                                   f"shape {time.shape}")
         n = len(time)
-        columns, units, descriptions, left_out = {}, {"time": _units(g["time"])}, \
-            {"time": _description(g["time"])}, []
+        columns, left_out = {}, []
+        units, descriptions = {"time": _units(g["time"])}, {"time": _description(g["time"])}
         for rel, ds in _h5.datasets_under(g):
             if rel in ("time", _STEP_TIME) or rel in _PER_POINT:
                 continue

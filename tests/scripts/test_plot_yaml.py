@@ -5,7 +5,6 @@ documents, and plot.scenario_settings on the parsed scenario with PyYAML hidden 
 settings as with it.
 Usage: test_plot_yaml.py PATH/TO/plot.py"""
 import importlib.util
-import os
 import sys
 import unittest
 
@@ -13,7 +12,7 @@ PLOT_PATH = sys.argv.pop(1)
 spec = importlib.util.spec_from_file_location("plot", PLOT_PATH)
 plot = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(plot)
-fs = plot.reader()   # formation_sim, from ../python beside the script
+plot.reader()   # puts formation_sim (../python beside the script) on sys.path
 from formation_sim import _scenario, _yaml_fallback  # noqa: E402
 
 # As formation-sim's resolved-YAML printer writes it (flow lists), plus distractors: the same
