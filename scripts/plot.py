@@ -750,7 +750,10 @@ def make_figures(results, labels, folder, fmt="png", dpi=110):
     order = []
     for res in results:
         order += [c for c in res["controllers"] if c not in order]
-    name = " vs ".join(labels) if multi else results[0]["name"]
+    name = results[0]["name"]
+    if multi:   # "paper_turn: N5 vs N10", or only the labels for different scenarios
+        same = all(res["name"] == name for res in results)
+        name = (f"{name}: " if same else "") + " vs ".join(labels)
     fig = _Figures(name, results[0]["settings"], folder, fmt, dpi)
     for res, label in zip(results[1:], labels[1:]):
         if res["settings"] != results[0]["settings"]:
