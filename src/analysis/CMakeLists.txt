@@ -3,5 +3,5 @@
 # result files read by formation::results_io.
 # compare.hpp includes scenario/run_result.hpp, diff.hpp io/result_file.hpp.
 formation_add_library(analysis
-  SOURCES compare.cpp diff.cpp paired_stats.cpp monte_carlo_compare.cpp
+  SOURCES compare.cpp diff.cpp paired_stats.cpp mt19937_64_block.cpp monte_carlo_compare.cpp
   PUBLIC formation::results_io formation::scenario)

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
-#include <random>
+
+#include "analysis/mt19937_64_block.hpp"
 
 namespace formation {
 namespace {
@@ -115,17 +117,20 @@ double median_of(std::vector<double> values) {
 Interval bootstrap_mean_ci95(const std::vector<double>& values, int resamples,
                              std::uint64_t seed) {
   if (values.empty()) return {kNaN, kNaN};
-  std::mt19937_64 g(seed);
+  // The std::mt19937_64(seed) stream, a block at a time (the loop's cost is this stream).
+  Mt19937_64Block g(seed);
   const std::size_t n = values.size();
   std::vector<double> means(static_cast<std::size_t>(resamples));
   // u = ldexp(g(), -64), written as the product by 2^-64: exact (a power of two, no underflow
-  // for these magnitudes), the same bits, and no libm call in the loop of 10,000 n draws.
+  // for these magnitudes), the same bits, and no libm call in the loop of 10,000 n draws. The
+  // conversions are exact-equivalent forms of the casts (u64_to_double; n u < n < 2^63).
   constexpr double kTwoToMinus64 = 0x1p-64;
   const double count = static_cast<double>(n);
   for (double& m : means) {
     double sum = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      auto k = static_cast<std::size_t>(static_cast<double>(g()) * kTwoToMinus64 * count);
+      auto k = static_cast<std::size_t>(
+          static_cast<std::int64_t>(u64_to_double(g()) * kTwoToMinus64 * count));
       if (k >= n) k = n - 1;
       sum += values[k];
     }

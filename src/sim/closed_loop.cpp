@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "model/angles.hpp"
 #include "model/plant.hpp"
@@ -45,9 +46,12 @@ std::vector<std::vector<double>*> step_series(ClosedLoopRecord& r) {
           &r.correction_y_m};
 }
 
+// A fresh record's series are zero; a reused one keeps stale values in place of the zero fill:
+// every entry kept is written by the run (truncate_record cuts the rest). The weights are zeroed
+// either way: a retargeted MMPC writes only the columns of the set in force.
 void size_record(ClosedLoopRecord& r, int num_steps, int num_models) {
-  for (auto* v : sample_series(r)) v->assign(num_steps + 1, 0.0);
-  for (auto* v : step_series(r)) v->assign(num_steps, 0.0);
+  for (auto* v : sample_series(r)) v->resize(num_steps + 1);
+  for (auto* v : step_series(r)) v->resize(num_steps);
   r.weights.assign(static_cast<std::size_t>(num_steps) * num_models, 0.0);
 }
 
@@ -111,8 +115,15 @@ InitialConditions initial_conditions(const Scenario& s) {
 
 ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
                               const RunControl& control) {
+  return run_closed_loop(scenario, kind, control, ClosedLoopRecord{});
+}
+
+ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
+                              const RunControl& control, ClosedLoopRecord&& storage) {
   ClosedLoopRun run;
   run.kind = kind;
+  run.record = std::move(storage);
+  run.record.steps_done = 0;
   const int num_steps = scenario.num_steps();
   const double dt = scenario.dt_s;
   const LeaderProgram program(scenario.leader);
@@ -234,7 +245,9 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
   } catch (const std::exception& e) {
     run.completed = false;
     run.status_text = e.what();
-    if (rec.time_s.empty()) size_record(rec, num_steps, run.num_models);
+    if (rec.time_s.size() != static_cast<std::size_t>(num_steps) + 1) {
+      size_record(rec, num_steps, run.num_models);
+    }
     // Keep samples 0..n-1 and the n-1 steps between them: a step's command is kept only when
     // the sample it led to was recorded.
     rec.steps_done = samples_recorded > 0 ? samples_recorded - 1 : 0;

@@ -83,6 +83,14 @@ struct RunControl {
 ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
                               const RunControl& control = {});
 
+/// The same run, recorded into `storage`'s buffers (moved into the result's record): no
+/// allocation and no zero fill when storage held a run of the same size, for callers that fly
+/// many runs one after the other (docs/monte-carlo.md). Every entry the result keeps is written
+/// by this run (a stopped run is cut to what it recorded); the values are those of the overload
+/// above, bit for bit.
+ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
+                              const RunControl& control, ClosedLoopRecord&& storage);
+
 /// Every follower of scenario.followers (scenario.follower alone when the list is empty), one
 /// after the other; progress counts the steps of all of them.
 FormationRun run_formation(const Scenario& scenario, ControllerKind kind,

@@ -4,9 +4,11 @@
 #include <limits>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "sim/closed_loop.hpp"
 #include "sim/metrics.hpp"
+#include "sim/rank_select.hpp"
 #include "sim/result_export.hpp"
 
 namespace formation {
@@ -33,9 +35,21 @@ const std::vector<SummaryMetric>& monte_carlo_metrics() {
 
 namespace {
 
-std::vector<double> summary_of(const Scenario& scenario, const ClosedLoopRun& run) {
+/// The summary of one run (monte_carlo_metrics' order). compute_metrics would sort the solve and
+/// QP times of the run for statistics the summary does not keep (two sorts of K per run): it gets
+/// the record without them, and the two percentiles kept are found by selection (the same
+/// values). Reorders run.record.solve_time_us; the record is otherwise unchanged.
+std::vector<double> summary_of(const Scenario& scenario, ClosedLoopRun& run) {
+  ClosedLoopRecord& r = run.record;
+  std::vector<double> solve_times = std::move(r.solve_time_us);
+  std::vector<double> qp_times = std::move(r.qp_time_us);
+  r.solve_time_us.clear();
+  r.qp_time_us.clear();
   const Metrics m = compute_metrics(scenario, run);
-  const ClosedLoopRecord& r = run.record;
+  r.qp_time_us = std::move(qp_times);
+  const double p50 = nearest_rank_select(solve_times, 50.0);
+  const double p99 = nearest_rank_select(solve_times, 99.0);
+  r.solve_time_us = std::move(solve_times);
   const bool any = !r.relative_x_m.empty();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   return {m.settle_time_s,
@@ -45,13 +59,19 @@ std::vector<double> summary_of(const Scenario& scenario, const ClosedLoopRun& ru
           m.overshoot_y_m,
           m.min_separation_m,
           static_cast<double>(m.qp_failures),
-          m.solve_time_us.p50,
-          m.solve_time_us.p99,
+          p50,
+          p99,
           run.completed ? 1.0 : 0.0,
           any ? r.relative_x_m[0] : nan,
           any ? r.relative_y_m[0] : nan,
           any ? r.measured_x_m[0] - r.leader_x_m[0] : nan,
           any ? r.measured_y_m[0] - r.leader_y_m[0] : nan};
+}
+
+double sum_of_solve_times_s(const ClosedLoopRecord& r) {
+  double cpu_s = 0.0;
+  for (double t : r.solve_time_us) cpu_s += t * 1e-6;
+  return cpu_s;
 }
 
 }  // namespace
@@ -76,7 +96,11 @@ MonteCarloOutcome run_monte_carlo(const std::vector<Scenario>& runs, int jobs,
   int done = 0;
   RunControl control;
   control.stop_requested = stop;
+  std::vector<ControllerKind> kinds;
+  for (const std::string& name : out.controllers) kinds.push_back(*controller_kind_from_name(name));
   const auto worker = [&] {
+    // Runs after 0 keep only their summaries: each thread records them into the same buffers.
+    std::vector<ClosedLoopRecord> storage(num_controllers);
     for (;;) {
       if (stop != nullptr && stop->load()) return;
       const int i = next.fetch_add(1);
@@ -86,15 +110,20 @@ MonteCarloOutcome run_monte_carlo(const std::vector<Scenario>& runs, int jobs,
       std::vector<ControllerResult> groups;
       bool interrupted = false;
       double cpu_s = 0.0;
-      for (const std::string& name : out.controllers) {
-        const ControllerKind kind = *controller_kind_from_name(name);
-        const FormationRun run = run_formation(s, kind, control);
-        const ClosedLoopRun& f = run.followers.front();
-        if (!f.completed && f.status_text == "interrupted") interrupted = true;
-        summaries.push_back(summary_of(s, f));
-        for (double t : f.record.solve_time_us) cpu_s += t * 1e-6;
-        if (i == 0) {
+      for (std::size_t c = 0; c < num_controllers; ++c) {
+        const auto summarise = [&](ClosedLoopRun& f) {
+          if (!f.completed && f.status_text == "interrupted") interrupted = true;
+          cpu_s += sum_of_solve_times_s(f.record);
+          summaries.push_back(summary_of(s, f));
+        };
+        if (i == 0) {  // written in full: the single run's own path
+          FormationRun run = run_formation(s, kinds[c], control);
           for (ControllerResult& g : to_controller_results(s, run)) groups.push_back(std::move(g));
+          summarise(run.followers.front());
+        } else {
+          ClosedLoopRun f = run_closed_loop(s, kinds[c], control, std::move(storage[c]));
+          summarise(f);
+          storage[c] = std::move(f.record);
         }
       }
       std::lock_guard<std::mutex> lock(mutex);

@@ -37,6 +37,7 @@ set_tests_properties(golden_verdicts PROPERTIES LABELS "golden" TIMEOUT 120
 # Monte Carlo: paired statistics against scipy fixtures, and the CLI end to end (docs/monte-carlo.md).
 formation_add_test(test_paired_stats
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/paired_stats_test.cpp ${CMAKE_CURRENT_LIST_DIR}/variation_test.cpp
+            ${CMAKE_CURRENT_LIST_DIR}/mt19937_64_block_test.cpp
     LIBS formation::analysis)
 add_test(NAME monte_carlo_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monte_carlo_cli_test.sh $<TARGET_FILE:formation-sim>
