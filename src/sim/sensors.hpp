@@ -24,7 +24,9 @@ class LeaderPositionSensor {
 
  private:
   double draw() {
-    const double u = std::ldexp(static_cast<double>(generator_()), -64);
+    // ldexp(g, -64) as the product by 2^-64: exact (g >= 1 or 0: no underflow), the same
+    // bits without a libm call per draw.
+    const double u = static_cast<double>(generator_()) * 0x1p-64;
     return amplitude_m_ * (2.0 * u - 1.0);
   }
 
