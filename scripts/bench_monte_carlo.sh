@@ -12,8 +12,10 @@
 #   4. The three Monte Carlo scenarios and their `compare` verdicts.
 #   With CALLGRIND=1 first: the instruction split of `--runs 50 --jobs 1` under callgrind
 #   (instructions in the control steps, ModelSetController::step inclusive, against the whole
-#   process), for EXE and BASE. QUICK=1 runs part 1 (and the split) only.
-# Usage: [BASE=build-base/apps/formation-sim/formation-sim] [CALLGRIND=1] [QUICK=1] \
+#   process), for EXE and BASE; with PERF=1 the time shares of the parts (perf, --runs 150 --jobs
+#   1: the steps, the closed loop around them, the metrics, the bootstrap, the file).
+#   QUICK=1 runs part 1 (and the split) only.
+# Usage: [BASE=build-base/apps/formation-sim/formation-sim] [CALLGRIND=1] [PERF=1] [QUICK=1] \
 #        scripts/bench_monte_carlo.sh [build/apps/formation-sim/formation-sim] [REPEAT=3] [N=50]
 set -euo pipefail
 exe=${1:-build/apps/formation-sim/formation-sim}
@@ -40,6 +42,18 @@ if [[ ${CALLGRIND:-0} == 1 ]]; then
       /ModelSetController::step\(/ && !step {gsub(",", "", $1); step = $1}
       END {printf "%-4s total %.4g, in the steps %.4g, elsewhere %.4g: total / steps %.3f\n",
                   b, total, step, total - step, total / step}'
+  done
+fi
+
+if [[ ${PERF:-0} == 1 ]]; then
+  echo "== perf (time shares, callers included): run scenarios/paper_turn.yaml --runs 150 --jobs 1"
+  for b in "${binaries[@]}"; do
+    perf record -q -o "$out/perf.$b" --call-graph dwarf,16384 "${path[$b]}" run \
+      scenarios/paper_turn.yaml --runs 150 --jobs 1 -o "$out/perf.h5" --quiet >/dev/null 2>&1
+    perf report -i "$out/perf.$b" --children --sort sym 2>/dev/null | awk -v b="$b" '
+      $3 == "[.]" && ($4 ~ /^formation::(ModelSetController::step|run_closed_loop|compute_metrics|bootstrap_mean_ci95|write_result_file|timing_stats|make_controller)$/ ||
+                      $4 ~ /summary_of|steady_clock::now/) && !seen[$4]++ {
+        printf "%-4s %7s  %s\n", b, $1, $4}'
   done
 fi
 
