@@ -68,10 +68,8 @@ std::vector<double> summary_of(const Scenario& scenario, ClosedLoopRun& run) {
           any ? r.measured_y_m[0] - r.leader_y_m[0] : nan};
 }
 
-double sum_of_solve_times_s(const ClosedLoopRecord& r) {
-  double cpu_s = 0.0;
-  for (double t : r.solve_time_us) cpu_s += t * 1e-6;
-  return cpu_s;
+void add_solve_times_s(const ClosedLoopRecord& r, double& sum_s) {
+  for (double t : r.solve_time_us) sum_s += t * 1e-6;
 }
 
 }  // namespace
@@ -113,7 +111,7 @@ MonteCarloOutcome run_monte_carlo(const std::vector<Scenario>& runs, int jobs,
       for (std::size_t c = 0; c < num_controllers; ++c) {
         const auto summarise = [&](ClosedLoopRun& f) {
           if (!f.completed && f.status_text == "interrupted") interrupted = true;
-          cpu_s += sum_of_solve_times_s(f.record);
+          add_solve_times_s(f.record, cpu_s);
           summaries.push_back(summary_of(s, f));
         };
         if (i == 0) {  // written in full: the single run's own path
