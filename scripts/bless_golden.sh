@@ -38,13 +38,15 @@ done
 generate() {
   local exe=$1 dir=$2 entry name scenario sets args verdict
   mkdir -p "$dir"
+  case $exe in /*) ;; */*) exe="$(cd "$(dirname "$exe")" && pwd)/$(basename "$exe")" ;; esac
   rm -f "$dir"/*.h5 "$dir/verdicts.txt"
   : >"$dir/verdicts.txt.tmp"
   for entry in "${cases[@]}"; do
     IFS='|' read -r name scenario sets <<<"$entry"
     args=()
     for s in $sets; do args+=(--set "$s"); done
-    "$exe" run "$root/$scenario" -o "$dir/$name.h5" --quiet "${args[@]}"
+    # From inside DIR with a relative -o: the command_line attribute names no temporary folder.
+    (cd "$dir" && "$exe" run "$root/$scenario" -o "$name.h5" --quiet "${args[@]}")
     verdict=$("$exe" compare "$dir/$name.h5" --json |
               /usr/bin/python3 -c 'import json, sys; v = json.load(sys.stdin)["verdict"]; print(v or "")')
     if [ -z "$verdict" ]; then echo "bless_golden.sh: no verdict for $name" >&2; exit 3; fi

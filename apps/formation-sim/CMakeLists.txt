@@ -14,6 +14,7 @@ add_executable(formation-sim
     progress.cpp
     summary_table.cpp
     version.cpp
+    command_line.cpp
     # compare and diff; their logic lives in src/analysis
     analysis_commands.cpp
     compare_command.cpp

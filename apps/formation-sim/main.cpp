@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "analysis_commands.hpp"
+#include "command_line.hpp"
 #include "run_command.hpp"
 #include "schema_command.hpp"
 #include "stdout_check.hpp"
@@ -18,6 +19,7 @@ int dispatch(int argc, char** argv) {
   app.require_subcommand(1);
 
   formation::RunOptions run;
+  run.command_line = formation::shell_quoted_command_line(argc, argv);
   std::string controllers;
   CLI::App* run_cmd = app.add_subcommand("run", "fly a scenario's closed loops, write HDF5");
   run_cmd->add_option("scenario", run.scenario_path, "scenario YAML file")->required();

@@ -16,6 +16,7 @@
 #include "signals.hpp"
 #include "sim/convexity_check.hpp"
 #include "sim/monte_carlo.hpp"
+#include "sim/result_datasets.hpp"
 #include "version.hpp"
 
 namespace formation {
@@ -114,19 +115,22 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
                                                 std::to_string(runs) + " runs completed"
                                           : "ok";
   group.metrics = {{"runs_requested", runs}, {"runs_completed", n}, {"first_seed", static_cast<double>(first_seed)}};
-  Dataset seed_ds{"seed", "", {}, 1};
-  for (int i = 0; i < n; ++i) seed_ds.values.push_back(static_cast<double>(seeds[i]));
-  group.datasets.push_back(seed_ds);
+  group.metric_types = metric_types(ResultGroup::kMonteCarlo);
+  std::vector<double> seed_values;
+  for (int i = 0; i < n; ++i) seed_values.push_back(static_cast<double>(seeds[i]));
+  group.datasets.push_back(make_dataset(ResultGroup::kMonteCarlo, "seed", seed_values));
   const auto& metric_list = monte_carlo_metrics();
   for (std::size_t c = 0; c < outcome.controllers.size(); ++c) {
     for (std::size_t m = 0; m < metric_list.size(); ++m) {
-      group.datasets.push_back(Dataset{outcome.controllers[c] + "/" + metric_list[m].name,
-                                       metric_list[m].units, outcome.values[c][m], 1});
+      group.datasets.push_back(make_dataset(ResultGroup::kMonteCarlo,
+                                            outcome.controllers[c] + "/" + metric_list[m].name,
+                                            outcome.values[c][m]));
     }
   }
   for (std::size_t v = 0; v < mc.vary.size(); ++v) {
     const VaryEntry& entry = mc.vary[v];
-    Dataset d{"varied/" + entry.key, "", {}, entry.dimension() == 2 ? 2 : 1};
+    Dataset d = make_dataset(ResultGroup::kMonteCarlo, "varied/" + entry.key, {},
+                             entry.dimension() == 2 ? 2 : 1);
     for (int i = 0; i < n; ++i) {
       const VaryDraw& draw = draws[static_cast<std::size_t>(i)][v];
       if (entry.dimension() == 2) {
@@ -141,7 +145,7 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
 
   std::vector<ControllerResult> results = outcome.run0;
   results.push_back(group);
-  RunMetadata metadata = run_metadata(loaded, first_seed);
+  RunMetadata metadata = run_metadata(loaded, first_seed, options.command_line);
   metadata.root_integers = {{"monte_carlo_runs", n}};
 
   const bool paired = has(outcome.controllers, "smpc") && has(outcome.controllers, "mmpc") && n > 0;

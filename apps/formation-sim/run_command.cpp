@@ -174,7 +174,7 @@ int run_command(const RunOptions& options) {
               << ": writing the results so far to " << terminal_safe(output) << "\n";
   }
 
-  const RunMetadata metadata = run_metadata(loaded, scenario.seed);
+  const RunMetadata metadata = run_metadata(loaded, scenario.seed, options.command_line);
   try {
     raise_injected_write_signal();
     write_result_file(output, metadata, results);

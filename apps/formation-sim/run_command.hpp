@@ -23,6 +23,7 @@ struct RunOptions {
   std::optional<int> runs;
   std::optional<std::uint64_t> first_seed;
   int jobs = 0;  // 0: the number of cores
+  std::string command_line;  // argv, shell-quoted: the result file's attribute command_line
 };
 
 int run_command(const RunOptions& options);

@@ -37,7 +37,8 @@ std::string utc_now_iso8601() {
   return buffer;
 }
 
-RunMetadata run_metadata(const LoadedScenario& loaded, std::uint64_t seed) {
+RunMetadata run_metadata(const LoadedScenario& loaded, std::uint64_t seed,
+                         const std::string& command_line) {
   RunMetadata metadata;
   metadata.scenario_name = loaded.scenario.name;
   metadata.scenario_yaml = loaded.scenario_yaml;
@@ -47,6 +48,8 @@ RunMetadata run_metadata(const LoadedScenario& loaded, std::uint64_t seed) {
   metadata.created_utc = utc_now_iso8601();
   metadata.seed = seed;
   metadata.dt_s = loaded.scenario.dt_s;
+  metadata.command_line = command_line;
+  metadata.included_files = loaded.included_texts;
   return metadata;
 }
 

@@ -13,6 +13,8 @@ std::string dependency_versions();
 /// The current time as ISO 8601 UTC, e.g. "2026-12-14T01:02:03Z".
 std::string utc_now_iso8601();
 /// What made a result file: the scenario's name, its text as read and resolved, this version,
-/// the libraries, the time now, the seed (of run 0 for Monte Carlo) and dt.
-RunMetadata run_metadata(const LoadedScenario& loaded, std::uint64_t seed);
+/// the libraries, the time now, the seed (of run 0 for Monte Carlo), dt, the command line and
+/// the text of every included file.
+RunMetadata run_metadata(const LoadedScenario& loaded, std::uint64_t seed,
+                         const std::string& command_line);
 }  // namespace formation

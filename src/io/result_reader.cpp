@@ -199,6 +199,13 @@ std::vector<std::string> attribute_names(hid_t obj, const std::string& where) {
   return names;
 }
 
+/// How a numeric HDF5 type is held in a ControllerResult: integers (older files stored counts as
+/// float64) as int64 or uint64, floats as float64.
+NumberType number_type(hid_t type) {
+  if (H5Tget_class(type) != H5T_INTEGER) return NumberType::kFloat64;
+  return H5Tget_sign(type) == H5T_SGN_NONE ? NumberType::kUInt64 : NumberType::kInt64;
+}
+
 Dataset read_dataset(hid_t dset, const std::string& path, const std::string& where) {
   const std::string what = "dataset " + squote(where);
   Dataset ds;
@@ -233,6 +240,10 @@ Dataset read_dataset(hid_t dset, const std::string& path, const std::string& whe
   if (check(H5Aexists(dset, kUnits), "cannot read " + what) > 0) {
     ds.units = read_string_attribute(dset, kUnits, where);
   }
+  if (check(H5Aexists(dset, kDescription), "cannot read " + what) > 0) {
+    ds.description = read_string_attribute(dset, kDescription, where);
+  }
+  ds.type = number_type(type.get());
   return ds;
 }
 
@@ -293,6 +304,7 @@ ControllerResult read_controller(hid_t group, const std::string& name, Visited& 
       if (cls == H5T_FLOAT || cls == H5T_INTEGER) {
         c.metrics.emplace_back(attr_name,
                                read_scalar_attribute<double>(attr.get(), H5T_NATIVE_DOUBLE, what));
+        if (cls == H5T_INTEGER) c.metric_types[attr_name] = number_type(type.get());
       }
     }
   }
@@ -358,6 +370,24 @@ ResultFile read_result_file(const std::string& path) {
     m.created_utc = read_string_attribute(r, "created_utc", "/");
     m.seed = read_scalar_attribute<std::uint64_t>(r, "seed", H5T_NATIVE_UINT64, "/");
     m.dt_s = read_scalar_attribute<double>(r, "dt", H5T_NATIVE_DOUBLE, "/");
+    // Newer attributes: absent from older files, read as empty.
+    if (check(H5Aexists(r, kCommandLine), "cannot read the root attributes") > 0) {
+      m.command_line = read_string_attribute(r, kCommandLine, "/");
+    }
+    if (check(H5Aexists(r, kIncludedFiles), "cannot read the root attributes") > 0) {
+      Hid paths_attr = open_attribute(r, kIncludedFiles, "/");
+      Hid texts_attr = open_attribute(r, kIncludedYaml, "/");
+      const std::vector<std::string> paths =
+          read_strings(paths_attr.get(), "attribute " + squote(kIncludedFiles) + " of '/'");
+      const std::vector<std::string> texts =
+          read_strings(texts_attr.get(), "attribute " + squote(kIncludedYaml) + " of '/'");
+      if (paths.size() != texts.size()) {
+        throw Failure("attributes " + squote(kIncludedFiles) + " and " + squote(kIncludedYaml) +
+                      " of '/': " + std::to_string(paths.size()) + " paths but " +
+                      std::to_string(texts.size()) + " texts");
+      }
+      for (std::size_t i = 0; i < paths.size(); ++i) m.included_files.emplace_back(paths[i], texts[i]);
+    }
 
     Visited visited;
     visit_once(r, "/", visited);

@@ -10,10 +10,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <mutex>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "io/atomic_file.hpp"
@@ -80,6 +84,69 @@ void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type,
                      H5Aclose, what);
   check(H5Awrite(attr.get(), mem_type, &value), what);
   attr.close(what);
+}
+
+/// `value` as an integer of type T, or a Failure naming `what` when T cannot hold it exactly
+/// (a fraction, NaN, out of range): counts are whole numbers below 2^53 in the double form.
+template <typename T>
+T exact_integer(double value, const std::string& what) {
+  constexpr double kLimit = 9223372036854775808.0;  // 2^63
+  const double low = std::is_signed<T>::value ? -kLimit : 0.0;
+  const double high = std::is_signed<T>::value ? kLimit : 2.0 * kLimit;
+  if (!(value >= low && value < high) || std::trunc(value) != value) {
+    throw Failure(what + ": " + std::to_string(value) + " is not an integer of the stored type");
+  }
+  return static_cast<T>(value);
+}
+
+/// The file and memory types of a NumberType.
+std::pair<hid_t, hid_t> hdf5_types(NumberType type) {
+  switch (type) {
+    case NumberType::kInt64: return {H5T_STD_I64LE, H5T_NATIVE_INT64};
+    case NumberType::kUInt64: return {H5T_STD_U64LE, H5T_NATIVE_UINT64};
+    case NumberType::kFloat64: break;
+  }
+  return {H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE};
+}
+
+/// Writes the scalar attribute `name` = value as `type`.
+void write_number_attribute(hid_t loc, const std::string& name, NumberType type, double value,
+                            const std::string& where) {
+  const auto [file_type, mem_type] = hdf5_types(type);
+  const std::string what = "attribute " + squote(name) + " of " + squote(where);
+  switch (type) {
+    case NumberType::kInt64:
+      write_scalar_attribute(loc, name, file_type, mem_type,
+                             exact_integer<std::int64_t>(value, what), where);
+      return;
+    case NumberType::kUInt64:
+      write_scalar_attribute(loc, name, file_type, mem_type,
+                             exact_integer<std::uint64_t>(value, what), where);
+      return;
+    case NumberType::kFloat64: break;
+  }
+  write_scalar_attribute(loc, name, file_type, mem_type, value, where);
+}
+
+/// Writes `values` into `dset` as `type` (converted exactly, see exact_integer).
+void write_values(hid_t dset, NumberType type, const std::vector<double>& values,
+                  const std::string& what) {
+  const hid_t mem_type = hdf5_types(type).second;
+  if (type == NumberType::kInt64 || type == NumberType::kUInt64) {
+    // One buffer of 64-bit words for either signedness (the memory type tells HDF5 which).
+    std::vector<std::uint64_t> words(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const std::string at = what + ", value " + std::to_string(i);
+      if (type == NumberType::kInt64) {
+        words[i] = static_cast<std::uint64_t>(exact_integer<std::int64_t>(values[i], at));
+      } else {
+        words[i] = exact_integer<std::uint64_t>(values[i], at);
+      }
+    }
+    check(H5Dwrite(dset, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, words.data()), what);
+    return;
+  }
+  check(H5Dwrite(dset, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), what);
 }
 
 /// Splits "leader/x" into {"leader", "x"}; rejects empty, "." and ".." components.
@@ -150,15 +217,14 @@ void write_dataset(hid_t controller_group, const std::string& controller, const 
   const hsize_t dims[2] = {static_cast<hsize_t>(ds.values.size() / cols),
                            static_cast<hsize_t>(cols)};
   Hid space = checked(H5Screate_simple(rank, dims, nullptr), H5Sclose, what);
-  Hid dset = checked(H5Dcreate2(loc, leaf.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                                ctx.dcpl.get(), H5P_DEFAULT),
+  Hid dset = checked(H5Dcreate2(loc, leaf.c_str(), hdf5_types(ds.type).first, space.get(),
+                                H5P_DEFAULT, ctx.dcpl.get(), H5P_DEFAULT),
                      H5Dclose, what);
-  if (!ds.values.empty()) {
-    check(H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                   ds.values.data()),
-          what);
-  }
+  if (!ds.values.empty()) write_values(dset.get(), ds.type, ds.values, what);
   write_string_attribute(dset.get(), kUnits, ds.units, ctx, where);
+  if (!ds.description.empty()) {
+    write_string_attribute(dset.get(), kDescription, ds.description, ctx, where);
+  }
   dset.close(what);
 }
 
@@ -220,7 +286,9 @@ void write_controller(hid_t file, const ControllerResult& result, const WriteCon
       throw Failure("controller " + squote(name) + ": metric " + squote(metric.first) +
                     " is given twice");
     }
-    write_scalar_attribute(group.get(), metric.first, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+    const auto type = result.metric_types.find(metric.first);
+    write_number_attribute(group.get(), metric.first,
+                           type == result.metric_types.end() ? NumberType::kFloat64 : type->second,
                            metric.second, name);
   }
   const int completed = result.completed ? 1 : 0;
@@ -277,6 +345,14 @@ std::vector<unsigned char> build_hdf5_image(const std::string& file_name, const 
     write_string_attribute(r, "created_utc", meta.created_utc, ctx, "/");
     write_scalar_attribute(r, "seed", H5T_STD_U64LE, H5T_NATIVE_UINT64, meta.seed, "/");
     write_scalar_attribute(r, "dt", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, meta.dt_s, "/");
+    write_string_attribute(r, kCommandLine, meta.command_line, ctx, "/");
+    std::vector<std::string> include_paths, include_texts;
+    for (const auto& [path, text] : meta.included_files) {
+      include_paths.push_back(path);
+      include_texts.push_back(text);
+    }
+    write_string_array_attribute(r, kIncludedFiles, include_paths, ctx, "/");
+    write_string_array_attribute(r, kIncludedYaml, include_texts, ctx, "/");
     for (const auto& [name, value] : meta.root_integers) {
       write_scalar_attribute(r, name, H5T_STD_I64LE, H5T_NATIVE_INT64, value, "/");
     }

@@ -70,6 +70,8 @@ struct IncludeChain {
   std::vector<std::string> canonical;
   std::vector<std::string> shown;
   std::vector<std::string> read;  // every include read, for LoadedScenario::include_files
+  fs::path top_dir;               // the top-level file's folder
+  std::vector<std::pair<std::string, std::string>> texts;  // LoadedScenario::included_texts
   std::string confine_to;         // non-empty: every include must lie in this folder tree
 };
 
@@ -128,6 +130,11 @@ Node resolve_includes(const std::string& text, const std::string& origin, const 
       chain.canonical.push_back(key);
       chain.shown.push_back(shown);
       chain.read.push_back(shown);
+      fs::path relative_to_top = full.lexically_relative(chain.top_dir);
+      if (relative_to_top.empty()) relative_to_top = full;  // another root: as resolved
+      bool seen = false;
+      for (const auto& entry : chain.texts) seen = seen || entry.first == relative_to_top.string();
+      if (!seen) chain.texts.emplace_back(relative_to_top.string(), *included);
       Node child = resolve_includes(*included, shown, full.parent_path(), chain);
       chain.canonical.pop_back();
       chain.shown.pop_back();
@@ -233,6 +240,7 @@ LoadedScenario load_scenario_from_string(const std::string& text, const std::str
   if (confine_includes) chain.confine_to = canonical_key(base_dir.empty() ? "." : base_dir);
   chain.canonical.push_back(canonical_key(fs::path(base_dir) / fs::path(origin).filename()));
   chain.shown.push_back(origin);
+  chain.top_dir = base_dir.empty() ? fs::path(".") : fs::path(base_dir).lexically_normal();
   Node root = resolve_includes(text, origin, fs::path(base_dir), chain);
   for (const std::string& override_text : overrides) apply_override(root, override_text);
 
@@ -242,6 +250,7 @@ LoadedScenario load_scenario_from_string(const std::string& text, const std::str
   loaded.resolved_yaml = to_yaml(loaded.scenario);
   collect_key_locations(root, "", loaded.key_locations);
   loaded.include_files = std::move(chain.read);
+  loaded.included_texts = std::move(chain.texts);
   loaded.tree = std::move(root);
   return loaded;
 }

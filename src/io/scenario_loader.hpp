@@ -6,6 +6,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/errors.hpp"
@@ -23,6 +24,9 @@ struct LoadedScenario {
   std::map<std::string, std::string> key_locations;
   /// Every include file read (as resolved, outermost first); the top-level file is not here.
   std::vector<std::string> include_files;
+  /// Every include file once, in the order first read: {its path relative to the top-level
+  /// file's folder (as resolved when on another root), its text as read}.
+  std::vector<std::pair<std::string, std::string>> included_texts;
   /// The merged tree the scenario was read from (Monte Carlo runs set their draws in it).
   yaml::Node tree;
 

@@ -1,13 +1,20 @@
 #pragma once
 // What a run produces, in a form the result writer stores without knowing the simulation:
-// named float64 datasets with units, and named scalar attributes (docs/result-format.md).
+// named datasets with units and a description, and named scalar attributes
+// (docs/result-format.md). Values are held as double; counts, codes and seeds are stored as
+// integers (NumberType), exact since they are integers below 2^53.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace formation {
+
+/// How a dataset or metric is stored in the file: float64, or (counts, codes) int64, or (seeds)
+/// uint64. The writer refuses a value an integer type cannot hold exactly.
+enum class NumberType { kFloat64, kInt64, kUInt64 };
 
 /// One dataset under /<controller>/, e.g. path "leader/x", units "m". 1-D unless cols > 1, in
 /// which case values holds rows x cols in row-major order (model_set/weights is K x S).
@@ -16,6 +23,8 @@ struct Dataset {
   std::string units;
   std::vector<double> values;
   int cols = 1;
+  std::string description{};  // one sentence, the attribute `description` (none when empty)
+  NumberType type = NumberType::kFloat64;
 };
 
 /// A named scalar attribute.
@@ -26,6 +35,8 @@ struct ControllerResult {
   bool completed = false;
   std::string status_text;   // "ok", or why the run stopped early
   std::vector<Attribute> metrics;  // attributes of the group, in a fixed order
+  /// The metrics stored as other than float64 (counts), by name; absent names are float64.
+  std::map<std::string, NumberType> metric_types;
   std::vector<Dataset> datasets;
   /// Names of the solver status codes (index = code), stored as the attribute "status_names" of
   /// the group's "solver" subgroup.
@@ -41,6 +52,11 @@ struct RunMetadata {
   std::string created_utc;     // ISO 8601
   std::uint64_t seed = 0;
   double dt_s = 0.0;
+  /// The command line that made the file, argv joined with POSIX shell quoting (empty: none).
+  std::string command_line;
+  /// Every file the scenario included, as {path relative to the scenario file's folder, text as
+  /// read}, in the order read (each file once).
+  std::vector<std::pair<std::string, std::string>> included_files;
   /// More integer attributes of the root, in order (monte_carlo_runs, docs/monte-carlo.md).
   std::vector<std::pair<std::string, std::int64_t>> root_integers;
 };

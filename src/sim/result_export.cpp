@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "qp/qp_problem.hpp"
+#include "sim/result_datasets.hpp"
 
 namespace formation {
 
@@ -25,51 +26,56 @@ ControllerResult to_controller_result(const Scenario& scenario, const ClosedLoop
   out.status_text = run.status_text;
   out.metrics = metric_attributes(metrics);
   out.status_names = qp_status_names();
-  out.datasets = {
-      {"time", "s", r.time_s},
-      {"leader/x", "m", r.leader_x_m},
-      {"leader/y", "m", r.leader_y_m},
-      {"leader/heading", "rad", r.leader_heading_rad},
-      {"leader/speed", "m/s", r.leader_speed_mps},
-      {"follower/x", "m", r.follower_x_m},
-      {"follower/y", "m", r.follower_y_m},
-      {"follower/heading", "rad", r.follower_heading_rad},
-      {"relative/x", "m", r.relative_x_m},
-      {"relative/y", "m", r.relative_y_m},
-      {"relative/heading_error", "rad", r.heading_error_rad},
-      {"relative_measured/x", "m", r.measured_x_m},
-      {"relative_measured/y", "m", r.measured_y_m},
-      {"reference/x", "m", r.reference_x_m},
-      {"reference/y", "m", r.reference_y_m},
-      {"command/speed", "m/s", r.command_speed_mps},
-      {"command/turn_rate", "rad/s", r.command_turn_rate_rps},
-      {"solver/solve_time_us", "us", r.solve_time_us},
-      {"solver/qp_time_us", "us", r.qp_time_us},
-      {"solver/iterations", "1", r.iterations},
-      {"solver/status", "1", r.status},
-      {"solver/objective", "m^2", r.objective},
-      {"correction/x", "m", r.correction_x_m},
-      {"correction/y", "m", r.correction_y_m},
+  out.metric_types = metric_types(ResultGroup::kController);
+  const auto add = [&out](const char* path, const std::vector<double>& values, int cols = 1) {
+    out.datasets.push_back(make_dataset(ResultGroup::kController, path, values, cols));
   };
+  add("time", r.time_s);
+  add("leader/x", r.leader_x_m);
+  add("leader/y", r.leader_y_m);
+  add("leader/heading", r.leader_heading_rad);
+  add("leader/speed", r.leader_speed_mps);
+  add("follower/x", r.follower_x_m);
+  add("follower/y", r.follower_y_m);
+  add("follower/heading", r.follower_heading_rad);
+  add("relative/x", r.relative_x_m);
+  add("relative/y", r.relative_y_m);
+  add("relative/heading_error", r.heading_error_rad);
+  add("relative_measured/x", r.measured_x_m);
+  add("relative_measured/y", r.measured_y_m);
+  add("reference/x", r.reference_x_m);
+  add("reference/y", r.reference_y_m);
+  // The time of each command sample: command k is applied over [t_k, t_k+1).
+  const std::size_t steps = std::min(r.command_speed_mps.size(), r.time_s.size());
+  add("command/time", std::vector<double>(r.time_s.begin(), r.time_s.begin() + steps));
+  add("command/speed", r.command_speed_mps);
+  add("command/turn_rate", r.command_turn_rate_rps);
+  add("solver/solve_time_us", r.solve_time_us);
+  add("solver/qp_time_us", r.qp_time_us);
+  add("solver/iterations", r.iterations);
+  add("solver/status", r.status);
+  add("solver/objective", r.objective);
+  add("correction/x", r.correction_x_m);
+  add("correction/y", r.correction_y_m);
   if (!scenario.events.empty()) {
-    out.datasets.push_back({"target/x", "m", r.target_x_m});
-    out.datasets.push_back({"target/y", "m", r.target_y_m});
+    add("target/x", r.target_x_m);
+    add("target/y", r.target_y_m);
   }
   if (scenario.plant.speed_time_constant_s > 0.0 || scenario.plant.turn_rate_time_constant_s > 0.0) {
-    out.datasets.push_back({"follower/speed", "m/s", r.follower_speed_mps});
-    out.datasets.push_back({"follower/turn_rate", "rad/s", r.follower_turn_rate_rps});
+    add("follower/speed", r.follower_speed_mps);
+    add("follower/turn_rate", r.follower_turn_rate_rps);
   }
   if (run.kind == ControllerKind::kMmpc) {
-    Dataset time{"model_set/time", "s", {}}, x{"model_set/x", "m", {}}, y{"model_set/y", "m", {}};
+    std::vector<double> time, x, y;
     for (const CharacteristicPoint& p : run.model_points) {
-      time.values.push_back(p.time_s);
-      x.values.push_back(p.position_m.x());
-      y.values.push_back(p.position_m.y());
+      time.push_back(p.time_s);
+      x.push_back(p.position_m.x());
+      y.push_back(p.position_m.y());
     }
-    out.datasets.push_back(time);
-    out.datasets.push_back(x);
-    out.datasets.push_back(y);
-    out.datasets.push_back({"model_set/weights", "1", r.weights, run.num_models});
+    add("model_set/time", time);
+    add("model_set/x", x);
+    add("model_set/y", y);
+    add("model_set/weights", r.weights, run.num_models);
   }
   return out;
 }
@@ -115,11 +121,12 @@ std::vector<ControllerResult> to_controller_results(const Scenario& scenario,
                       &run.followers[i].record.follower_y_m});
   }
   std::vector<double> time(first.time_s.begin(), first.time_s.begin() + samples);
-  formation.datasets.push_back({"time", "s", time});
+  formation.datasets.push_back(make_dataset(ResultGroup::kFormation, "time", time));
   double min_separation = std::numeric_limits<double>::infinity();
   for (std::size_t a = 0; a < tracks.size(); ++a) {
     for (std::size_t b = a + 1; b < tracks.size(); ++b) {
-      Dataset d{"separation/" + tracks[a].name + "-" + tracks[b].name, "m", {}};
+      Dataset d = make_dataset(ResultGroup::kFormation,
+                               "separation/" + tracks[a].name + "-" + tracks[b].name, {});
       d.values.resize(samples);
       for (std::size_t k = 0; k < samples; ++k) {
         d.values[k] = std::hypot((*tracks[a].x)[k] - (*tracks[b].x)[k],
@@ -132,6 +139,7 @@ std::vector<ControllerResult> to_controller_results(const Scenario& scenario,
   if (samples == 0) min_separation = std::numeric_limits<double>::quiet_NaN();
   formation.metrics = {{"min_separation_m", min_separation},
                        {"num_followers", static_cast<double>(run.followers.size())}};
+  formation.metric_types = metric_types(ResultGroup::kFormation);
   out.push_back(std::move(formation));
 
   for (std::size_t i = 0; i < run.followers.size(); ++i) {

@@ -28,6 +28,13 @@ foreach(golden_file ${golden_files})
   set_tests_properties(golden_diff_${case} PROPERTIES LABELS "golden" TIMEOUT 120
                        FIXTURES_REQUIRED golden_fresh)
 endforeach()
+# A file of the previous layout (float counts, no descriptions) read by compare and diff, and
+# every value of it found in the fresh run of the same case.
+add_test(NAME golden_old_layout
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/old_layout_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR} ${fresh_dir})
+set_tests_properties(golden_old_layout PROPERTIES LABELS "golden" TIMEOUT 120
+                     FIXTURES_REQUIRED golden_fresh)
 add_test(NAME golden_verdicts
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_verdicts.sh $<TARGET_FILE:formation-sim>
                  ${fresh_dir} ${golden_dir})

@@ -32,9 +32,23 @@ timing = ("solve_time", "qp_time")
 for n in names:
     if any(t in n for t in timing): continue
     assert np.array_equal(a[n][()], b[n][()], equal_nan=True), n
-for k in a.attrs:
-    if k != "created_utc": assert a.attrs[k] == b.attrs[k], k
+for k in a.attrs:  # the command lines differ by --jobs and -o, by design
+    if k not in ("created_utc", "command_line"): assert np.array_equal(a.attrs[k], b.attrs[k]), k
 assert a.attrs["monte_carlo_runs"] == 6
+PY
+
+# Every dataset described; seeds uint64, per-run counts int64, the run counts integers.
+expect_exit 0 "descriptions and integer types in the Monte Carlo file" -- $py - j1.h5 <<'PY'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1]); mc = f["monte_carlo"]
+f.visititems(lambda n, o: isinstance(o, h5py.Dataset) and (
+    str(o.attrs.get("description", "")).endswith(".") or sys.exit(f"{n}: no description")))
+assert mc["seed"].dtype == np.uint64, mc["seed"].dtype
+for c in ("smpc", "mmpc"):
+    assert mc[c]["qp_failures"].dtype == np.int64 and mc[c]["completed"].dtype == np.int64, c
+    assert mc[c]["iae_m_s"].dtype == np.float64, c
+assert isinstance(mc.attrs["runs_completed"], np.int64) and mc.attrs["runs_completed"] == 6
+assert isinstance(mc.attrs["first_seed"], np.uint64)
 PY
 
 # Pairing: run i's initial state and first noise sample are the same for both controllers,

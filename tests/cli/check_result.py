@@ -5,8 +5,14 @@
   check_result.py same FILE_A FILE_B          identical data, timing figures and created_utc aside
   check_result.py noise_free FILE             relative_measured equals relative (noise 0)
   check_result.py attr FILE NAME              print a root attribute
+  check_result.py command_line FILE ARG...    the command_line attribute, split as a POSIX shell
+                                              does (shlex), is argv[0] followed by ARG...
+  check_result.py includes FILE BASE PATH...  included_files are PATH... (relative to BASE) and
+                                              included_yaml their texts as on disk
 Exits 1 with a message on the first mismatch.
 """
+import os
+import shlex
 import sys
 
 import h5py
@@ -24,7 +30,10 @@ METRICS = ["settle_time_s", "iae_m_s", "final_error_m", "rms_steady_m", "oversho
            "qp_iterations_max"] + [f"{w}_{s}_us" for w in ("solve_time", "qp_time")
                                    for s in ("mean", "p50", "p95", "p99", "max")]
 ROOT_ATTRS = ["format", "scenario_name", "scenario_yaml", "resolved_yaml", "version",
-              "dependencies", "created_utc", "seed", "dt"]
+              "dependencies", "created_utc", "seed", "dt", "command_line", "included_files",
+              "included_yaml"]
+INTEGER_SERIES = {"solver/iterations", "solver/status"}     # int64 (counts, codes)
+INTEGER_METRICS = {"qp_failures", "qp_iterations_max", "num_models", "completed"}
 TIMING = {"solver/solve_time_us", "solver/qp_time_us"}
 
 
@@ -42,14 +51,26 @@ def check_group(g, c, dt):
         if name not in g:
             fail(f"{c}/{name} missing")
         d = g[name]
-        if d.dtype != np.float64 or "units" not in d.attrs:
+        dtype = np.int64 if name in INTEGER_SERIES else np.float64
+        if d.dtype != dtype or "units" not in d.attrs:
             fail(f"{c}/{name}: dtype {d.dtype}, attrs {list(d.attrs)}")
         want = k_plus_1 if name in SAMPLE_SERIES else k_plus_1 - 1
         if d.shape != (want,):
             fail(f"{c}/{name}: shape {d.shape}, expected ({want},)")
+    def every_dataset(name, obj):
+        if isinstance(obj, h5py.Dataset):
+            text = obj.attrs.get("description")
+            if not isinstance(text, str) or not text.endswith(".") or len(text) > 100:
+                fail(f"{c}/{name}: description {text!r} (one short sentence expected)")
+    g.visititems(every_dataset)
+    if "command/time" not in g or not np.array_equal(g["command/time"][:], g["time"][:-1]):
+        fail(f"{c}/command/time is not the time of the K command samples")
     for m in METRICS + ["completed", "num_models"]:
         if m not in g.attrs:
             fail(f"{c}: metric attribute {m} missing")
+        integer = isinstance(g.attrs[m], np.integer)
+        if integer != (m in INTEGER_METRICS):
+            fail(f"{c}@{m}: type {type(g.attrs[m]).__name__}")
     if int(g.attrs["completed"]) != 1:
         fail(f"{c}: completed = {g.attrs['completed']}")
     names = list(g["solver"].attrs["status_names"])
@@ -87,6 +108,27 @@ def layout(path, controllers):
     print(f"layout ok: {path} ({', '.join(controllers)})")
 
 
+def command_line(path, args):
+    with h5py.File(path, "r") as f:
+        words = shlex.split(f.attrs["command_line"])
+    if words[1:] != args or not words[0].endswith("formation-sim"):
+        fail(f"command_line splits to {words}, expected formation-sim then {args}")
+    print(f"command_line ok: {len(words)} words")
+
+
+def includes(path, base, files):
+    with h5py.File(path, "r") as f:
+        paths = [str(p) for p in f.attrs["included_files"]]
+        texts = [str(t) for t in f.attrs["included_yaml"]]
+    if paths != files:
+        fail(f"included_files {paths}, expected {files}")
+    for p, t in zip(paths, texts):
+        with open(os.path.join(base, p), encoding="utf-8") as src:
+            if src.read() != t:
+                fail(f"included_yaml of {p} differs from the file")
+    print(f"includes ok: {paths}")
+
+
 def followers(path, controllers, names):
     """The `followers:` layout: /<controller> with the pairwise separations, recomputed here
     from the aircraft positions, and /<controller>/<follower> each with the per-controller
@@ -122,6 +164,11 @@ def followers(path, controllers, names):
                 fail(f"{c}: min_separation_m {g.attrs['min_separation_m']} != {smallest}")
             if int(g.attrs["completed"]) != 1 or int(g.attrs["num_followers"]) != len(names):
                 fail(f"{c}: completed/num_followers attributes")
+            if not isinstance(g.attrs["num_followers"], np.integer):
+                fail(f"{c}: num_followers is not stored as an integer")
+            for key in ["time"] + [f"separation/{k}" for k in g["separation"].keys()]:
+                if not str(g[key].attrs.get("description", "")).endswith("."):
+                    fail(f"{c}/{key}: no description")
     print(f"followers ok: {path} ({', '.join(controllers)}; {', '.join(names)})")
 
 
@@ -162,7 +209,7 @@ def attr_equal(x, y):
 def same(a, b):
     with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
         for attr in ROOT_ATTRS:
-            if attr != "created_utc" and fa.attrs[attr] != fb.attrs[attr]:
+            if attr != "created_utc" and not attr_equal(fa.attrs[attr], fb.attrs[attr]):
                 fail(f"root attribute {attr} differs")
         names_a, names_b = [], []
         fa.visit(names_a.append)
@@ -208,6 +255,10 @@ if __name__ == "__main__":
         same(sys.argv[2], sys.argv[3])
     elif cmd == "noise_free":
         noise_free(sys.argv[2])
+    elif cmd == "command_line":
+        command_line(sys.argv[2], sys.argv[3:])
+    elif cmd == "includes":
+        includes(sys.argv[2], sys.argv[3], sys.argv[4:])
     elif cmd == "attr":
         with h5py.File(sys.argv[2], "r") as f:
             print(f.attrs[sys.argv[3]])

@@ -14,11 +14,23 @@ source "$src/tests/cli_checks.sh"  # passed/failed, ok, bad, expect_exit, expect
 expect_exit 0 "run paper_turn" -- "$exe" run "$src/scenarios/paper_turn.yaml" -o out.h5
 if $check layout out.h5 smpc mmpc; then ok "layout of out.h5"; else bad "layout of out.h5"; fi
 grep -q "mmpc" out.txt && grep -q "settle_s" out.txt && ok "summary table printed" || bad "summary table"
+# The command line (argv, shell-quoted) and every included file's text, by its path relative to
+# the scenario's folder; nested includes too (a.yaml -> sub/b.yaml -> ../configs/paper.yaml).
+if $check includes out.h5 "$src/scenarios" ../configs/paper.yaml; then ok "included file stored"; else bad "included file stored"; fi
+mkdir -p "nest/sub"
+printf 'include: [../configs/paper.yaml]\nmpc: {horizon: 5}\n' >nest/sub/b.yaml
+mkdir -p configs nest/configs && cp "$src/configs/paper.yaml" nest/configs/paper.yaml
+printf 'include: [sub/b.yaml, configs/paper.yaml]\nname: nested\nduration: 5\nleader: {position: [0, 0], heading: 0}\nfollower: {relative: [-20, -20]}\nformation: {target: [-10, -10]}\n' >nest/a.yaml
+expect_exit 0 "run nested includes" -- "$exe" run nest/a.yaml -o "it's here.h5" --set 'name=two words' --quiet
+if $check includes "it's here.h5" nest sub/b.yaml configs/paper.yaml; then ok "nested includes stored once each"; else bad "nested includes"; fi
+if $check command_line "it's here.h5" run nest/a.yaml -o "it's here.h5" --set 'name=two words' --quiet; then
+  ok "command_line round-trips through shell quoting"; else bad "command_line"; fi
 if h5dump -H out.h5 >/dev/null 2>&1; then ok "h5dump reads it"; else bad "h5dump cannot read out.h5"; fi
 
-# 2. Same scenario, same seed: identical data (timing figures aside).
-"$exe" run "$src/scenarios/paper_turn.yaml" -o again.h5 --quiet
-if $check same out.h5 again.h5; then ok "same seed, same data"; else bad "same seed, same data"; fi
+# 2. Same command (scenario, seed, -o), run in another folder: identical data (timing figures
+# and created_utc aside), the command line included.
+mkdir -p again && (cd again && "$exe" run "$src/scenarios/paper_turn.yaml" -o out.h5 >/dev/null)
+if $check same out.h5 again/out.h5; then ok "same seed, same data"; else bad "same seed, same data"; fi
 
 # 3. --set and noise-free runs.
 expect_exit 0 "run with --set" -- "$exe" run "$src/scenarios/paper_turn.yaml" -o set.h5 \

@@ -3,9 +3,10 @@
 
 usage: results_check_h5.py RESULT.h5 EXPECT.json
 
-EXPECT.json (written by tests/io/results_file_test.cpp) holds the root strings, seed, dt, and per
-controller: completed, status_text, metrics [[name, value]...], status_names, and datasets
-[{path, units, shape, values}]. Values are compared exactly (NaN equals NaN). Prints every
+EXPECT.json (written by tests/io/results_file_test.cpp) holds the root strings, command_line,
+included_files [[path, text]...], seed, dt, and per controller: completed, status_text, metrics
+[[name, value, dtype]...], status_names, and datasets [{path, units, description, dtype, shape,
+values}] (dtype float64, int64 or uint64; no description attribute when it is empty). Values are compared exactly (NaN equals NaN). Prints every
 mismatch and exits 1, or prints OK.
 """
 import json
@@ -30,7 +31,8 @@ def main(h5_path, json_path):
 
     with h5py.File(h5_path, "r") as f:
         root = f.attrs
-        expected_root = set(want["strings"]) | {"seed", "dt"}
+        expected_root = set(want["strings"]) | {"seed", "dt", "command_line", "included_files",
+                                                "included_yaml"}
         check(set(root.keys()) == expected_root,
               f"root attributes {sorted(root.keys())}, expected {sorted(expected_root)}")
         for name, value in want["strings"].items():
@@ -38,6 +40,12 @@ def main(h5_path, json_path):
             check(isinstance(got, str), f"root attribute {name}: {type(got).__name__}, expected str")
             check(got == value, f"root attribute {name} differs "
                                 f"({len(got or '')} vs {len(value)} characters)")
+        check(root.get("command_line") == want["command_line"],
+              f"command_line {root.get('command_line')!r}, expected {want['command_line']!r}")
+        paths = [str(x) for x in np.asarray(root.get("included_files"), dtype=object).ravel()]
+        texts = [str(x) for x in np.asarray(root.get("included_yaml"), dtype=object).ravel()]
+        check([list(t) for t in zip(paths, texts)] == want["included_files"] and
+              len(paths) == len(texts), f"included_files {paths} (or their texts) differ")
         seed = root.get("seed")
         check(isinstance(seed, np.uint64), f"seed: {type(seed).__name__}, expected numpy.uint64")
         check(int(seed) == want["seed"], f"seed {seed}, expected {want['seed']}")
@@ -57,10 +65,10 @@ def main(h5_path, json_path):
             expected_attrs = {m[0] for m in c["metrics"]} | {"completed", "status_text"}
             check(set(attrs.keys()) == expected_attrs,
                   f"/{name} attributes {sorted(attrs.keys())}, expected {sorted(expected_attrs)}")
-            for metric, value in c["metrics"]:
+            for metric, value, dtype in c["metrics"]:
                 got = attrs.get(metric)
-                check(isinstance(got, np.float64),
-                      f"/{name}@{metric}: {type(got).__name__}, expected numpy.float64")
+                check(type(got) is np.dtype(dtype).type,
+                      f"/{name}@{metric}: {type(got).__name__}, expected numpy.{dtype}")
                 check(got is not None and same_number(float(got), value),
                       f"/{name}@{metric} = {got}, expected {value}")
             completed = attrs.get("completed")
@@ -95,12 +103,23 @@ def main(h5_path, json_path):
                 if not isinstance(ds, h5py.Dataset):
                     errors.append(f"{where}: missing dataset")
                     continue
-                check(ds.dtype == np.float64, f"{where}: dtype {ds.dtype}, expected float64")
+                check(ds.dtype == np.dtype(d["dtype"]),
+                      f"{where}: dtype {ds.dtype}, expected {d['dtype']}")
+                description = ds.attrs.get("description")
+                if d["description"]:
+                    check(description == d["description"],
+                          f"{where}@description = {description!r}, expected {d['description']!r}")
+                else:
+                    check(description is None, f"{where}@description present: {description!r}")
                 check(list(ds.shape) == d["shape"], f"{where}: shape {ds.shape}, expected {d['shape']}")
                 units = ds.attrs.get("units")
                 check(isinstance(units, str) and units == d["units"],
                       f"{where}@units = {units!r}, expected {d['units']!r}")
                 values = ds[()].ravel()
+                if values.dtype.kind in "iu":  # integers: exact as Python ints
+                    check([int(v) for v in values] == [int(v) for v in d["values"]],
+                          f"{where}: values differ")
+                    continue
                 expected = np.array(d["values"], dtype=np.float64)
                 check(values.shape == expected.shape
                       and np.array_equal(values, expected, equal_nan=True)

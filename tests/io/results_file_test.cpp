@@ -131,6 +131,9 @@ RunMetadata sample_metadata() {
   m.created_utc = "2024-05-01T12:34:56Z";
   m.seed = 18446744073709551557ULL;  // > 2^63: must survive as unsigned 64-bit
   m.dt_s = 0.1;
+  m.command_line = "formation-sim run 'my scenario.yaml' --set 'name=it'\\''s' -o x.h5";
+  m.included_files = {{"../configs/paper.yaml", long_yaml("include", 70 * 1024)},
+                      {"nested/\xc3\xbc.yaml", "mpc:\n  horizon: 5\n"}};
   return m;
 }
 
@@ -141,7 +144,9 @@ ControllerResult full_controller(const std::string& name, bool with_model_set) {
   c.completed = true;
   c.status_text = "ok";
   c.metrics = {{"iae", 12.5}, {"ise", 1.0 / 3.0}, {"settle_time", kNaN},
-               {"max_error", 1e-300}, {"solve_time_max_us", 5e-324}};
+               {"max_error", 1e-300}, {"solve_time_max_us", 5e-324}, {"qp_failures", 3.0},
+               {"first_seed", 9007199254740992.0}};
+  c.metric_types = {{"qp_failures", NumberType::kInt64}, {"first_seed", NumberType::kUInt64}};
   c.status_names = {"optimal", "infeasible", "max_iterations", "numerical_error"};
   std::vector<double> time(static_cast<std::size_t>(k1));
   for (int i = 0; i < k1; ++i) time[static_cast<std::size_t>(i)] = 0.1 * i;
@@ -157,6 +162,16 @@ ControllerResult full_controller(const std::string& name, bool with_model_set) {
   c.datasets.push_back({"command/turn_rate", "rad/s", series(kSteps, 3.5), 1});
   c.datasets.push_back({"solver/solve_time_us", "us", series(kSteps, 4.0), 1});
   c.datasets.push_back({"solver/status", "", std::vector<double>(kSteps, 0.0), 1});
+  c.datasets.back().type = NumberType::kInt64;
+  c.datasets.back().description = "Status code of the step.";
+  std::vector<double> iterations(static_cast<std::size_t>(kSteps));
+  for (int i = 0; i < kSteps; ++i) iterations[static_cast<std::size_t>(i)] = (i * 7) % 5 - 1.0;
+  iterations[1] = -9007199254740992.0;  // -2^53: still exact
+  c.datasets.push_back({"solver/iterations", "1", iterations, 1, "Iterations of the step.",
+                        NumberType::kInt64});
+  c.datasets.push_back({"seeds", "", {0.0, 1.0, 18446744073709549568.0}, 1,
+                        "A uint64 column (the largest double below 2^64).", NumberType::kUInt64});
+  c.datasets[0].description = "Sample time t_k = k dt, with UTF-8: \xc3\xbc.";
   if (with_model_set) {
     c.datasets.push_back({"model_set/time", "s", {0.0, 1.5, 3.0}, 1});
     std::vector<double> w(static_cast<std::size_t>(kSteps * kPoints));
@@ -251,6 +266,8 @@ void expect_same_result(const RunMetadata& meta, const std::vector<ControllerRes
   EXPECT_EQ(actual.metadata.created_utc, meta.created_utc);
   EXPECT_EQ(actual.metadata.seed, meta.seed);
   EXPECT_EQ(bits(actual.metadata.dt_s), bits(meta.dt_s));
+  EXPECT_EQ(actual.metadata.command_line, meta.command_line);
+  EXPECT_EQ(actual.metadata.included_files, meta.included_files);
   ASSERT_EQ(actual.controllers.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const ControllerResult& e = expected[i];
@@ -260,6 +277,7 @@ void expect_same_result(const RunMetadata& meta, const std::vector<ControllerRes
     EXPECT_EQ(a.completed, e.completed);
     EXPECT_EQ(a.status_text, e.status_text);
     EXPECT_EQ(a.status_names, e.status_names);
+    EXPECT_EQ(a.metric_types, e.metric_types);
     ASSERT_EQ(a.metrics.size(), e.metrics.size());
     for (std::size_t m = 0; m < e.metrics.size(); ++m) {
       EXPECT_EQ(a.metrics[m].first, e.metrics[m].first);
@@ -271,6 +289,8 @@ void expect_same_result(const RunMetadata& meta, const std::vector<ControllerRes
       EXPECT_EQ(a.datasets[d].path, e.datasets[d].path);  // same order as written
       EXPECT_EQ(a.datasets[d].units, e.datasets[d].units);
       EXPECT_EQ(a.datasets[d].cols, e.datasets[d].cols);
+      EXPECT_EQ(a.datasets[d].description, e.datasets[d].description);
+      EXPECT_TRUE(a.datasets[d].type == e.datasets[d].type);
       EXPECT_TRUE(same_doubles(e.datasets[d].values, a.datasets[d].values));
     }
   }
@@ -354,6 +374,30 @@ TEST_F(ResultFileTest, GoldenSingleFollowerFilesRewriteByteIdentical) {
   }
 }
 
+/// A file of the layout before descriptions, command/time, command_line, included_* and integer
+/// counts (the golden file as it was, kept in tests/analysis/fixtures) reads as before: counts
+/// as float64 values, the newer attributes empty.
+TEST_F(ResultFileTest, OldLayoutFileReads) {
+  const fs::path old = fs::path(FORMATION_RESULTS_CHECKER).parent_path().parent_path() /
+                       "analysis" / "fixtures" / "old_layout_paper_straight_noise_free.h5";
+  const ResultFile in = read_result_file(old.string());
+  EXPECT_TRUE(in.metadata.command_line.empty());
+  EXPECT_TRUE(in.metadata.included_files.empty());
+  ASSERT_EQ(in.controllers.size(), 2u);
+  for (const ControllerResult& c : in.controllers) {
+    SCOPED_TRACE(c.controller);
+    EXPECT_TRUE(c.metric_types.empty());
+    bool has_failures = false;
+    for (const Attribute& m : c.metrics) has_failures = has_failures || m.first == "qp_failures";
+    EXPECT_TRUE(has_failures);
+    for (const Dataset& d : c.datasets) {
+      EXPECT_TRUE(d.description.empty()) << d.path;
+      EXPECT_TRUE(d.type == NumberType::kFloat64) << d.path;
+      EXPECT_NE(d.path, "command/time");
+    }
+  }
+}
+
 TEST_F(ResultFileTest, NoControllersIsAValidFile) {
   const RunMetadata meta = sample_metadata();
   write_result_file(path("empty.h5"), meta, {});
@@ -429,7 +473,8 @@ std::set<std::string> h5dump_paths(const std::string& dump) {
 std::set<std::string> expected_paths(const std::vector<ControllerResult>& controllers) {
   std::set<std::string> p = {"/"};
   for (const char* a : {"format", "scenario_name", "scenario_yaml", "resolved_yaml", "version",
-                        "dependencies", "created_utc", "seed", "dt"}) {
+                        "dependencies", "created_utc", "seed", "dt", "command_line",
+                        "included_files", "included_yaml"}) {
     p.insert(std::string("/@") + a);
   }
   for (const ControllerResult& c : controllers) {
@@ -452,6 +497,7 @@ std::set<std::string> expected_paths(const std::vector<ControllerResult>& contro
       }
       p.insert(g + "/" + d.path);
       p.insert(g + "/" + d.path + "@units");
+      if (!d.description.empty()) p.insert(g + "/" + d.path + "@description");
     }
   }
   return p;
@@ -471,6 +517,7 @@ TEST_F(ResultFileTest, H5dumpListsEveryGroupDatasetAndAttribute) {
   // Types and shapes as h5dump prints them.
   EXPECT_THAT(dump, HasSubstr("DATATYPE  H5T_IEEE_F64LE"));
   EXPECT_THAT(dump, HasSubstr("DATATYPE  H5T_STD_U64LE"));
+  EXPECT_THAT(dump, HasSubstr("DATATYPE  H5T_STD_I64LE"));
   EXPECT_THAT(dump, HasSubstr("DATASPACE  SIMPLE { ( 40, 3 ) / ( 40, 3 ) }"));  // weights K x S
   EXPECT_THAT(dump, HasSubstr("DATASPACE  SIMPLE { ( 0, 3 ) / ( 0, 3 ) }"));    // stopped at once
   EXPECT_THAT(dump, HasSubstr("CSET H5T_CSET_UTF8;"));
@@ -532,6 +579,15 @@ void json_number(std::ostream& out, double x) {
   }
 }
 
+const char* dtype_name(NumberType type) {
+  switch (type) {
+    case NumberType::kInt64: return "int64";
+    case NumberType::kUInt64: return "uint64";
+    case NumberType::kFloat64: break;
+  }
+  return "float64";
+}
+
 void write_expectations(const std::string& json_path, const RunMetadata& m,
                         const std::vector<ControllerResult>& controllers) {
   std::ofstream out(json_path, std::ios::binary);
@@ -547,7 +603,17 @@ void write_expectations(const std::string& json_path, const RunMetadata& m,
     out << ": ";
     json_string(out, strings[i].second);
   }
-  out << "}, \"seed\": " << m.seed << ", \"dt\": ";
+  out << "}, \"command_line\": ";
+  json_string(out, m.command_line);
+  out << ", \"included_files\": [";
+  for (std::size_t i = 0; i < m.included_files.size(); ++i) {
+    out << (i > 0 ? ", [" : "[");
+    json_string(out, m.included_files[i].first);
+    out << ", ";
+    json_string(out, m.included_files[i].second);
+    out << "]";
+  }
+  out << "], \"seed\": " << m.seed << ", \"dt\": ";
   json_number(out, m.dt_s);
   out << ", \"controllers\": [";
   for (std::size_t i = 0; i < controllers.size(); ++i) {
@@ -564,7 +630,9 @@ void write_expectations(const std::string& json_path, const RunMetadata& m,
       json_string(out, c.metrics[k].first);
       out << ", ";
       json_number(out, c.metrics[k].second);
-      out << "]";
+      const auto type = c.metric_types.find(c.metrics[k].first);
+      out << ", \"" << (type == c.metric_types.end() ? "float64" : dtype_name(type->second))
+          << "\"]";
     }
     out << "], \"status_names\": [";
     for (std::size_t k = 0; k < c.status_names.size(); ++k) {
@@ -579,6 +647,9 @@ void write_expectations(const std::string& json_path, const RunMetadata& m,
       json_string(out, d.path);
       out << ", \"units\": ";
       json_string(out, d.units);
+      out << ", \"description\": ";
+      json_string(out, d.description);
+      out << ", \"dtype\": \"" << dtype_name(d.type) << "\"";
       const std::size_t cols = static_cast<std::size_t>(d.cols);
       out << ", \"shape\": [" << d.values.size() / cols;
       if (d.cols > 1) out << ", " << cols;
@@ -675,6 +746,22 @@ TEST_F(ResultFileTest, InvalidContentIsAnIoErrorNamingIt) {
   cs = sample_controllers();
   cs[0].metrics.push_back({"iae", 1.0});
   expect_error(cs, "metric 'iae' is given twice");
+  // Integer types hold whole numbers only: a fraction, NaN or an out-of-range value is refused.
+  cs = sample_controllers();
+  cs[0].datasets.push_back({"counts", "1", {1.0, 2.5}, 1, "", NumberType::kInt64});
+  expect_error(cs, "dataset 'smpc/counts', value 1: 2.500000 is not an integer");
+  cs = sample_controllers();
+  cs[0].datasets.push_back({"counts", "1", {kNaN}, 1, "", NumberType::kInt64});
+  expect_error(cs, "dataset 'smpc/counts', value 0: nan is not an integer");
+  cs = sample_controllers();
+  cs[0].datasets.push_back({"seeds_bad", "1", {-1.0}, 1, "", NumberType::kUInt64});
+  expect_error(cs, "dataset 'smpc/seeds_bad', value 0: -1.000000 is not an integer");
+  cs = sample_controllers();
+  cs[0].datasets.push_back({"counts", "1", {9223372036854775808.0}, 1, "", NumberType::kInt64});
+  expect_error(cs, "is not an integer");
+  cs = sample_controllers();
+  cs[0].metric_types["iae"] = NumberType::kInt64;  // iae = 12.5
+  expect_error(cs, "attribute 'iae' of 'smpc': 12.500000 is not an integer");
 }
 
 TEST_F(ResultFileTest, BadEntryNamesAreRefused) {

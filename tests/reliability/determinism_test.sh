@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Same scenario + same seed = byte-identical data, read back with h5py:
 #   determinism_test.sh FORMATION_SIM SOURCE_DIR
-# Two full runs of the noisy paper scenario agree on every dataset and attribute except
-# created_utc and the timing figures, for all four controllers (NMPC's SLSQP included); the smpc
+# Two full runs of the noisy paper scenario (the same command) agree on every dataset and
+# attribute except created_utc and the timing figures, for all four controllers (NMPC's SLSQP included); the smpc
 # (mmpc, nmpc) group of a `--controllers smpc` (mmpc, nmpc) run equals that of the full run; and a
 # different seed does differ (the comparison can fail).
 set -u
@@ -19,7 +19,12 @@ bad() { failed=$((failed + 1)); echo "FAIL $1"; }
 turn="$src/scenarios/paper_turn.yaml"
 
 all=smpc,mmpc,ampc,nmpc
-for run in a b; do "$exe" run "$turn" -o $run.h5 --quiet --controllers $all || bad "run $run failed"; done
+# The same command twice, in two folders: the command line (a root attribute) is part of the
+# input, so it is the same too and every root attribute but created_utc must agree.
+for run in a b; do
+  mkdir -p $run && (cd $run && "$exe" run "$turn" -o full.h5 --quiet --controllers $all) || bad "run $run failed"
+  cp $run/full.h5 $run.h5
+done
 "$exe" run "$turn" -o smpc.h5 --quiet --controllers smpc || bad "smpc-only run failed"
 "$exe" run "$turn" -o mmpc.h5 --quiet --controllers mmpc || bad "mmpc-only run failed"
 "$exe" run "$turn" -o nmpc.h5 --quiet --controllers nmpc || bad "nmpc-only run failed"
