@@ -17,9 +17,15 @@
 # Point id: the key=value set made file-name safe, plus 8 hex digits of the 32-bit FNV-1a hash
 # of the exact "k1=v1,k2=v2" text (so ids that sanitize alike still differ), e.g.
 #   mpc.e_max-1_mpc.horizon-5-1a2b3c4d
-# Resume: a point whose DIR/points/<id>.h5 and <id>.csv both exist is skipped. A point is run
-# into temporary names and moved into place only after formation-sim succeeded, so an
-# interrupted sweep (Ctrl-C, a killed job) resumes where it stopped when rerun with the same -o.
+# Reuse: a point is complete when DIR/points/<id>.h5, <id>.csv and <id>.hash exist and <id>.hash
+# holds the SHA-1 of the point's resolved scenario (`formation-sim check SCENARIO --set ...`:
+# includes, --set and grid values applied) as it is now; a complete point is reused, any other
+# runs (again). A point is run into temporary names and moved into place only after
+# formation-sim succeeded, so an interrupted sweep (Ctrl-C, a killed job) resumes where it
+# stopped when rerun with the same -o, and values added to a --grid run only the new points.
+# One folder holds one scenario file, one set of --set values and one set of --grid keys
+# (DIR/sweep.conf); another is refused. The last line counts the points: "12 points: 9 done
+# (3 reused), 2 failed, 1 interrupted" (", N not started" when a Ctrl-C came first).
 # --slice I/N: run only the points with index i (0-based, in point order) where i % N == I
 # (round robin: neighbouring points often cost alike, so this balances the tasks) and write
 # DIR/tasks/task-I-of-N.csv; no sweep.csv. --merge DIR then builds DIR/sweep.csv from the point
@@ -27,12 +33,12 @@
 # Exit codes: 0 done; 2 usage or input error (the first pending point is checked with
 # `formation-sim check` before anything runs; a point whose values formation-sim rejects fails
 # alone and the sweep ends with 2); 3 a point failed to run (the others still run; rerun to
-# retry it); 130 interrupted.
+# retry it); 130 interrupted. (Help: the first 38 lines.)
 set -euo pipefail
 
 usage() {   # usage EXIT_CODE: the header comment, to stderr on a usage error
-  if (($1)); then sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//' >&2
-  else sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; fi
+  if (($1)); then sed -n '2,38p' "$0" | sed 's/^# \{0,1\}//' >&2
+  else sed -n '2,38p' "$0" | sed 's/^# \{0,1\}//'; fi
   exit "$1"
 }
 die() { echo "sweep.sh: $*" >&2; exit 2; }
@@ -223,12 +229,14 @@ fi
 if [[ -z $jobs ]]; then jobs=$(nproc 2>/dev/null || echo 1); fi
 [[ $jobs =~ ^[1-9][0-9]*$ ]] || die "--jobs '$jobs': expected a positive integer"
 
-# Configuration text: what the rows of one sweep folder must share. A rerun (or another Slurm
-# task) into the same folder with a different scenario, --set or --grid is refused.
+# Configuration text: what the rows of one sweep folder must share: the scenario file, the --set
+# values and the --grid keys (not their values: a grid may grow, its complete points are
+# reused). A rerun (or another Slurm task) into the same folder with a different scenario, --set
+# or set of --grid keys is refused.
 scenario_abs=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
 config=$(printf 'scenario=%s\n' "$scenario_abs"
          for s in "${fixed_sets[@]}"; do printf 'set=%s\n' "$s"; done
-         for spec in "${grid_specs[@]}"; do printf 'grid=%s\n' "$spec"; done)
+         for key in "${grid_keys[@]}"; do printf 'key=%s\n' "$key"; done)
 if [[ -z $out_dir ]]; then
   base=$(basename "$scenario"); base=${base%.*}
   out_dir="$repo_dir/sweeps/$base-$(printf '%s' "$config" | sha1sum | cut -c1-8)"
@@ -240,12 +248,30 @@ write_atomic() {   # write_atomic FILE TEXT
   printf '%s\n' "$2" >"$tmp" && mv -f "$tmp" "$1"
 }
 if [[ -f $out_dir/sweep.conf ]]; then
-  [[ $(cat "$out_dir/sweep.conf") == "$config" ]] ||
-    die "$out_dir was made by a different sweep (see $out_dir/sweep.conf); use another -o"
-else
-  write_atomic "$out_dir/sweep.conf" "$config"
+  # Folders of the earlier form list "grid=KEY=VALUES": compared by their keys.
+  [[ $(sed -E 's/^grid=([^=]*)=.*/key=\1/' "$out_dir/sweep.conf") == "$config" ]] ||
+    die "$out_dir was made by a different sweep (see $out_dir/sweep.conf; one folder holds one scenario, one --set list and one set of --grid keys); use another -o"
 fi
+[[ -f $out_dir/sweep.conf && $(cat "$out_dir/sweep.conf") == "$config" ]] ||
+  write_atomic "$out_dir/sweep.conf" "$config"
 write_atomic "$out_dir/points.list" "$(printf '%s\n' "${ids[@]}")"
+
+set_args() {   # the --set arguments of point i, one per line pair
+  local p=${points[$1]} kv
+  for kv in "${fixed_sets[@]}"; do printf -- '--set\n%s\n' "$kv"; done
+  local IFS=$'\t'
+  for kv in $p; do printf -- '--set\n%s\n' "$kv"; done
+}
+
+point_hash() {   # point_hash I -> $REPLY: SHA-1 of point i's resolved scenario ("" if invalid)
+  local args text
+  mapfile -t args < <(set_args "$1")
+  if text=$("$exe" check "$scenario" "${args[@]}" 2>/dev/null); then
+    REPLY=$(printf '%s\n' "$text" | sha1sum | cut -c1-40)
+  else
+    REPLY=""
+  fi
+}
 
 # ---- this run's points: the slice, minus those complete ---------------------------------------
 todo=()
@@ -254,19 +280,18 @@ for i in "${!points[@]}"; do
   ((i % slice_count == slice_index)) || continue
   selected+=("$i")
   id=${ids[i]}
-  if [[ -f $out_dir/points/$id.h5 && -f $out_dir/points/$id.csv ]]; then
-    echo "sweep.sh: skip $id (complete)" >&2
-  else
-    todo+=("$i")
+  if [[ -f $out_dir/points/$id.h5 && -f $out_dir/points/$id.csv && -f $out_dir/points/$id.hash ]]; then
+    point_hash "$i"
+    if [[ -n $REPLY && $(cat "$out_dir/points/$id.hash") == "$REPLY" ]]; then
+      echo "sweep.sh: reuse $id (complete)" >&2
+      continue
+    fi
+    echo "sweep.sh: rerun $id (its scenario changed since it ran)" >&2
+  elif [[ -f $out_dir/points/$id.h5 && -f $out_dir/points/$id.csv ]]; then
+    echo "sweep.sh: rerun $id (no point hash: run by an earlier sweep.sh)" >&2
   fi
+  todo+=("$i")
 done
-
-set_args() {   # the --set arguments of point i, one per line pair
-  local p=${points[$1]} kv
-  for kv in "${fixed_sets[@]}"; do printf -- '--set\n%s\n' "$kv"; done
-  local IFS=$'\t'
-  for kv in $p; do printf -- '--set\n%s\n' "$kv"; done
-}
 
 # Validate the first pending point before running any: a misspelt key or a bad fixed --set
 # fails at once. (A value bad at one point only fails that point, with exit 2 at the end.)
@@ -282,7 +307,8 @@ run_point() {   # run_point I: run into temporary names, move into place on succ
   local i=$1 id=${ids[$1]} dir="$out_dir/points"
   local tmp_h5="$dir/.$id.tmp.h5" tmp_csv="$dir/.$id.tmp.csv"
   local tmp_partial="$dir/.$id.tmp.partial.h5"   # where an interrupted run writes
-  rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial"
+  local tmp_hash="$dir/.$id.tmp.hash"
+  rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial" "$tmp_hash"
   local args
   mapfile -t args < <(set_args "$i")
   # formation-sim runs as a child of this subshell; on TERM (the sweep interrupted) pass the
@@ -290,16 +316,21 @@ run_point() {   # run_point I: run into temporary names, move into place on succ
   # so a TERM can never leave a child running after the sweep has exited.
   local child="" rc=0
   trap '[[ -n $child ]] && { kill -TERM "$child" 2>/dev/null; wait "$child"; }
-        rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial"; exit 143' TERM
+        rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial" "$tmp_hash"; exit 143' TERM
+  point_hash "$i"
+  printf '%s\n' "$REPLY" >"$tmp_hash"
   "$exe" run "$scenario" "${args[@]}" -o "$tmp_h5" --quiet --summary-csv "$tmp_csv" \
       >"$dir/$id.log" 2>&1 &
   child=$!
   wait "$child" || rc=$?
   trap - TERM
   if ((rc == 0)); then
-    mv -f "$tmp_h5" "$dir/$id.h5" && mv -f "$tmp_csv" "$dir/$id.csv"
+    # The hash last: a point interrupted between the moves is not complete (no or an old hash
+    # of another scenario text would not match, and the files are rewritten).
+    rm -f "$dir/$id.hash"
+    mv -f "$tmp_h5" "$dir/$id.h5" && mv -f "$tmp_csv" "$dir/$id.csv" && mv -f "$tmp_hash" "$dir/$id.hash"
   else
-    rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial"
+    rm -f "$tmp_h5" "$tmp_csv" "$tmp_partial" "$tmp_hash"
     return "$rc"
   fi
 }
@@ -308,8 +339,8 @@ fmt_time() { local s=$1; if ((s >= 3600)); then printf '%dh%02dm' $((s / 3600)) 
              elif ((s >= 60)); then printf '%dm%02ds' $((s / 60)) $((s % 60)); else printf '%ds' "$s"; fi; }
 
 total=${#selected[@]}
-skipped=$((total - ${#todo[@]}))
-done_count=$skipped
+skipped=$((total - ${#todo[@]}))   # reused
+done_count=$skipped                # reused + run successfully
 failed=0
 input_errors=0
 now_ms() { local t=${EPOCHREALTIME//[.,]/}; echo $((10#$t / 1000)); }
@@ -317,8 +348,15 @@ start_ms=$(now_ms)
 declare -A running=()   # pid -> point index
 tty=0; [[ -t 2 ]] && tty=1
 
+summary() {   # the last line: "12 points: 9 done (3 reused), 2 failed, 1 interrupted"
+  local interrupted=$1 not_started=$((total - done_count - failed - $1))
+  local line="$total points: $done_count done ($skipped reused), $failed failed, $interrupted interrupted"
+  ((not_started > 0)) && line+=", $not_started not started"
+  echo "sweep.sh: $line" >&2
+}
+
 progress() {   # done/total and the time left, from this invocation's throughput
-  local ran=$((done_count - skipped)) left=$((total - done_count)) eta="?"
+  local ran=$((done_count + failed - skipped)) left=$((total - done_count - failed)) eta="?"
   if ((ran > 0)); then eta=$(fmt_time $(( ($(now_ms) - start_ms) * left / ran / 1000 ))); fi
   local line="sweep: $done_count/$total done, ${#running[@]} running, $failed failed, ~$eta left"
   if ((tty)); then printf '\r\033[K%s' "$line" >&2; else printf '%s%s\n' "$line" "${1:+ ($1)}" >&2; fi
@@ -328,11 +366,14 @@ stop() {
   trap '' INT TERM
   for pid in "${!running[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
   for pid in "${!running[@]}"; do wait "$pid" 2>/dev/null || true; done
+  local interrupted=${#running[@]}
   # Every point has ended: what an interrupted point left under its temporary names goes too
   # (a point's own trap removes them, but not when the signal came as it was being reaped).
-  rm -f "$out_dir/points"/.*.tmp.h5 "$out_dir/points"/.*.tmp.csv "$out_dir/points"/.*.tmp.partial.h5
+  rm -f "$out_dir/points"/.*.tmp.h5 "$out_dir/points"/.*.tmp.csv "$out_dir/points"/.*.tmp.partial.h5 \
+        "$out_dir/points"/.*.tmp.hash
   ((tty)) && echo >&2
   echo "sweep.sh: interrupted; rerun the same command to resume" >&2
+  summary "$interrupted"
   exit 130
 }
 trap stop INT TERM
@@ -342,8 +383,8 @@ reap() {   # wait for one point to finish
   wait -n -p pid "${!running[@]}" || rc=$?
   local i=${running[$pid]}
   unset "running[$pid]"
-  done_count=$((done_count + 1))
   if ((rc == 0)); then
+    done_count=$((done_count + 1))
     progress "ran ${ids[i]}"
   else
     failed=$((failed + 1))
@@ -365,6 +406,7 @@ while ((${#running[@]})); do reap; done
 trap - INT TERM
 ((tty && total)) && echo >&2
 
+summary 0
 if ((failed)); then
   echo "sweep.sh: $failed point(s) failed; see $out_dir/points/*.log, rerun to retry them" >&2
   ((input_errors)) && exit 2

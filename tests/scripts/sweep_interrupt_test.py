@@ -4,6 +4,7 @@ while points are running: it exits 130 only after every formation-sim it started
 no temporary file behind, nothing changes in its folder afterwards, and a rerun completes the
 sweep.   Usage: sweep_interrupt_test.py FORMATION_SIM SOURCE_DIR"""
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -83,11 +84,20 @@ for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
         time.sleep(1.0)
         check(snapshot(out) == before, f"{name}: nothing in the folder changes after the exit")
         check(b"interrupted" in err, f"{name}: says it was interrupted")
+        counts = re.search(rb"4 points: (\d+) done \(0 reused\), 0 failed, (\d+) interrupted"
+                           rb"(, (\d+) not started)?\n", err)
+        check(counts is not None and int(counts.group(2)) >= 1 and
+              sum(int(g or 0) for g in counts.group(1, 2, 4)) == 4,
+              f"{name}: the last line counts done, interrupted and not started points "
+              f"({err.decode(errors='replace').strip().splitlines()[-1:]})")
         if sig == signal.SIGTERM:
             # Resume: the same command completes the sweep.
             rerun = subprocess.run(args + ["-o", out],
                                    stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
             check(rerun.returncode == 0, f"rerun completes (exit {rerun.returncode})")
+            done_before = int(counts.group(1)) if counts else -1
+            check(f"4 points: 4 done ({done_before} reused)".encode() in rerun.stderr,
+                  f"rerun reuses the {done_before} points done before the signal")
 
 print(f"sweep interrupt: {failures} failed")
 sys.exit(1 if failures else 0)
