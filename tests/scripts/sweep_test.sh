@@ -123,4 +123,33 @@ rc=0; "$sweep" "$scenario" --grid 'mpc.e_max=1,5' --grid 'mpc.horizon=5,10' --se
 "$py" "$src/tests/scripts/check_png.py" plot.png || fail "plot_sweep PNG invalid"
 rc=0; "$py" "$src/scripts/plot_sweep.py" sw/sweep.csv --x mpc.xi -o bad.png 2>err.txt || rc=$?
 [[ $rc -eq 2 && ! -e bad.png ]] || fail "plot_sweep bad --x: exit $rc"
+# The heat map of mmpc / smpc IAE over the 3 x 2 grid (the default for a table with two swept
+# keys), its ratios recomputed here from the CSV, and the axis units from `formation-sim schema`.
+"$py" "$src/scripts/plot_sweep.py" grown.csv --exe "$exe" -o map.png >/dev/null 2>err.txt ||
+  fail "plot_sweep map: $(cat err.txt)"
+"$py" "$src/tests/scripts/check_png.py" map.png || fail "plot_sweep map PNG invalid"
+! grep -q "note:" err.txt || fail "plot_sweep map: no units: $(cat err.txt)"
+"$py" - "$src/scripts" "$exe" grown.csv <<'PY' || fail "plot_sweep ratios or units wrong"
+import csv, math, sys
+sys.path.insert(0, sys.argv[1])
+import plot_sweep as ps
+rows = list(csv.DictReader(open(sys.argv[3], newline="")))
+xs, ys, grid = ps.ratio_grid(rows, "mpc.e_max", "mpc.horizon", "iae_m_s")
+assert xs == ["1", "5", "8"] and ys == ["5", "10"], (xs, ys)
+iae = {(r["mpc.e_max"], r["mpc.horizon"], r["controller"]): float(r["iae_m_s"]) for r in rows}
+for j, y in enumerate(ys):
+    for i, x in enumerate(xs):
+        assert grid[j][i] == iae[(x, y, "mmpc")] / iae[(x, y, "smpc")], (x, y)
+units = ps.schema_units(sys.argv[2])
+assert ps.label("mpc.e_max", ps.key_units("mpc.e_max", units)) == "mpc.e_max (m)"
+assert ps.key_units("leader.path[1].turn_rate", units) == "rad/s"
+assert ps.label("iae_m_s", ps.metric_units("iae_m_s")) == "iae_m_s (m·s)"
+assert ps.metric_units("solve_time_p99_us") == "µs" and ps.metric_units("qp_failures") == ""
+# A missing point is NaN (grey), not a crash.
+rows = [r for r in rows if not (r["mpc.e_max"] == "8" and r["controller"] == "smpc")]
+assert math.isnan(ps.ratio_grid(rows, "mpc.e_max", "mpc.horizon", "iae_m_s")[2][0][2])
+PY
+# One swept key is no map; a third swept key is refused.
+rc=0; "$py" "$src/scripts/plot_sweep.py" sw_lists/sweep.csv --exe "$exe" -o bad.png 2>err.txt || rc=$?
+[[ $rc -eq 2 && ! -e bad.png ]] && grep -q "two swept keys" err.txt || fail "map of a 1-D table: exit $rc $(cat err.txt)"
 echo "sweep_test: ok"
