@@ -49,6 +49,23 @@ void string_attribute(hid_t loc, const char* name, const std::string& value) {
   H5Tclose(type);
 }
 
+/// A 1-D attribute of `n` fixed-length strings "p0", "p1", ... (included_files, included_yaml).
+void string_array_attribute(hid_t loc, const char* name, std::size_t n) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, 3);
+  const hsize_t dims[1] = {n};
+  const hid_t space = H5Screate_simple(1, dims, nullptr);
+  const hid_t attr = H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  if (attr >= 0) {
+    std::string data;
+    for (std::size_t i = 0; i < n; ++i) data += "p" + std::to_string(i % 10) + '\0';
+    if (n > 0) H5Awrite(attr, type, data.data());
+    H5Aclose(attr);
+  }
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
 template <typename T>
 void scalar_attribute(hid_t loc, const char* name, hid_t type, T value) {
   const hid_t space = H5Screate(H5S_SCALAR);
@@ -98,6 +115,7 @@ void make_dataset(hid_t group, const std::string& name, Bytes& in) {
       H5Dwrite(dset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
     }
     if (in.next() % 2 == 0) string_attribute(dset, "units", "m");
+    if (in.next() % 2 == 0) string_attribute(dset, "description", "A dataset.");
     H5Dclose(dset);
   }
   H5Pclose(dcpl);
@@ -131,6 +149,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     scalar_attribute<std::uint64_t>(file, "seed", H5T_NATIVE_UINT64, 1);
     scalar_attribute<double>(file, "dt", H5T_NATIVE_DOUBLE, 0.2);
+    // The newer root attributes, present or not, of matching lengths or not.
+    const std::uint8_t newer = in.next();
+    if ((newer & 1) != 0) string_attribute(file, "command_line", "formation-sim run x.yaml");
+    if ((newer & 2) != 0) string_array_attribute(file, "included_files", in.next() % 4);
+    if ((newer & 4) != 0) {
+      if ((newer & 8) != 0) {
+        string_attribute(file, "included_yaml", "a: 1");  // a scalar, not an array
+      } else {
+        string_array_attribute(file, "included_yaml", in.next() % 4);
+      }
+    }
     std::vector<std::string> groups = {"/"};
     int ops = 0;
     while (in.more() && ++ops < 64) {

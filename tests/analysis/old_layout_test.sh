@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A result file of the layout before descriptions, command/time, command_line, included_* and
 # integer counts (tests/analysis/fixtures/old_layout_paper_straight_noise_free.h5, the golden file
-# as it was) still works: compare and diff read it, and a fresh run of the same case holds every
+# as it was) still works: compare, diff and plot.py read it, and a fresh run of the same case holds every
 # one of its values, counts stored as integers equal to its float counts (same_values.py, h5py).
 #   Usage: old_layout_test.sh FORMATION_SIM SOURCE_DIR FRESH_DIR
 set -uo pipefail
@@ -31,5 +31,12 @@ grep -q "qp_failures\|num_models\|iterations" diff.txt && bad "diff reports a co
   ok "diff: no count differs between int64 and float64"
 grep -q "command/time" diff.txt && ok "diff: command/time named as added" ||
   bad "diff of old and fresh: $(cat diff.txt)"
+# plot.py draws it (one reader for old and new files).
+if /usr/bin/python3 "$src/scripts/plot.py" "$old" -o plots >plot.txt 2>&1 &&
+   /usr/bin/python3 "$src/tests/scripts/check_png.py" plots/*.png >>plot.txt 2>&1; then
+  ok "plot.py draws the old file"
+else
+  bad "plot.py on the old file: $(cat plot.txt)"
+fi
 echo "old layout: $passed passed, $failed failed"
 ((failed == 0))

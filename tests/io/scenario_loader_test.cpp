@@ -379,6 +379,27 @@ sensors:
   EXPECT_EQ(o.mpc.lambda_turn, 500.0);  // untouched keys keep their merged values
 }
 
+/// Every included file's text, once each, by its path relative to the top file's folder: nested
+/// includes resolve relative to their own file, and a file included twice is listed once.
+TEST(ScenarioLoader, IncludedTextsByPathRelativeToTheTopFile) {
+  TempDir dir;
+  const std::string base = "dt: 0.1\n# base\n";
+  const std::string mid = "include: ../../shared/base.yaml\nseed: 4\n";
+  dir.Write("shared/base.yaml", base);
+  dir.Write("scenarios/parts/mid.yaml", mid);
+  const std::string top = dir.Write(
+      "scenarios/top.yaml",
+      "include: [parts/mid.yaml, ../shared/base.yaml]\nduration: 2\n"
+      "leader: {speed: 40}\nfollower: {relative: [-20, -20]}\nformation: {target: [-10, -10]}\n");
+  const LoadedScenario loaded = load_scenario(top);
+  ASSERT_EQ(loaded.included_texts.size(), 2u);
+  EXPECT_EQ(loaded.included_texts[0], (std::pair<std::string, std::string>{"parts/mid.yaml", mid}));
+  EXPECT_EQ(loaded.included_texts[1],
+            (std::pair<std::string, std::string>{"../shared/base.yaml", base}));
+  EXPECT_EQ(loaded.include_files.size(), 3u);  // base.yaml read twice, stored once
+  EXPECT_EQ(loaded.scenario.seed, 4u);
+}
+
 TEST(ScenarioLoader, LaterLayerMaySwitchAngleUnits) {
   TempDir dir;
   dir.Write("base.yaml", "leader:\n  heading: 0.3\n  speed: 40\n");
