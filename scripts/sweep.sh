@@ -33,12 +33,12 @@
 # Exit codes: 0 done; 2 usage or input error (the first pending point is checked with
 # `formation-sim check` before anything runs; a point whose values formation-sim rejects fails
 # alone and the sweep ends with 2); 3 a point failed to run (the others still run; rerun to
-# retry it); 130 interrupted. (Help: the first 38 lines.)
+# retry it); 130 interrupted.
 set -euo pipefail
 
 usage() {   # usage EXIT_CODE: the header comment, to stderr on a usage error
-  if (($1)); then sed -n '2,38p' "$0" | sed 's/^# \{0,1\}//' >&2
-  else sed -n '2,38p' "$0" | sed 's/^# \{0,1\}//'; fi
+  if (($1)); then sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//' >&2
+  else sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; fi
   exit "$1"
 }
 die() { echo "sweep.sh: $*" >&2; exit 2; }
