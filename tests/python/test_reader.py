@@ -145,6 +145,9 @@ def test_integer_counts_and_descriptions(files, tmp_path):
         dst["smpc/solver/iterations"].attrs["description"] = "solver iterations"
         del dst["smpc"].attrs["qp_failures"]
         dst["smpc"].attrs["qp_failures"] = np.int64(0)   # an integer count
+        # A dataset without a description (files older than the descriptions).
+        if "description" in dst["smpc/relative/x"].attrs:
+            del dst["smpc/relative/x"].attrs["description"]
     r = fs.load(path)
     df = r.frame("smpc")
     assert str(df["solver/iterations"].dtype) == "Int64"
@@ -153,6 +156,11 @@ def test_integer_counts_and_descriptions(files, tmp_path):
     assert df["solver/iterations"].isna().iloc[-1]
     assert df.attrs["description"]["solver/iterations"] == "solver iterations"
     assert df.attrs["description"]["relative/x"] == ""   # absent: empty
+    with h5py.File(path, "r") as f:
+        stored = f["smpc/relative/y"].attrs.get("description")
+    if stored is not None:   # written by the CLI: read as stored
+        text = stored.decode() if isinstance(stored, bytes) else str(stored)
+        assert df.attrs["description"]["relative/y"] == text
     assert r.metrics("smpc")["qp_failures"] == 0 and isinstance(r.metrics("smpc")["qp_failures"],
                                                                 int)
 
