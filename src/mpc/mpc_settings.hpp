@@ -27,6 +27,10 @@ enum class Schedule { kTime, kState };
 /// horizon kStructuredCrossoverHorizon on.
 enum class QpFormulation { kAuto, kCondensed, kStructured };
 inline constexpr int kStructuredCrossoverHorizon = 8;  // measured: docs/performance.md
+/// How NMPC minimizes (39) on the nonlinear prediction (docs/model.md, NMPC): `sqp`, Gauss-Newton
+/// SQP on our QP iterated to convergence (mpc/nmpc_sqp.hpp); `rti`, one such iteration per step
+/// (real-time iteration); `slsqp`, NLopt's SLSQP (the cross-check).
+enum class NmpcSolver { kSqp, kRti, kSlsqp };
 
 struct ReferenceSettings {
   static constexpr NumberRange kXiRange = open_range(0.0, 1.0);
@@ -82,12 +86,15 @@ struct MpcSettings {
   bool warm_start = true;  // mpc.warm_start: start each QP from the previous step's active set
   Schedule schedule = Schedule::kTime;  // mpc.schedule (MMPC only)
   QpFormulation qp_formulation = QpFormulation::kAuto;  // mpc.qp_formulation
-  // NMPC: NLopt SLSQP on the nonlinear prediction, bounded by evaluations and time.
-  int nmpc_max_iterations = 200;   // mpc.nmpc_max_iterations: cost evaluations per step
+  // NMPC on the nonlinear prediction, bounded by iterations and time.
+  NmpcSolver nmpc_solver = NmpcSolver::kSqp;  // mpc.nmpc_solver
+  int nmpc_max_iterations = 200;   // mpc.nmpc_max_iterations: SQP iterations (sqp) or cost
+                                   // evaluations (slsqp) per step; rti does one iteration
   double nmpc_max_time_s = 0.5;    // mpc.nmpc_max_time: wall-clock cap per step (0 = none); far
                                    // above a solve (0.1 ms at N = 5, 7 ms at N = 20, 80 ms at
                                    // N = 40), so it only stops a stalled machine
-  double nmpc_tolerance = 1e-10;   // mpc.nmpc_tolerance: relative tolerance on u (xtol_rel)
+  double nmpc_tolerance = 1e-10;   // mpc.nmpc_tolerance: relative tolerance on u (xtol_rel;
+                                   // sqp: |step_i| <= tol (1 + |u_i|))
 
   std::optional<SettingsError> validate() const;
 };
@@ -110,6 +117,13 @@ inline const char* to_string(QpFormulation formulation) {
     case QpFormulation::kCondensed: return "condensed";
     case QpFormulation::kStructured: return "structured";
     default: return "auto";
+  }
+}
+inline const char* to_string(NmpcSolver solver) {
+  switch (solver) {
+    case NmpcSolver::kRti: return "rti";
+    case NmpcSolver::kSlsqp: return "slsqp";
+    default: return "sqp";
   }
 }
 inline const char* to_string(SolverKind solver) {
@@ -144,6 +158,10 @@ inline std::optional<SettingsError> MpcSettings::validate() const {
       qp_formulation != QpFormulation::kStructured) {
     return enum_error("qp_formulation", "auto, condensed, structured",
                       static_cast<int>(qp_formulation));
+  }
+  if (nmpc_solver != NmpcSolver::kSqp && nmpc_solver != NmpcSolver::kRti &&
+      nmpc_solver != NmpcSolver::kSlsqp) {
+    return enum_error("nmpc_solver", "sqp, rti, slsqp", static_cast<int>(nmpc_solver));
   }
   if (auto e = check_integer("nmpc_max_iterations", nmpc_max_iterations, kIterationsRange)) {
     return e;

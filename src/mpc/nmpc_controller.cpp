@@ -10,6 +10,7 @@
 #include <string>
 
 #include "model/relative_step.hpp"
+#include "mpc/controller_factory.hpp"  // make_qp_solver
 #include "mpc/feedback_correction.hpp"
 #include "mpc/input_constraints.hpp"
 
@@ -23,7 +24,14 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // ---------------------------------------------------------------------------------------------
 // NmpcController
 
-NmpcController::NmpcController(const ControllerConfig& config) : ControllerBase(config) {
+NmpcController::NmpcController(const ControllerConfig& config)
+    : NmpcController(config, config.mpc.nmpc_solver == NmpcSolver::kSlsqp
+                                 ? nullptr
+                                 : make_qp_solver(config.mpc)) {}
+
+NmpcController::NmpcController(const ControllerConfig& config,
+                               std::unique_ptr<qp::QpSolver> solver)
+    : ControllerBase(config) {
   if (config.kind != ControllerKind::kNmpc) {
     throw std::invalid_argument(std::string("NmpcController: config.kind must be nmpc, got ") +
                                 to_string(config.kind));
@@ -43,6 +51,19 @@ NmpcController::NmpcController(const ControllerConfig& config) : ControllerBase(
   scale_.setOnes();
   memory_.resize(n);
   const LimitsSettings& lim = config.limits;
+
+  // First-order check: min 0.5 ||d||^2 + g' d over the constraints shifted to the point.
+  kkt_qp_.resize(2 * n, n - 1);
+  kkt_qp_.H.setIdentity();
+  kkt_solution_.resize(2 * n, n - 1);
+  kkt_solver_ = std::make_unique<qp::ActiveSetSolver>();
+  kkt_solver_->setup(2 * n, n - 1);
+
+  if (config.mpc.nmpc_solver != NmpcSolver::kSlsqp) {
+    sqp_ = std::make_unique<NmpcSqp>(std::move(solver));
+    sqp_->setup(n, config.mpc);
+    return;
+  }
 
   opt_ = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(2 * n));
   if (opt_ == nullptr) throw std::runtime_error("NmpcController: nlopt_create failed");
@@ -66,13 +87,6 @@ NmpcController::NmpcController(const ControllerConfig& config) : ControllerBase(
     opt_ = nullptr;
     throw std::runtime_error("NmpcController: configuring NLopt SLSQP failed");
   }
-
-  // First-order check: min 0.5 ||d||^2 + g' d over the constraints shifted to the point.
-  kkt_qp_.resize(2 * n, n - 1);
-  kkt_qp_.H.setIdentity();
-  kkt_solution_.resize(2 * n, n - 1);
-  kkt_solver_ = std::make_unique<qp::ActiveSetSolver>();
-  kkt_solver_->setup(2 * n, n - 1);
 }
 
 NmpcController::~NmpcController() {
@@ -185,6 +199,40 @@ double NmpcController::criticality() {
   return kkt_solution_.x.cwiseAbs().maxCoeff();
 }
 
+void NmpcController::compute_scale() {
+  // Jacobi scaling from the Gauss-Newton diagonal at the start (floored: a zero lambda with a
+  // vanishing sensitivity must not give an infinite scale).
+  const int n = config_.mpc.horizon;
+  cost_.gauss_newton_diagonal(start_u_.data(), scale_.data());
+  const double floor = 1e-12 * std::max(1.0, scale_.maxCoeff());
+  for (int i = 0; i < 2 * n; ++i) {
+    scale_(i) = 1.0 / std::sqrt(std::max(scale_(i), floor));
+    lbz_(i) = lb_(i) / scale_(i);
+    ubz_(i) = ub_(i) / scale_(i);
+  }
+}
+
+double NmpcController::criticality_of_last_solution() {
+  if (sqp_) compute_scale();  // slsqp: already at the step's start point
+  return criticality();
+}
+
+int NmpcController::solve_slsqp() {
+  compute_scale();
+  for (int i = 0; i < z_.size(); ++i) {
+    z_(i) = std::clamp(start_u_(i) / scale_(i), lbz_(i), ubz_(i));
+  }
+  nlopt_result outcome = NLOPT_FAILURE;
+  double best_cost = kNaN;
+  evaluations_ = 0;
+  if (nlopt_set_lower_bounds(opt_, lbz_.data()) == NLOPT_SUCCESS &&
+      nlopt_set_upper_bounds(opt_, ubz_.data()) == NLOPT_SUCCESS) {
+    // NLopt's SLSQP allocates its work arrays here (and frees them before returning).
+    outcome = nlopt_optimize(opt_, z_.data(), &best_cost);
+  }
+  u_ = scale_.cwiseProduct(z_);  // NLopt's best feasible point (or its last one if none was)
+  return static_cast<int>(outcome);
+}
 
 StepResult NmpcController::step(int k, const RelativeState& measured, double leader_speed_mps) {
   StepResult result;
@@ -215,48 +263,40 @@ StepResult NmpcController::step(int k, const RelativeState& measured, double lea
   // with that index is due now.
   warm_start_point(memory_.has_plan ? memory_.steps_since_plan + 1 : 0);
 
-  // Jacobi scaling from the Gauss-Newton diagonal at the start (floored: a zero lambda with a
-  // vanishing sensitivity must not give an infinite scale).
-  cost_.gauss_newton_diagonal(start_u_.data(), scale_.data());
-  const double floor = 1e-12 * std::max(1.0, scale_.maxCoeff());
-  for (int i = 0; i < 2 * n; ++i) {
-    scale_(i) = 1.0 / std::sqrt(std::max(scale_(i), floor));
-    lbz_(i) = lb_(i) / scale_(i);
-    ubz_(i) = ub_(i) / scale_(i);
-    z_(i) = std::clamp(start_u_(i) / scale_(i), lbz_(i), ubz_(i));
-  }
-
   const auto solve_start = std::chrono::steady_clock::now();
-  nlopt_result outcome = NLOPT_FAILURE;
-  double best_cost = kNaN;
-  evaluations_ = 0;
-  if (nlopt_set_lower_bounds(opt_, lbz_.data()) == NLOPT_SUCCESS &&
-      nlopt_set_upper_bounds(opt_, ubz_.data()) == NLOPT_SUCCESS) {
-    // NLopt's SLSQP allocates its work arrays here (and frees them before returning).
-    outcome = nlopt_optimize(opt_, z_.data(), &best_cost);
+  last_result_ = 0;
+  if (sqp_) {
+    result.status = sqp_->solve(cost_, config_.mpc, lim, start_u_,
+                                config_.mpc.nmpc_solver == NmpcSolver::kRti,
+                                config_.mpc.nmpc_max_iterations, config_.mpc.nmpc_max_time_s);
+    u_ = sqp_->solution();
+    result.iterations = sqp_->iterations();
+  } else {
+    last_result_ = solve_slsqp();
+    result.status = qp::status_from_nlopt(static_cast<nlopt_result>(last_result_));
+    result.iterations = evaluations_;
   }
   const auto solve_end = std::chrono::steady_clock::now();
   result.qp_time_us = std::chrono::duration<double, std::micro>(solve_end - solve_start).count();
-  result.iterations = evaluations_;
-  last_result_ = static_cast<int>(outcome);
   last_criticality_ = kNaN;
 
-  u_ = scale_.cwiseProduct(z_);  // NLopt's best feasible point (or its last one if none was)
-  result.status = qp::status_from_nlopt(outcome);
   if (result.status == qp::QpStatus::kRoundoffLimited &&
       feasible(u_, kFeasibilityCheckTol)) {
-    // The returned point is NLopt's best feasible one, so never worse than the (feasible) start;
-    // accept it when it is first-order critical.
+    // The returned point is never worse than the (feasible) start (NLopt's best feasible point;
+    // the SQP's last accepted iterate); accept it when it is first-order critical.
+    if (sqp_) compute_scale();
     last_criticality_ = criticality();
     if (last_criticality_ <= kKktTol) result.status = qp::QpStatus::kOptimal;
   }
   if (result.status == qp::QpStatus::kOptimal && !feasible(u_, kFeasibilityCheckTol)) {
     result.status = qp::QpStatus::kSolverFailure;
   }
+  if (sqp_ && !qp::is_optimal(result.status)) sqp_->clear_warm_start();
 
   if (qp::is_optimal(result.status)) {
     memory_.accept_plan(u_, config_.limits, result);
-    result.objective = cost_.evaluate(memory_.plan.data(), nullptr);  // J of (39), with constants
+    // J of (39), with constants (the SQP has it for its last iterate, which is the plan).
+    result.objective = sqp_ ? sqp_->cost() : cost_.evaluate(memory_.plan.data(), nullptr);
   } else {
     memory_.fall_back(config_.limits, config_.mpc.horizon, result);
     result.objective = kNaN;

@@ -1,8 +1,10 @@
 #pragma once
 // Nonlinear MPC (controller `nmpc`, docs/model.md): the cost (39) (mpc/nmpc_cost.hpp) and
 // constraints (40) (mpc/input_constraints.hpp) with the exact sampled relative kinematics
-// (model/relative_step.hpp) as the prediction instead of a linear model, minimized over u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}) with NLopt's
-// SLSQP (C API).
+// (model/relative_step.hpp) as the prediction instead of a linear model, minimized over
+// u = (v_0, omega_0, ..., v_{N-1}, omega_{N-1}) by mpc.nmpc_solver: `sqp` (default), Gauss-Newton
+// SQP on our QP to convergence, `rti`, one SQP iteration per step (mpc/nmpc_sqp.hpp), or `slsqp`,
+// NLopt's SLSQP (C API), described below.
 //
 // - Prediction: s_0 = the measured (x, y, psi), s_{i} = relative_step(s_{i-1}, v_{i-1},
 //   omega_{i-1}, v_l, dt) with the leader straight at its current speed (14); outputs
@@ -14,7 +16,9 @@
 //   point (the same Jacobi scaling as qp/nlopt_solver.cpp), so SLSQP's identity BFGS start fits.
 // - Start: the last successful plan shifted to the current sample (last move repeated); with no
 //   plan, v_prev and omega_prev held. Then made feasible for (40) by a forward clip.
-// - Stopping: maxeval = mpc.nmpc_max_iterations, maxtime = mpc.nmpc_max_time_s when > 0,
+// - SQP / RTI: the same start, problem and fallback; the status of NmpcSqp (mpc/nmpc_sqp.hpp), its
+//   kRoundoffLimited passed through the first-order check below; iterations = SQP iterations.
+// - Stopping (slsqp): maxeval = mpc.nmpc_max_iterations, maxtime = mpc.nmpc_max_time_s when > 0,
 //   xtol_rel = mpc.nmpc_tolerance (scaled variables), ftol_rel = kFtolRel.
 // - Status: status_from_nlopt() (qp/nlopt_glue.hpp) and the class comment below.
 // - On a failed solve, the fallback of every controller (StepMemory::fall_back): the last
@@ -30,6 +34,7 @@
 #include "mpc/controller_base.hpp"
 #include "mpc/mpc_settings.hpp"
 #include "mpc/nmpc_cost.hpp"
+#include "mpc/nmpc_sqp.hpp"
 #include "mpc/step_memory.hpp"
 #include "qp/active_set_solver.hpp"
 #include "qp/nlopt_glue.hpp"
@@ -41,9 +46,10 @@ struct nlopt_opt_s;  // nlopt.h: typedef struct nlopt_opt_s* nlopt_opt
 namespace formation {
 
 /// NMPC controller (ControllerKind::kNmpc). Allocation: the constructor allocates every
-/// workspace and the nlopt_opt (with its constraints); step() allocates nothing of ours, but
-/// NLopt's SLSQP allocates its work arrays inside every nlopt_optimize call (accepted: NLopt gives
-/// no way to preallocate them).
+/// workspace (and, for slsqp, the nlopt_opt with its constraints); step() with sqp or rti
+/// allocates nothing (with an allocation-free QP backend); with slsqp nothing of ours, but NLopt's
+/// SLSQP allocates its work arrays inside every nlopt_optimize call (accepted: NLopt gives no way
+/// to preallocate them).
 ///
 /// Status mapping of NLopt's outcome: SUCCESS / FTOL_REACHED / XTOL_REACHED -> kOptimal,
 /// MAXEVAL_REACHED -> kIterationLimit, MAXTIME_REACHED -> kTimeLimit, ROUNDOFF_LIMITED ->
@@ -59,7 +65,10 @@ namespace formation {
 class NmpcController final : public ControllerBase {
  public:
   /// config.kind must be kNmpc and config.mpc.horizon >= 1 (std::invalid_argument otherwise).
+  /// The QP backend of the condensed SQP subproblems: make_qp_solver(config.mpc).
   explicit NmpcController(const ControllerConfig& config);
+  /// The same with the caller's QP backend for the condensed SQP subproblems (fault injection).
+  NmpcController(const ControllerConfig& config, std::unique_ptr<qp::QpSolver> solver);
   ~NmpcController() override;
   NmpcController(const NmpcController&) = delete;
   NmpcController& operator=(const NmpcController&) = delete;
@@ -72,13 +81,15 @@ class NmpcController final : public ControllerBase {
   const NmpcCost& cost() const { return cost_; }
   /// The point NLopt returned at the last step (its best feasible point), applied or not.
   const Eigen::VectorXd& last_solution() const { return u_; }
-  /// NLopt's raw nlopt_result of the last step.
+  /// The SQP of sqp / rti (null for slsqp).
+  const NmpcSqp* sqp() const { return sqp_.get(); }
+  /// NLopt's raw nlopt_result of the last step (slsqp; 0 otherwise).
   int last_nlopt_result() const { return last_result_; }
   /// ||d||_inf of the first-order check of the last ROUNDOFF_LIMITED outcome (NaN otherwise).
   double last_criticality() const { return last_criticality_; }
   /// The same first-order measure for last_solution(), computed now (any outcome; diagnostics
   /// and tests). Allocation-free.
-  double criticality_of_last_solution() { return criticality(); }
+  double criticality_of_last_solution();
 
   /// Tolerances (see the class comment).
   /// kFtolRel: NLopt's ftol_rel, off. Any positive value ends the solve on a J change at round-off
@@ -102,7 +113,14 @@ class NmpcController final : public ControllerBase {
   static double objective(unsigned n, const double* z, double* grad, void* data);
   static void speed_step_rows(unsigned count, double* result, unsigned n, const double* z,
                               double* grad, void* data);
+  void on_start() override {  // a new run starts cold
+    if (sqp_) sqp_->clear_warm_start();
+  }
   void warm_start_point(int steps_ahead);
+  /// Jacobi scale D from the Gauss-Newton diagonal at start_u_, and the bounds of z = u / D.
+  void compute_scale();
+  /// NLopt's SLSQP from start_u_ into u_; the raw nlopt_result.
+  int solve_slsqp();
   bool feasible(const Eigen::VectorXd& u, double tol) const;
   double criticality();
 
@@ -119,6 +137,7 @@ class NmpcController final : public ControllerBase {
   qp::QpProblem kkt_qp_;
   qp::QpSolution kkt_solution_;
   std::unique_ptr<qp::ActiveSetSolver> kkt_solver_;
+  std::unique_ptr<NmpcSqp> sqp_;  // sqp / rti
 };
 
 }  // namespace formation

@@ -46,6 +46,12 @@ class NmpcCost {
 
   /// Predicted corrected outputs y_hat_i (2 x N) of the last evaluate() call.
   const Eigen::Matrix2Xd& predicted_outputs() const { return outputs_m_; }
+  /// The prediction of the last evaluate() / gauss_newton_diagonal() call, at its u: the states
+  /// s_0..s_N (3 x (N+1)) and the step Jacobians, block i-1 of d s_i / d s_{i-1} (3 x 3N) and of
+  /// d s_i / d u_{i-1} (3 x 2N). What the SQP linearizes along (mpc/nmpc_sqp.hpp).
+  const Eigen::Matrix3Xd& predicted_states() const { return states_; }
+  const Eigen::Matrix3Xd& state_jacobians() const { return d_state_; }
+  const Eigen::Matrix3Xd& input_jacobians() const { return d_input_; }
 
  private:
   /// s_1..s_N from u into states_, the step Jacobians into d_state_ / d_input_.

@@ -1,6 +1,7 @@
 # src/mpc: the condensings (SMPC/MMPC and AMPC), NMPC, and the allocation-free control step.
 formation_add_test(test_mpc
-  SOURCES condensed_qp_test.cpp affine_condensed_qp_test.cpp nmpc_test.cpp structured_qp_test.cpp
+  SOURCES condensed_qp_test.cpp affine_condensed_qp_test.cpp nmpc_test.cpp nmpc_sqp_test.cpp
+          structured_qp_test.cpp
   LIBS formation::mpc formation::model)
 # It interposes glibc's malloc family to count allocations, which AddressSanitizer's own
 # allocator owns: not built in the sanitizer build (FORMATION_SANITIZE, docs/testing.md).
@@ -24,7 +25,7 @@ if(NOT FORMATION_SANITIZE)
             ${src}/mpc/affine_condensed_qp.cpp ${src}/mpc/qp_step.cpp
             ${src}/mpc/structured_qp.cpp ${src}/mpc/structured_step.cpp
             ${src}/mpc/model_set_controller.cpp ${src}/mpc/ampc_controller.cpp
-            ${src}/mpc/nmpc_cost.cpp ${src}/mpc/nmpc_controller.cpp
+            ${src}/mpc/nmpc_cost.cpp ${src}/mpc/nmpc_sqp.cpp ${src}/mpc/nmpc_controller.cpp
     LIBS Eigen3::Eigen NLopt::nlopt)
   target_include_directories(test_no_allocation PRIVATE ${src})
   target_compile_definitions(test_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)

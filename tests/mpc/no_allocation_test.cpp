@@ -12,6 +12,7 @@
 #include <cstdlib>
 
 #include "mpc/controller.hpp"
+#include "model/relative_step.hpp"
 #include "mpc/controller_factory.hpp"
 #include "qp/active_set_solver.hpp"
 
@@ -153,6 +154,54 @@ TEST_P(NoAllocationStructured, ControlStepAfterStart) {
   }
   EXPECT_GT(one_iteration_steps, 0) << "the warm-start path was never exercised";
 }
+
+// NMPC by SQP and RTI (mpc.nmpc_solver, mpc/nmpc_sqp.hpp), on both QP paths: the step as
+// make_controller builds it, closed loop on the exact relative kinematics.
+class NoAllocationNmpc
+    : public ::testing::TestWithParam<std::tuple<NmpcSolver, int, QpFormulation>> {};
+
+TEST_P(NoAllocationNmpc, ControlStepAfterStart) {
+  ControllerConfig config;
+  config.kind = ControllerKind::kNmpc;
+  config.mpc.nmpc_solver = std::get<0>(GetParam());
+  config.mpc.horizon = std::get<1>(GetParam());
+  config.mpc.qp_formulation = std::get<2>(GetParam());
+  config.mpc.nmpc_max_time_s = 0.0;
+  config.num_steps = 500;
+  config.target_m = {-50.0, -50.0};
+  const std::unique_ptr<FormationController> owner = make_controller(config);
+  FormationController& controller = *owner;
+  controller.start({-100.0, -100.0}, 40.0, 0.0);
+  RelativeState s(-100.0, -100.0, 0.0);
+  g_allocations = 0;
+  int multi_iteration_steps = 0;
+  for (int k = 0; k < 200; ++k) {
+    g_counting = true;
+    Eigen::internal::set_is_malloc_allowed(false);
+    const StepResult step = controller.step(k, s, 40.0);
+    Eigen::internal::set_is_malloc_allowed(true);
+    g_counting = false;
+    ASSERT_EQ(g_allocations.load(), 0) << "step " << k;
+    ASSERT_EQ(step.status, qp::QpStatus::kOptimal) << "step " << k;
+    multi_iteration_steps += step.iterations > 1 ? 1 : 0;
+    s = relative_step(s, step.speed_mps, step.turn_rate_rps, 40.0, 0.2);
+  }
+  if (config.mpc.nmpc_solver == NmpcSolver::kSqp) {
+    EXPECT_GT(multi_iteration_steps, 0) << "the line search / iteration path was never exercised";
+  } else {
+    EXPECT_EQ(multi_iteration_steps, 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Solvers, NoAllocationNmpc,
+    ::testing::Combine(::testing::Values(NmpcSolver::kSqp, NmpcSolver::kRti),
+                       ::testing::Values(5, 20),
+                       ::testing::Values(QpFormulation::kCondensed, QpFormulation::kStructured)),
+    [](const ::testing::TestParamInfo<NoAllocationNmpc::ParamType>& info) {
+      return std::string(to_string(std::get<0>(info.param))) + "_N" +
+             std::to_string(std::get<1>(info.param)) + "_" + to_string(std::get<2>(info.param));
+    });
 
 std::string param_name(const ::testing::TestParamInfo<NoAllocation::ParamType>& info) {
   return std::string(to_string(std::get<0>(info.param))) + "_" +
