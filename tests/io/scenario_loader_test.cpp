@@ -563,6 +563,7 @@ mpc:
   warm_start: true
   schedule: time
   qp_formulation: auto
+  nmpc_solver: sqp
   nmpc_max_iterations: 200
   nmpc_max_time: 0.5
   nmpc_tolerance: 1e-10
