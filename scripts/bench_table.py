@@ -17,7 +17,7 @@ REF_NLOPT = {5: 77.0, 10: 394.0, 20: 2900.0, 40: 18800.0}
 REF_CHOLESKY = {5: 0.50, 10: 1.15, 20: 6.1, 40: 21.8}
 # BM_ControlStep labels and how the table names them (AMPC and NMPC beside SMPC / MMPC).
 CONTROLLERS = (("smpc", "SMPC"), ("mmpc", "MMPC (time)"), ("mmpc_state", "MMPC (state)"),
-               ("ampc", "AMPC"), ("nmpc", "NMPC (SLSQP)"))
+               ("ampc", "AMPC"), ("nmpc", "NMPC (sqp)"))
 
 
 def load(path):

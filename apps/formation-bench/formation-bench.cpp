@@ -12,9 +12,11 @@
 //                       step, as make_controller builds it), replaying the recorded paper-turn run
 //                       (seed 1, noise 0.5 m) of that controller; SMPC's is the in-run baseline.
 //                       kind: smpc, mmpc (time schedule), mmpc_state (mpc.schedule: state), ampc,
-//                       nmpc (NLopt SLSQP on the nonlinear prediction; N = 40 only with
+//                       nmpc (mpc.nmpc_solver's default, sqp, on the nonlinear prediction; N = 40 only with
 //                       FORMATION_BENCH_NMPC40=1 in the environment: a minute or more per pass).
 //                       Counter ratio_to_smpc: CPU time over SMPC's, passes interleaved 1:1.
+//   Nmpc/N              SMPC and NMPC by sqp, rti, slsqp (mpc.nmpc_solver), interleaved in one run
+//                       (scripts/bench_nmpc.sh prints the table of docs/performance.md, NMPC)
 //   QpReplay/kind/N     the QPs of that same run alone, warm, for the step/QP ratio (not nmpc)
 //   PaperTurnRun   formation-sim run scenarios/paper_turn.yaml: both controllers, metrics, HDF5
 //
@@ -75,12 +77,20 @@ struct Variant {
   ControllerKind kind;
   Schedule schedule;
   QpFormulation formulation = QpFormulation::kCondensed;  // mpc.qp_formulation of the replay
+  NmpcSolver nmpc_solver = NmpcSolver::kSqp;               // mpc.nmpc_solver (NMPC)
 };
 constexpr Variant kSmpc{"smpc", ControllerKind::kSmpc, Schedule::kTime};
 constexpr Variant kMmpc{"mmpc", ControllerKind::kMmpc, Schedule::kTime};  // the paper's (32)
 constexpr Variant kMmpcState{"mmpc_state", ControllerKind::kMmpc, Schedule::kState};
 constexpr Variant kAmpc{"ampc", ControllerKind::kAmpc, Schedule::kTime};
 constexpr Variant kNmpc{"nmpc", ControllerKind::kNmpc, Schedule::kTime};
+// NMPC's solvers (mpc.nmpc_solver) on the default QP path (mpc.qp_formulation auto).
+constexpr Variant kNmpcSqp{"nmpc_sqp", ControllerKind::kNmpc, Schedule::kTime,
+                           QpFormulation::kAuto, NmpcSolver::kSqp};
+constexpr Variant kNmpcRti{"nmpc_rti", ControllerKind::kNmpc, Schedule::kTime,
+                           QpFormulation::kAuto, NmpcSolver::kRti};
+constexpr Variant kNmpcSlsqp{"nmpc_slsqp", ControllerKind::kNmpc, Schedule::kTime,
+                             QpFormulation::kAuto, NmpcSolver::kSlsqp};
 constexpr Variant kMmpcStructured{"mmpc_structured", ControllerKind::kMmpc, Schedule::kTime,
                                   QpFormulation::kStructured};
 
@@ -92,14 +102,19 @@ Scenario turn_scenario(const Variant& variant, int horizon) {
   s.mpc.schedule = variant.schedule;
   s.mpc.nmpc_max_time_s = 0.0;
   s.mpc.qp_formulation = variant.formulation;
+  s.mpc.nmpc_solver = variant.nmpc_solver;
   return s;
 }
 
 const RecordedRun& turn_run(const Variant& variant, int horizon) {
   static std::map<std::pair<std::string, int>, RecordedRun> cache;
   // One recording per controller and schedule: the recorded run is the condensed path's.
-  const auto key =
-      std::make_pair(std::string(to_string(variant.kind)) + to_string(variant.schedule), horizon);
+  const auto key = std::make_pair(std::string(to_string(variant.kind)) +
+                                      to_string(variant.schedule) +
+                                      (variant.kind == ControllerKind::kNmpc
+                                           ? to_string(variant.nmpc_solver)
+                                           : ""),
+                                  horizon);
   auto it = cache.find(key);
   if (it == cache.end()) {
     it = cache.emplace(key, record_run(turn_scenario(variant, horizon), variant.kind)).first;
@@ -366,6 +381,45 @@ void BM_Horizon(benchmark::State& state) {
   state.counters["condensed_optimal_fraction"] = condensed.optimal_fraction();
 }
 
+// The NMPC table (docs/performance.md, NMPC): one control step of SMPC and of NMPC by sqp, rti
+// and slsqp (mpc.nmpc_solver) along each one's paper-turn replay, passes interleaved one for one
+// on the thread's CPU clock in every iteration. Counters per step: smpc_us, sqp_us, rti_us,
+// slsqp_us; the ratios *_over_smpc; mean iterations (SQP iterations, SLSQP evaluations) and the
+// share of optimal steps; the replays' largest command difference from their recorded runs.
+void BM_Nmpc(benchmark::State& state) {
+  const int horizon = static_cast<int>(state.range(0));
+  Replay smpc(kSmpc, horizon);
+  Replay sqp(kNmpcSqp, horizon);
+  Replay rti(kNmpcRti, horizon);
+  Replay slsqp(kNmpcSlsqp, horizon);
+  Replay* replays[] = {&smpc, &sqp, &rti, &slsqp};
+  double cpu_s[4] = {0.0, 0.0, 0.0, 0.0};
+  long passes = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < 4; ++i) {
+      replays[i]->restart();
+      const double t0 = thread_cpu_s();
+      replays[i]->pass();
+      cpu_s[i] += thread_cpu_s() - t0;
+    }
+    ++passes;
+  }
+  const double steps = static_cast<double>(smpc.steps()) * passes;
+  const char* names[] = {"smpc", "sqp", "rti", "slsqp"};
+  double replay_diff = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    state.counters[std::string(names[i]) + "_us"] = 1e6 * cpu_s[i] / steps;
+    if (i > 0) {
+      state.counters[std::string(names[i]) + "_over_smpc"] = cpu_s[i] / cpu_s[0];
+      state.counters[std::string(names[i]) + "_mean_iterations"] = replays[i]->mean_iterations();
+      state.counters[std::string(names[i]) + "_optimal_fraction"] = replays[i]->optimal_fraction();
+    }
+    replay_diff = std::max({replay_diff, replays[i]->max_speed_diff(),
+                            replays[i]->max_turn_rate_diff()});
+  }
+  state.counters["replay_max_command_diff"] = replay_diff;
+}
+
 void BM_QpReplay(benchmark::State& state, Variant variant) {
   const int horizon = static_cast<int>(state.range(0));
   const RecordedRun& run = turn_run(variant, horizon);
@@ -455,6 +509,7 @@ BENCHMARK_CAPTURE(BM_QpReplay, ampc, kAmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK(BM_Horizon)->Arg(5)->Arg(6)->Arg(7)->Arg(8)->Arg(10)->Arg(20)->Arg(40)->Arg(100)->Arg(200)
     ->Unit(benchmark::kMillisecond)->ArgName("N")->Iterations(1);
+BENCHMARK(BM_Nmpc)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK(BM_PaperTurnRun)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Set to 1, registers BM_ControlStep/nmpc/N:40 too (the recording plus 5 repetitions: about

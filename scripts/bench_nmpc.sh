@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The NMPC table of docs/performance.md (NMPC): one control step of SMPC and of NMPC by sqp, rti
+# and slsqp (mpc.nmpc_solver) along their paper-turn replays, N = 5, 10, 20, passes interleaved in
+# one run (BM_Nmpc of formation-bench), 5 repetitions; writes the JSON to results/bench/ and prints
+# the table (medians of the repetitions; ratios to SMPC of the same passes).
+#   scripts/bench_nmpc.sh              # about 1-2 minutes on 2 cores (slsqp at N = 20: 6 s a pass)
+#   REPS=3 scripts/bench_nmpc.sh       # fewer repetitions
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${FORMATION_BUILD_DIR:-$root/build}"
+case "$build" in /*) ;; *) build="$root/$build" ;; esac
+cmake --build "$build" -j2 --target formation-bench >&2
+mkdir -p "$root/results/bench"
+out="$root/results/bench/nmpc-$(date -u +%Y%m%dT%H%M%SZ).json"
+"$build/apps/formation-bench/formation-bench" --benchmark_filter='BM_Nmpc/' \
+  --benchmark_repetitions="${REPS:-5}" --benchmark_out="$out" --benchmark_out_format=json >&2
+echo "JSON: ${out#"$root"/}"
+/usr/bin/python3 "$root/scripts/nmpc_table.py" "$out"
