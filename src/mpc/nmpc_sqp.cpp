@@ -139,11 +139,9 @@ qp::QpStatus NmpcSqp::solve(NmpcCost& cost, const MpcSettings& mpc, const Limits
     step_ = u_qp_ - u_;
     const double previous_measure = step_measure_;
     step_measure_ = (step_.array().abs() / (1.0 + u_.array().abs())).maxCoeff();
-    // Converged: the step within the tolerance, or (the QP's precision floor) within
-    // kStallFactor tol and no longer contracting after a full step.
-    const bool small = step_measure_ <= tol ||
-                       (step_measure_ <= kStallFactor * tol && full_step_before &&
-                        step_measure_ > 0.5 * previous_measure);
+    const bool small = step_measure_ <= tol;
+    // Within kStallFactor tol the QP's own precision shows: J may not confirm the step.
+    const bool near = step_measure_ <= kStallFactor * tol;
 
     if (one_iteration) {  // rti: the full step
       u_ = u_qp_;
@@ -152,14 +150,15 @@ qp::QpStatus NmpcSqp::solve(NmpcCost& cost, const MpcSettings& mpc, const Limits
       break;
     }
 
-    // Armijo backtracking on J (39) along the Gauss-Newton step.
+    // Armijo backtracking on J (39) along the Gauss-Newton step (only the full step when the
+    // step is already within the tolerance).
     const double slope = gradient_.dot(step_);
     // J's round-off: near the optimum the model decrease of a Gauss-Newton step falls below it,
     // and the step (still accurate) is taken.
     const double noise = kCostRoundoff * (1.0 + std::abs(cost_value_));
     double alpha = 1.0;
     bool accepted = false;
-    for (int h = 0; h <= kMaxHalvings; ++h) {
+    for (int h = 0; h <= (small ? 0 : kMaxHalvings); ++h) {
       trial_ = u_ + alpha * step_;
       const double trial_cost = cost.evaluate(trial_.data(), trial_gradient_.data());
       if (trial_cost <= cost_value_ + kArmijo * alpha * slope + noise) {
@@ -171,16 +170,22 @@ qp::QpStatus NmpcSqp::solve(NmpcCost& cost, const MpcSettings& mpc, const Limits
       }
       alpha *= 0.5;
     }
-    if (!accepted) {
-      // No decrease along d: at the optimum to round-off when d is within the tolerance.
-      status = small ? qp::QpStatus::kOptimal : qp::QpStatus::kRoundoffLimited;
-      break;
-    }
-    full_step_before = alpha == 1.0;
-    if (small && alpha == 1.0) {
+    if (small) {  // converged, with the step taken when J allows it
       status = qp::QpStatus::kOptimal;
       break;
     }
+    if (!accepted) {
+      // No decrease along d: at the optimum to the QP's precision when d is near the tolerance.
+      status = near ? qp::QpStatus::kOptimal : qp::QpStatus::kRoundoffLimited;
+      break;
+    }
+    // Near the tolerance and J no longer takes the full step, or the step stopped contracting:
+    // the QP's precision floor.
+    if (near && (alpha < 1.0 || (full_step_before && step_measure_ > 0.5 * previous_measure))) {
+      status = qp::QpStatus::kOptimal;
+      break;
+    }
+    full_step_before = alpha == 1.0;
     if (max_time_s > 0.0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
             max_time_s) {

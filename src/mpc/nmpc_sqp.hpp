@@ -15,9 +15,9 @@
 //   a descent direction of J: grad J(u^j)' d <= -d' H d.
 // - Line search on the nonlinear J (Armijo, c1 = kArmijo, halving, J's round-off allowed): u^{j+1} = u^j + alpha d, which
 //   stays in (40) (a convex set, both ends in it).
-// - Stop (optimal) when a full step was taken and |d_i| <= tol (1 + |u_i|) for every i
-//   (tol = mpc.nmpc_tolerance), or within kStallFactor tol when that measure stopped contracting
-//   (the QP's precision floor), or when the line search finds no decrease along such a step. Each QP is warm-started from the previous QP's active set, and the first QP of a step
+// - Stop (optimal) when |d_i| <= tol (1 + |u_i|) for every i (tol = mpc.nmpc_tolerance; the full
+//   step is then taken if J allows it), or, within kStallFactor tol, when J no longer accepts the
+//   full step or the measure stopped contracting (the QP's precision floor). Each QP is warm-started from the previous QP's active set, and the first QP of a step
 //   from the last step's final active set shifted one sample (shift_active_set).
 // - rti (one_iteration): the real-time iteration: one QP along the start plan and its full step
 //   (no line search), as acados' RTI does (without splitting the step into preparation and
@@ -77,8 +77,8 @@ class NmpcSqp {
   /// Relative round-off of J allowed in the sufficient-decrease test: near the optimum a
   /// Gauss-Newton step's decrease falls below J's round-off while the step is still accurate.
   static constexpr double kCostRoundoff = 1e-14;
-  /// A step within kStallFactor tol that shrank by less than half after a full step is the
-  /// QP's precision floor: converged.
+  /// Within kStallFactor tol, a step J does not accept in full, or one that shrank by less than
+  /// half after a full step, is the QP's precision floor: converged.
   static constexpr double kStallFactor = 100.0;
 
  private:
