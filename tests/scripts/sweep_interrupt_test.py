@@ -50,9 +50,10 @@ def snapshot(folder):
     return out
 
 
-# NMPC at N = 10 takes about a second per point: the signal lands while points are running.
+# NMPC by SLSQP at N = 10 takes about a second per point: the signal lands while points are
+# running (the default solver, sqp, finishes a point in a few tens of milliseconds).
 args = [sweep, scenario, "--grid", "mpc.e_max=1,2,3,4", "--set", "controllers=[nmpc]",
-        "--set", "mpc.horizon=10", "--jobs", "2", "--exe", exe]
+        "--set", "mpc.horizon=10", "--set", "mpc.nmpc_solver=slsqp", "--jobs", "2", "--exe", exe]
 
 for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
     with tempfile.TemporaryDirectory() as work:
