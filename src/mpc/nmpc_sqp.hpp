@@ -13,12 +13,13 @@
 //   backend) or stage-structured (StructuredQp), by mpc.qp_formulation as for SMPC/MMPC/AMPC
 //   (uses_structured_qp, mpc/structured_step.hpp). Its minimizer u_qp gives the step d = u_qp - u^j,
 //   a descent direction of J: grad J(u^j)' d <= -d' H d.
-// - Line search on the nonlinear J (Armijo, c1 = kArmijo, halving, J's round-off allowed): u^{j+1} = u^j + alpha d, which
-//   stays in (40) (a convex set, both ends in it).
+// - Line search on the nonlinear J (Armijo, c1 = kArmijo, halving, J's round-off allowed):
+//   u^{j+1} = u^j + alpha d, which stays in (40) (a convex set, both ends in it).
 // - Stop (optimal) when |d_i| <= tol (1 + |u_i|) for every i (tol = mpc.nmpc_tolerance; the full
 //   step is then taken if J allows it), or, within kStallFactor tol, when J no longer accepts the
-//   full step or the measure stopped contracting (the QP's precision floor). Each QP is warm-started from the previous QP's active set, and the first QP of a step
-//   from the last step's final active set shifted one sample (shift_active_set).
+//   full step or the measure stopped contracting (the QP's precision floor).
+// - Each QP is warm-started from the previous QP's active set, and the first QP of a step from
+//   the last step's final active set shifted one sample (shift_active_set).
 // - rti (one_iteration): the real-time iteration: one QP along the start plan and its full step
 //   (no line search), as acados' RTI does (without splitting the step into preparation and
 //   feedback phases).
@@ -26,7 +27,7 @@
 // Statuses: kOptimal as above; kIterationLimit after max_iterations iterations without
 // convergence; kTimeLimit when the wall-clock cap passed (checked after each iteration); a failed
 // QP subproblem returns the QP's own status (kInfeasible, kIterationLimit, kNumericalError, ...);
-// kRoundoffLimited when the line search finds no decrease along a step larger than the tolerance
+// kRoundoffLimited when the line search finds no decrease along a step larger than kStallFactor tol
 // (the controller then applies NMPC's first-order check, mpc/nmpc_controller.hpp). On every
 // status, solution() is the last accepted iterate (feasible for (40)).
 
