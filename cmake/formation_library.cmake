@@ -1,14 +1,35 @@
-# formation_add_library(NAME SOURCES a.cpp ... [PUBLIC dep ...] [PRIVATE dep ...])
-# One library of src/: target formation_NAME with the alias formation::NAME, C++17, the include
-# root src/ (headers are included as "layer/file.hpp"), our warning flags (private), and its
-# dependencies: PUBLIC for what its public headers include, PRIVATE for what only its .cpp
-# files do.
+# formation_add_library(NAME SOURCES a.cpp ... [PUBLIC dep ...] [PRIVATE dep ...]
+#                       [PRIVATE_HEADERS x.hpp ...])
+# One library of src/: target formation_NAME with the alias formation::NAME (the same name in the
+# installed package, docs/library.md), C++17, our warning flags (private), and its dependencies:
+# PUBLIC for what its public headers include, PRIVATE for what only its .cpp files do.
+#
+# Headers are included as "formation/<layer>/file.hpp", in the tree and installed alike: in the
+# tree through the include root ${FORMATION_INCLUDE_ROOT} (build/include, whose formation/ is a
+# link to src/), installed from <prefix>/include. Every .hpp of the layer's folder is installed to
+# include/formation/<layer>/ except PRIVATE_HEADERS (those including a dependency other than
+# Eigen, e.g. HDF5, which consumers need not have); cmake/formation_install.cmake installs them.
+set(FORMATION_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${FORMATION_INCLUDE_ROOT})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src ${FORMATION_INCLUDE_ROOT}/formation SYMBOLIC)
+
+include(GNUInstallDirs)
+
 function(formation_add_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE;PRIVATE_HEADERS" ${ARGN})
   set(target formation_${name})
   add_library(${target} ${ARG_SOURCES})
   add_library(formation::${name} ALIAS ${target})
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE} formation_warnings)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(${target} PUBLIC
+      $<BUILD_INTERFACE:${FORMATION_INCLUDE_ROOT}>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC}
+                        PRIVATE ${ARG_PRIVATE} $<BUILD_INTERFACE:formation_warnings>)
   target_compile_features(${target} PUBLIC cxx_std_17)
+  set_property(GLOBAL APPEND PROPERTY FORMATION_LIBRARIES ${target})
+
+  get_filename_component(layer ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set_property(GLOBAL APPEND PROPERTY FORMATION_LAYERS ${layer})
+  set_property(GLOBAL APPEND PROPERTY FORMATION_PRIVATE_HEADERS_${layer} ${ARG_PRIVATE_HEADERS})
 endfunction()

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "io/errors.hpp"
-#include "io/result_file.hpp"
+#include "formation/io/errors.hpp"
+#include "formation/io/result_file.hpp"
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/errors.hpp"
-#include "io/scenario_loader.hpp"
+#include "formation/io/errors.hpp"
+#include "formation/io/scenario_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -28,8 +28,8 @@ extern "C" {
 #include "utils.h"
 }
 
-#include "io/scenario_loader.hpp"
-#include "mpc/condensed_qp.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/mpc/condensed_qp.hpp"
 #include "qp_instances.hpp"
 
 namespace {

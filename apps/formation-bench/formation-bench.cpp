@@ -36,15 +36,15 @@
 #include <time.h>  // clock_gettime(CLOCK_THREAD_CPUTIME_ID): POSIX
 #include <unistd.h>
 
-#include "io/result_file.hpp"
-#include "io/scenario_loader.hpp"
-#include "mpc/condensed_qp.hpp"
-#include "mpc/controller_factory.hpp"
-#include "qp/active_set_solver.hpp"
-#include "qp/nlopt_solver.hpp"
+#include "formation/io/result_file.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/mpc/condensed_qp.hpp"
+#include "formation/mpc/controller_factory.hpp"
+#include "formation/qp/active_set_solver.hpp"
+#include "formation/qp/nlopt_solver.hpp"
 #include "qp_instances.hpp"
-#include "sim/metrics.hpp"
-#include "sim/result_export.hpp"
+#include "formation/sim/metrics.hpp"
+#include "formation/sim/result_export.hpp"
 
 namespace formation::bench {
 namespace {

@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "io/result_file.hpp"
-#include "io/scenario_loader.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/convexity_check.hpp"
-#include "sim/metrics.hpp"
-#include "sim/result_export.hpp"
+#include "formation/io/result_file.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/sim/closed_loop.hpp"
+#include "formation/sim/convexity_check.hpp"
+#include "formation/sim/metrics.hpp"
+#include "formation/sim/result_export.hpp"
 
 namespace {
 

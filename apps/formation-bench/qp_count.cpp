@@ -16,8 +16,8 @@
 
 #include <Eigen/Cholesky>
 
-#include "io/scenario_loader.hpp"
-#include "mpc/condensed_qp.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/mpc/condensed_qp.hpp"
 #include "qp_instances.hpp"
 
 int main(int argc, char** argv) {

@@ -14,17 +14,17 @@
 #include <utility>
 #include <vector>
 
-#include "model/relative.hpp"
-#include "model/unicycle.hpp"
-#include "mpc/controller.hpp"
-#include "mpc/controller_factory.hpp"
-#include "qp/active_set_solver.hpp"
-#include "qp/forwarding_solver.hpp"
-#include "qp/qp_problem.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/leader_program.hpp"
-#include "scenario/scenario.hpp"
-#include "sim/sensors.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/model/unicycle.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/controller_factory.hpp"
+#include "formation/qp/active_set_solver.hpp"
+#include "formation/qp/forwarding_solver.hpp"
+#include "formation/qp/qp_problem.hpp"
+#include "formation/sim/closed_loop.hpp"
+#include "formation/sim/leader_program.hpp"
+#include "formation/scenario/scenario.hpp"
+#include "formation/sim/sensors.hpp"
 
 namespace formation::bench {
 

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario_loader.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/metrics.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/sim/closed_loop.hpp"
+#include "formation/sim/metrics.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string>
 
-#include "analysis/compare.hpp"
-#include "io/result_file.hpp"
+#include "formation/analysis/compare.hpp"
+#include "formation/io/result_file.hpp"
 #include "terminal_text.hpp"
 
 namespace formation {

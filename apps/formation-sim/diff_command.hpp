@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "analysis/diff.hpp"
+#include "formation/analysis/diff.hpp"
 
 namespace formation {
 

@@ -7,10 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "analysis/monte_carlo_compare.hpp"
+#include "formation/analysis/monte_carlo_compare.hpp"
 #include "compare_command.hpp"
-#include "io/result_file.hpp"
-#include "sim/monte_carlo.hpp"
+#include "formation/io/result_file.hpp"
+#include "formation/sim/monte_carlo.hpp"
 
 namespace formation {
 namespace {

@@ -8,14 +8,14 @@
 #include <chrono>
 #include <thread>
 
-#include "analysis/monte_carlo_compare.hpp"
-#include "io/result_file.hpp"
-#include "io/scenario_variation.hpp"
-#include "io/summary_csv.hpp"
+#include "formation/analysis/monte_carlo_compare.hpp"
+#include "formation/io/result_file.hpp"
+#include "formation/io/scenario_variation.hpp"
+#include "formation/io/summary_csv.hpp"
 #include "progress.hpp"
 #include "signals.hpp"
-#include "sim/convexity_check.hpp"
-#include "sim/monte_carlo.hpp"
+#include "formation/sim/convexity_check.hpp"
+#include "formation/sim/monte_carlo.hpp"
 #include "version.hpp"
 
 namespace formation {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "io/scenario_loader.hpp"
+#include "formation/io/scenario_loader.hpp"
 #include "run_command.hpp"
 
 namespace formation {

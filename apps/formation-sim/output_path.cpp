@@ -2,7 +2,7 @@
 
 #include <sys/stat.h>
 
-#include "io/errors.hpp"
+#include "formation/io/errors.hpp"
 #include "terminal_text.hpp"
 
 namespace formation {

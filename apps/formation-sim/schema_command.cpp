@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "io/scenario_schema.hpp"
+#include "formation/io/scenario_schema.hpp"
 
 namespace formation {
 

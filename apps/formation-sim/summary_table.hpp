@@ -2,8 +2,8 @@
 #include <ostream>
 #include <vector>
 
-#include "scenario/run_result.hpp"
-#include "scenario/scenario.hpp"
+#include "formation/scenario/run_result.hpp"
+#include "formation/scenario/scenario.hpp"
 
 namespace formation {
 /// One row per controller: settle time, IAE, final error, overshoot, minimum separation, number

@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <string>
 
-#include "io/scenario_loader.hpp"
-#include "scenario/run_result.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/scenario/run_result.hpp"
 
 namespace formation {
 /// "0.1.0 (git abcdef123456)" when built from a checkout.

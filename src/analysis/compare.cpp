@@ -1,4 +1,4 @@
-#include "analysis/compare.hpp"
+#include "formation/analysis/compare.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario/run_result.hpp"
+#include "formation/scenario/run_result.hpp"
 
 namespace formation {
 

@@ -1,4 +1,4 @@
-#include "analysis/diff.hpp"
+#include "formation/analysis/diff.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/result_file.hpp"
+#include "formation/io/result_file.hpp"
 
 namespace formation {
 

@@ -1,4 +1,4 @@
-#include "analysis/monte_carlo_compare.hpp"
+#include "formation/analysis/monte_carlo_compare.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/paired_stats.hpp"
-#include "scenario/run_result.hpp"
+#include "formation/analysis/paired_stats.hpp"
+#include "formation/scenario/run_result.hpp"
 
 namespace formation {
 

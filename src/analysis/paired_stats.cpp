@@ -1,4 +1,4 @@
-#include "analysis/paired_stats.hpp"
+#include "formation/analysis/paired_stats.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "io/atomic_file.hpp"
+#include "formation/io/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -12,7 +12,7 @@
 #include <system_error>
 #include <utility>
 
-#include "io/errors.hpp"
+#include "formation/io/errors.hpp"
 
 namespace formation {
 namespace {

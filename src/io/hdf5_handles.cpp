@@ -1,4 +1,4 @@
-#include "io/hdf5_handles.hpp"
+#include "formation/io/hdf5_handles.hpp"
 
 #include <vector>
 

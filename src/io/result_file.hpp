@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "io/errors.hpp"
-#include "scenario/run_result.hpp"
+#include "formation/io/errors.hpp"
+#include "formation/scenario/run_result.hpp"
 
 namespace formation {
 

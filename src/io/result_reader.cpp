@@ -1,4 +1,4 @@
-#include "io/result_file.hpp"
+#include "formation/io/result_file.hpp"
 
 // The result reader (tests, compare, diff): files of the layout in io/result_layout.hpp, and
 // files without creation-order tracking (members by name).
@@ -16,8 +16,8 @@
 #include <system_error>
 #include <vector>
 
-#include "io/hdf5_handles.hpp"
-#include "io/result_layout.hpp"
+#include "formation/io/hdf5_handles.hpp"
+#include "formation/io/result_layout.hpp"
 
 namespace formation {
 namespace {

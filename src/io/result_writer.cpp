@@ -1,4 +1,4 @@
-#include "io/result_file.hpp"
+#include "formation/io/result_file.hpp"
 
 // The result writer: the whole HDF5 file is built in memory (HDF5's core driver), then written
 // with POSIX calls into a temporary file renamed into place (io/atomic_file.hpp). The layout is
@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "io/atomic_file.hpp"
-#include "io/hdf5_handles.hpp"
-#include "io/result_layout.hpp"
+#include "formation/io/atomic_file.hpp"
+#include "formation/io/hdf5_handles.hpp"
+#include "formation/io/result_layout.hpp"
 
 namespace formation {
 namespace {

@@ -1,4 +1,4 @@
-#include "io/safe_read.hpp"
+#include "formation/io/safe_read.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

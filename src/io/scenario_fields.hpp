@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "io/scenario_schema.hpp"
-#include "io/scenario_values.hpp"
+#include "formation/io/scenario_schema.hpp"
+#include "formation/io/scenario_values.hpp"
 
 namespace formation::scenario_schema::factories {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario_schema.hpp"
+#include "formation/io/scenario_schema.hpp"
 
 namespace formation::scenario_schema {
 

@@ -3,7 +3,7 @@
 // checked against the schema table), then read and validate the merged tree (scenario_reader.cpp).
 // Precedence: defaults < includes < the file < --set.
 
-#include "io/scenario_loader.hpp"
+#include "formation/io/scenario_loader.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -14,9 +14,9 @@
 #include <sstream>
 #include <utility>
 
-#include "io/safe_read.hpp"
-#include "io/scenario_schema.hpp"
-#include "io/yaml_tree.hpp"
+#include "formation/io/safe_read.hpp"
+#include "formation/io/scenario_schema.hpp"
+#include "formation/io/yaml_tree.hpp"
 
 namespace formation {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "io/errors.hpp"
-#include "io/yaml_tree.hpp"
-#include "scenario/scenario.hpp"
+#include "formation/io/errors.hpp"
+#include "formation/io/yaml_tree.hpp"
+#include "formation/scenario/scenario.hpp"
 
 namespace formation {
 

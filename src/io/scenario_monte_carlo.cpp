@@ -3,9 +3,9 @@
 
 #include <limits>
 
-#include "io/scenario_fields.hpp"
-#include "io/scenario_schema.hpp"
-#include "io/scenario_values.hpp"
+#include "formation/io/scenario_fields.hpp"
+#include "formation/io/scenario_schema.hpp"
+#include "formation/io/scenario_values.hpp"
 
 namespace formation::scenario_schema {
 

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "io/scenario_loader.hpp"
-#include "io/scenario_schema.hpp"
-#include "io/scenario_values.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/io/scenario_schema.hpp"
+#include "formation/io/scenario_values.hpp"
 
 namespace formation {
 

@@ -8,8 +8,8 @@
 #include <optional>
 #include <utility>
 
-#include "io/scenario_schema.hpp"
-#include "io/scenario_values.hpp"
+#include "formation/io/scenario_schema.hpp"
+#include "formation/io/scenario_values.hpp"
 
 namespace formation::scenario_schema {
 

@@ -12,9 +12,9 @@
 #include <string_view>
 #include <vector>
 
-#include "io/yaml_tree.hpp"
-#include "model/settings_error.hpp"
-#include "scenario/scenario.hpp"
+#include "formation/io/yaml_tree.hpp"
+#include "formation/model/settings_error.hpp"
+#include "formation/scenario/scenario.hpp"
 
 namespace formation::scenario_schema {
 

@@ -1,4 +1,4 @@
-#include "io/scenario_values.hpp"
+#include "formation/io/scenario_values.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-#include "io/errors.hpp"
+#include "formation/io/errors.hpp"
 
 namespace formation::scenario_schema {
 

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "io/yaml_tree.hpp"
-#include "model/settings_error.hpp"
+#include "formation/io/yaml_tree.hpp"
+#include "formation/model/settings_error.hpp"
 
 namespace formation::scenario_schema {
 

@@ -1,8 +1,8 @@
-#include "io/scenario_variation.hpp"
+#include "formation/io/scenario_variation.hpp"
 
 #include <string>
 
-#include "io/scenario_schema.hpp"
+#include "formation/io/scenario_schema.hpp"
 
 namespace formation {
 namespace {

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "io/scenario_loader.hpp"
-#include "scenario/variation.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/scenario/variation.hpp"
 
 namespace formation {
 

@@ -1,4 +1,4 @@
-#include "io/summary_csv.hpp"
+#include "formation/io/summary_csv.hpp"
 
 // --summary-csv (docs/result-format.md). Columns:
 //   scenario, controller, <each --set key in the order given>, completed,

@@ -1,4 +1,4 @@
-#include "io/yaml_tree.hpp"
+#include "formation/io/yaml_tree.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>
@@ -13,7 +13,7 @@
 #include <sstream>
 #include <utility>
 
-#include "io/errors.hpp"
+#include "formation/io/errors.hpp"
 
 namespace formation::yaml {
 

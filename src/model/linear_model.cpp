@@ -1,4 +1,4 @@
-#include "model/linear_model.hpp"
+#include "formation/model/linear_model.hpp"
 
 #include <cmath>
 

@@ -1,10 +1,10 @@
-#include "model/plant.hpp"
+#include "formation/model/plant.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "model/angles.hpp"
+#include "formation/model/angles.hpp"
 
 namespace formation {
 

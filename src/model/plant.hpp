@@ -13,8 +13,8 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "model/settings_error.hpp"
-#include "model/unicycle.hpp"
+#include "formation/model/settings_error.hpp"
+#include "formation/model/unicycle.hpp"
 
 namespace formation {
 

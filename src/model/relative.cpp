@@ -1,8 +1,8 @@
-#include "model/relative.hpp"
+#include "formation/model/relative.hpp"
 
 #include <cmath>
 
-#include "model/angles.hpp"
+#include "formation/model/angles.hpp"
 
 namespace formation {
 

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "model/unicycle.hpp"
+#include "formation/model/unicycle.hpp"
 
 namespace formation {
 

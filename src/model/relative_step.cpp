@@ -1,8 +1,8 @@
-#include "model/relative_step.hpp"
+#include "formation/model/relative_step.hpp"
 
 #include <cmath>
 
-#include "model/unicycle.hpp"
+#include "formation/model/unicycle.hpp"
 
 namespace formation {
 

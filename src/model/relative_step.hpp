@@ -15,7 +15,7 @@
 
 #include <Eigen/Core>
 
-#include "model/relative.hpp"
+#include "formation/model/relative.hpp"
 
 namespace formation {
 

@@ -1,4 +1,4 @@
-#include "model/unicycle.hpp"
+#include "formation/model/unicycle.hpp"
 
 #include <cmath>
 

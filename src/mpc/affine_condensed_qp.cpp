@@ -1,10 +1,10 @@
-#include "mpc/affine_condensed_qp.hpp"
+#include "formation/mpc/affine_condensed_qp.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "mpc/condensed_qp.hpp"  // fill_input_terms: the bounds, rows and input penalties
-#include "mpc/tracking_cost.hpp"
+#include "formation/mpc/condensed_qp.hpp"  // fill_input_terms: the bounds, rows and input penalties
+#include "formation/mpc/tracking_cost.hpp"
 
 namespace formation {
 

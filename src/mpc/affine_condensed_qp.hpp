@@ -13,10 +13,10 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "model/linear_model.hpp"
-#include "model/relative.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "qp/qp_problem.hpp"
+#include "formation/model/linear_model.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation {
 

@@ -1,9 +1,9 @@
-#include "mpc/ampc_controller.hpp"
+#include "formation/mpc/ampc_controller.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "mpc/feedback_correction.hpp"
+#include "formation/mpc/feedback_correction.hpp"
 
 namespace formation {
 

@@ -8,16 +8,16 @@
 #include <memory>
 #include <vector>
 
-#include "model/linear_model.hpp"
-#include "model/relative.hpp"
-#include "mpc/affine_condensed_qp.hpp"
-#include "mpc/controller.hpp"
-#include "mpc/controller_base.hpp"
-#include "mpc/qp_step.hpp"
-#include "mpc/step_memory.hpp"
-#include "mpc/structured_step.hpp"
-#include "qp/qp_problem.hpp"
-#include "reference/reference.hpp"
+#include "formation/model/linear_model.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/mpc/affine_condensed_qp.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/controller_base.hpp"
+#include "formation/mpc/qp_step.hpp"
+#include "formation/mpc/step_memory.hpp"
+#include "formation/mpc/structured_step.hpp"
+#include "formation/qp/qp_problem.hpp"
+#include "formation/reference/reference.hpp"
 
 namespace formation {
 

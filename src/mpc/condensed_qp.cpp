@@ -1,11 +1,11 @@
-#include "mpc/condensed_qp.hpp"
+#include "formation/mpc/condensed_qp.hpp"
 
 #include <algorithm>
 #include <limits>
 
-#include "model/linear_model.hpp"
-#include "mpc/input_constraints.hpp"
-#include "mpc/tracking_cost.hpp"
+#include "formation/model/linear_model.hpp"
+#include "formation/mpc/input_constraints.hpp"
+#include "formation/mpc/tracking_cost.hpp"
 
 namespace formation {
 

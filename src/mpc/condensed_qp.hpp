@@ -11,9 +11,9 @@
 
 #include <Eigen/Core>
 
-#include "model/relative.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "qp/qp_problem.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation {
 

@@ -7,11 +7,11 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "model/relative.hpp"
-#include "mpc/controller_kind.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "qp/qp_problem.hpp"
-#include "reference/model_set.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/mpc/controller_kind.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/qp/qp_problem.hpp"
+#include "formation/reference/model_set.hpp"
 
 namespace formation {
 

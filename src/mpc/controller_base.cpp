@@ -1,4 +1,4 @@
-#include "mpc/controller_base.hpp"
+#include "formation/mpc/controller_base.hpp"
 
 namespace formation {
 

@@ -7,10 +7,10 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "mpc/controller.hpp"
-#include "mpc/step_memory.hpp"
-#include "reference/model_set.hpp"
-#include "reference/reference.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/step_memory.hpp"
+#include "formation/reference/model_set.hpp"
+#include "formation/reference/reference.hpp"
 
 namespace formation {
 

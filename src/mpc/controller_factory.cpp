@@ -1,12 +1,12 @@
-#include "mpc/controller_factory.hpp"
+#include "formation/mpc/controller_factory.hpp"
 
 #include <stdexcept>
 
-#include "mpc/ampc_controller.hpp"
-#include "mpc/model_set_controller.hpp"
-#include "mpc/nmpc_controller.hpp"
-#include "qp/active_set_solver.hpp"
-#include "qp/nlopt_solver.hpp"
+#include "formation/mpc/ampc_controller.hpp"
+#include "formation/mpc/model_set_controller.hpp"
+#include "formation/mpc/nmpc_controller.hpp"
+#include "formation/qp/active_set_solver.hpp"
+#include "formation/qp/nlopt_solver.hpp"
 
 namespace formation {
 

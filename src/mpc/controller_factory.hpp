@@ -4,9 +4,9 @@
 
 #include <memory>
 
-#include "mpc/controller.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "qp/qp_problem.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation {
 

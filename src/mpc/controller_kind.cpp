@@ -1,4 +1,4 @@
-#include "mpc/controller_kind.hpp"
+#include "formation/mpc/controller_kind.hpp"
 
 #include <array>
 #include <utility>

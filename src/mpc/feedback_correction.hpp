@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "model/relative.hpp"
-#include "mpc/step_memory.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/mpc/step_memory.hpp"
 
 namespace formation {
 

@@ -1,4 +1,4 @@
-#include "mpc/input_constraints.hpp"
+#include "formation/mpc/input_constraints.hpp"
 
 #include <algorithm>
 

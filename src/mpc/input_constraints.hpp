@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "mpc/mpc_settings.hpp"
+#include "formation/mpc/mpc_settings.hpp"
 
 namespace formation {
 

@@ -1,12 +1,12 @@
-#include "mpc/model_set_controller.hpp"
+#include "formation/mpc/model_set_controller.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
-#include "model/linear_model.hpp"
-#include "model/relative_step.hpp"
-#include "mpc/feedback_correction.hpp"
+#include "formation/model/linear_model.hpp"
+#include "formation/model/relative_step.hpp"
+#include "formation/mpc/feedback_correction.hpp"
 
 namespace formation {
 

@@ -8,17 +8,17 @@
 #include <memory>
 #include <vector>
 
-#include "model/relative.hpp"
-#include "mpc/condensed_qp.hpp"
-#include "mpc/controller.hpp"
-#include "mpc/controller_base.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "mpc/qp_step.hpp"
-#include "mpc/step_memory.hpp"
-#include "mpc/structured_step.hpp"
-#include "qp/qp_problem.hpp"
-#include "reference/model_set.hpp"
-#include "reference/reference.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/mpc/condensed_qp.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/controller_base.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/mpc/qp_step.hpp"
+#include "formation/mpc/step_memory.hpp"
+#include "formation/mpc/structured_step.hpp"
+#include "formation/qp/qp_problem.hpp"
+#include "formation/reference/model_set.hpp"
+#include "formation/reference/reference.hpp"
 
 namespace formation {
 

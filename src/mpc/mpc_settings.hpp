@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "model/settings_error.hpp"
+#include "formation/model/settings_error.hpp"
 
 namespace formation {
 

@@ -1,4 +1,4 @@
-#include "mpc/nmpc_controller.hpp"
+#include "formation/mpc/nmpc_controller.hpp"
 
 #include <nlopt.h>
 
@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/relative_step.hpp"
-#include "mpc/feedback_correction.hpp"
-#include "mpc/input_constraints.hpp"
+#include "formation/model/relative_step.hpp"
+#include "formation/mpc/feedback_correction.hpp"
+#include "formation/mpc/input_constraints.hpp"
 
 namespace formation {
 namespace {

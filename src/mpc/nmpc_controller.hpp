@@ -25,16 +25,16 @@
 #include <memory>
 #include <vector>
 
-#include "model/relative.hpp"
-#include "mpc/controller.hpp"
-#include "mpc/controller_base.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "mpc/nmpc_cost.hpp"
-#include "mpc/step_memory.hpp"
-#include "qp/active_set_solver.hpp"
-#include "qp/nlopt_glue.hpp"
-#include "qp/qp_problem.hpp"
-#include "reference/reference.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/controller_base.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/mpc/nmpc_cost.hpp"
+#include "formation/mpc/step_memory.hpp"
+#include "formation/qp/active_set_solver.hpp"
+#include "formation/qp/nlopt_glue.hpp"
+#include "formation/qp/qp_problem.hpp"
+#include "formation/reference/reference.hpp"
 
 struct nlopt_opt_s;  // nlopt.h: typedef struct nlopt_opt_s* nlopt_opt
 

@@ -1,10 +1,10 @@
-#include "mpc/nmpc_cost.hpp"
+#include "formation/mpc/nmpc_cost.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "model/relative_step.hpp"
-#include "mpc/tracking_cost.hpp"
+#include "formation/model/relative_step.hpp"
+#include "formation/mpc/tracking_cost.hpp"
 
 namespace formation {
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "model/relative.hpp"
+#include "formation/model/relative.hpp"
 
 namespace formation {
 

@@ -1,9 +1,9 @@
-#include "mpc/qp_step.hpp"
+#include "formation/mpc/qp_step.hpp"
 
 #include <chrono>
 #include <limits>
 
-#include "mpc/condensed_qp.hpp"  // shift_active_set
+#include "formation/mpc/condensed_qp.hpp"  // shift_active_set
 
 namespace formation {
 

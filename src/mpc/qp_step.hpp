@@ -5,10 +5,10 @@
 
 #include <memory>
 
-#include "mpc/controller.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "mpc/step_memory.hpp"
-#include "qp/qp_problem.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/mpc/step_memory.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation {
 

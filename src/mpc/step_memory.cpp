@@ -1,8 +1,8 @@
-#include "mpc/step_memory.hpp"
+#include "formation/mpc/step_memory.hpp"
 
 #include <algorithm>
 
-#include "mpc/input_constraints.hpp"
+#include "formation/mpc/input_constraints.hpp"
 
 namespace formation {
 

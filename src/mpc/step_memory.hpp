@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "model/relative.hpp"
-#include "mpc/controller.hpp"
-#include "mpc/mpc_settings.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/mpc_settings.hpp"
 
 namespace formation {
 

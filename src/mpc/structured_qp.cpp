@@ -1,9 +1,9 @@
-#include "mpc/structured_qp.hpp"
+#include "formation/mpc/structured_qp.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "mpc/input_constraints.hpp"
+#include "formation/mpc/input_constraints.hpp"
 
 namespace formation {
 

@@ -15,9 +15,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "model/linear_model.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "qp/qp_problem.hpp"
+#include "formation/model/linear_model.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation {
 

@@ -1,9 +1,9 @@
-#include "mpc/structured_step.hpp"
+#include "formation/mpc/structured_step.hpp"
 
 #include <chrono>
 #include <limits>
 
-#include "mpc/condensed_qp.hpp"  // shift_active_set
+#include "formation/mpc/condensed_qp.hpp"  // shift_active_set
 
 namespace formation {
 

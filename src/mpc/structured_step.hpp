@@ -3,10 +3,10 @@
 // of QpStep (mpc/qp_step.hpp) for mpc.qp_formulation = structured: the solve, the warm start from
 // the last optimum's active set shifted one sample, and the plan / fallback bookkeeping.
 
-#include "mpc/controller.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "mpc/step_memory.hpp"
-#include "mpc/structured_qp.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/mpc/step_memory.hpp"
+#include "formation/mpc/structured_qp.hpp"
 
 namespace formation {
 

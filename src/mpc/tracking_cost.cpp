@@ -1,4 +1,4 @@
-#include "mpc/tracking_cost.hpp"
+#include "formation/mpc/tracking_cost.hpp"
 
 namespace formation {
 

@@ -46,13 +46,13 @@
 // The warm start (a guessed active set solved first, try_guess()) and the record of the final
 // active set for the next guess are in active_set_warm_start.cpp.
 
-#include "qp/active_set_solver.hpp"
+#include "formation/qp/active_set_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "qp/active_set_detail.hpp"
+#include "formation/qp/active_set_detail.hpp"
 
 namespace formation::qp {
 namespace {

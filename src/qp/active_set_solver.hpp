@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 
-#include "qp/qp_problem.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation::qp {
 

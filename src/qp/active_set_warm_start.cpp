@@ -2,11 +2,11 @@
 // as equalities on the free variables, corrected a few times, accepted only at a KKT point.
 // Allocation-free like the cold method: every workspace is sized in setup().
 
-#include "qp/active_set_solver.hpp"
+#include "formation/qp/active_set_solver.hpp"
 
 #include <cmath>
 
-#include "qp/active_set_detail.hpp"
+#include "formation/qp/active_set_detail.hpp"
 
 namespace formation::qp {
 namespace {

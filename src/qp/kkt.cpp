@@ -1,4 +1,4 @@
-#include "qp/kkt.hpp"
+#include "formation/qp/kkt.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 //                         which dual_infeasibility already reports)
 // With all four zero, x and y are optimal for the (convex) QP.
 
-#include "qp/qp_problem.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation::qp {
 

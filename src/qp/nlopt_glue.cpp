@@ -1,4 +1,4 @@
-#include "qp/nlopt_glue.hpp"
+#include "formation/qp/nlopt_glue.hpp"
 
 #include <nlopt.h>
 

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "qp/qp_problem.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation::qp {
 

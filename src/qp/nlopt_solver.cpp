@@ -5,9 +5,9 @@
 // SLSQP's BFGS start (the identity) and its LSQ subproblem need on our ill-scaled MPC QPs.
 // This backend allocates (NLopt does, per nlopt_optimize) and is a slow reference only.
 
-#include "qp/nlopt_solver.hpp"
+#include "formation/qp/nlopt_solver.hpp"
 
-#include "qp/nlopt_glue.hpp"
+#include "formation/qp/nlopt_glue.hpp"
 
 #include <nlopt.h>
 

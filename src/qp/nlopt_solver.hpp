@@ -20,8 +20,8 @@
 
 #include <Eigen/Core>
 
-#include "qp/nlopt_glue.hpp"
-#include "qp/qp_problem.hpp"
+#include "formation/qp/nlopt_glue.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 struct nlopt_opt_s;  // nlopt.h: typedef struct nlopt_opt_s* nlopt_opt
 

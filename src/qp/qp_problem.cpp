@@ -1,4 +1,4 @@
-#include "qp/qp_problem.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 #include <limits>
 

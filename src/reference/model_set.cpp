@@ -1,4 +1,4 @@
-#include "reference/model_set.hpp"
+#include "formation/reference/model_set.hpp"
 
 #include <cmath>
 #include <limits>

@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "model/linear_model.hpp"  // local_model(): the model of each characteristic point
-#include "reference/reference.hpp"
+#include "formation/model/linear_model.hpp"  // local_model(): the model of each characteristic point
+#include "formation/reference/reference.hpp"
 
 namespace formation {
 

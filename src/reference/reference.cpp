@@ -1,4 +1,4 @@
-#include "reference/reference.hpp"
+#include "formation/reference/reference.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "scenario/monte_carlo_settings.hpp"
+#include "formation/scenario/monte_carlo_settings.hpp"
 
 #include <cmath>
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "model/settings_error.hpp"
+#include "formation/model/settings_error.hpp"
 
 namespace formation {
 

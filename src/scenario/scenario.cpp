@@ -1,4 +1,4 @@
-#include "scenario/scenario.hpp"
+#include "formation/scenario/scenario.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "model/plant.hpp"
-#include "model/settings_error.hpp"
-#include "mpc/controller_kind.hpp"  // known_controller_names(): the names `controllers` takes
-#include "mpc/mpc_settings.hpp"
-#include "scenario/monte_carlo_settings.hpp"
+#include "formation/model/plant.hpp"
+#include "formation/model/settings_error.hpp"
+#include "formation/mpc/controller_kind.hpp"  // known_controller_names(): the names `controllers` takes
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/scenario/monte_carlo_settings.hpp"
 
 namespace formation {
 

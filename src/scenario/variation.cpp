@@ -1,10 +1,10 @@
-#include "scenario/variation.hpp"
+#include "formation/scenario/variation.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <random>
 
-#include "model/angles.hpp"
+#include "formation/model/angles.hpp"
 
 namespace formation {
 namespace {

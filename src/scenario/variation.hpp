@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario/monte_carlo_settings.hpp"
+#include "formation/scenario/monte_carlo_settings.hpp"
 
 namespace formation {
 

@@ -1,4 +1,4 @@
-#include "sim/closed_loop.hpp"
+#include "formation/sim/closed_loop.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -8,12 +8,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/angles.hpp"
-#include "model/plant.hpp"
-#include "model/relative.hpp"
-#include "sim/fault_injection.hpp"
-#include "sim/leader_program.hpp"
-#include "sim/sensors.hpp"
+#include "formation/model/angles.hpp"
+#include "formation/model/plant.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/sim/fault_injection.hpp"
+#include "formation/sim/leader_program.hpp"
+#include "formation/sim/sensors.hpp"
 
 namespace formation {
 

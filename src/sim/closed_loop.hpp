@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "model/unicycle.hpp"
-#include "mpc/controller.hpp"
-#include "reference/model_set.hpp"
-#include "scenario/scenario.hpp"
+#include "formation/model/unicycle.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/reference/model_set.hpp"
+#include "formation/scenario/scenario.hpp"
 
 namespace formation {
 

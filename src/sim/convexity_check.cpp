@@ -1,16 +1,16 @@
-#include "sim/convexity_check.hpp"
+#include "formation/sim/convexity_check.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <sstream>
 #include <vector>
 
-#include "mpc/condensed_qp.hpp"
-#include "mpc/model_set_controller.hpp"  // choose_model_axis
-#include "qp/qp_problem.hpp"
-#include "reference/model_set.hpp"
-#include "reference/reference.hpp"
-#include "sim/closed_loop.hpp"  // initial_conditions, follower_scenario
-#include "sim/sensors.hpp"
+#include "formation/mpc/condensed_qp.hpp"
+#include "formation/mpc/model_set_controller.hpp"  // choose_model_axis
+#include "formation/qp/qp_problem.hpp"
+#include "formation/reference/model_set.hpp"
+#include "formation/reference/reference.hpp"
+#include "formation/sim/closed_loop.hpp"  // initial_conditions, follower_scenario
+#include "formation/sim/sensors.hpp"
 
 namespace formation {
 

@@ -1,4 +1,4 @@
-#include "sim/fault_injection.hpp"
+#include "formation/sim/fault_injection.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,8 +7,8 @@
 #include <string>
 #include <utility>
 
-#include "mpc/controller_factory.hpp"
-#include "qp/forwarding_solver.hpp"
+#include "formation/mpc/controller_factory.hpp"
+#include "formation/qp/forwarding_solver.hpp"
 
 namespace formation {
 namespace {

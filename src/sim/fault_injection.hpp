@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "mpc/controller.hpp"
+#include "formation/mpc/controller.hpp"
 
 namespace formation {
 

@@ -1,4 +1,4 @@
-#include "sim/leader_program.hpp"
+#include "formation/sim/leader_program.hpp"
 
 #include <cmath>
 

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "model/unicycle.hpp"
-#include "scenario/scenario.hpp"
+#include "formation/model/unicycle.hpp"
+#include "formation/scenario/scenario.hpp"
 
 namespace formation {
 

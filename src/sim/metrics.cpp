@@ -1,10 +1,10 @@
-#include "sim/metrics.hpp"
+#include "formation/sim/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "sim/closed_loop.hpp"
+#include "formation/sim/closed_loop.hpp"
 
 namespace formation {
 namespace {

@@ -4,8 +4,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sim/closed_loop.hpp"
-#include "scenario/run_result.hpp"
+#include "formation/sim/closed_loop.hpp"
+#include "formation/scenario/run_result.hpp"
 
 namespace formation {
 

@@ -1,13 +1,13 @@
-#include "sim/monte_carlo.hpp"
+#include "formation/sim/monte_carlo.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <mutex>
 #include <thread>
 
-#include "sim/closed_loop.hpp"
-#include "sim/metrics.hpp"
-#include "sim/result_export.hpp"
+#include "formation/sim/closed_loop.hpp"
+#include "formation/sim/metrics.hpp"
+#include "formation/sim/result_export.hpp"
 
 namespace formation {
 

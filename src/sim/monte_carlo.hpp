@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "scenario/run_result.hpp"
-#include "scenario/scenario.hpp"
+#include "formation/scenario/run_result.hpp"
+#include "formation/scenario/scenario.hpp"
 
 namespace formation {
 

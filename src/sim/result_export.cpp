@@ -1,10 +1,10 @@
-#include "sim/result_export.hpp"
+#include "formation/sim/result_export.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "qp/qp_problem.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation {
 

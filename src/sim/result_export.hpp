@@ -2,9 +2,9 @@
 // Turns a closed-loop run into the datasets and attributes of the result file
 // (docs/result-format.md).
 
-#include "sim/closed_loop.hpp"
-#include "sim/metrics.hpp"
-#include "scenario/run_result.hpp"
+#include "formation/sim/closed_loop.hpp"
+#include "formation/sim/metrics.hpp"
+#include "formation/scenario/run_result.hpp"
 
 namespace formation {
 

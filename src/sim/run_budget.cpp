@@ -1,4 +1,4 @@
-#include "sim/run_budget.hpp"
+#include "formation/sim/run_budget.hpp"
 
 #include <cstdio>
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "scenario/scenario.hpp"
+#include "formation/scenario/scenario.hpp"
 
 namespace formation {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/compare.hpp"
-#include "analysis/diff.hpp"
-#include "io/result_file.hpp"
+#include "formation/analysis/compare.hpp"
+#include "formation/analysis/diff.hpp"
+#include "formation/io/result_file.hpp"
 
 namespace formation {
 namespace {

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/monte_carlo_compare.hpp"
-#include "analysis/paired_stats.hpp"
+#include "formation/analysis/monte_carlo_compare.hpp"
+#include "formation/analysis/paired_stats.hpp"
 
 namespace formation {
 namespace {

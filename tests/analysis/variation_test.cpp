@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "analysis/paired_stats.hpp"
-#include "scenario/variation.hpp"
+#include "formation/analysis/paired_stats.hpp"
+#include "formation/scenario/variation.hpp"
 
 namespace formation {
 namespace {

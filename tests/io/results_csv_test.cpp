@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "io/summary_csv.hpp"
+#include "formation/io/summary_csv.hpp"
 
 namespace formation {
 namespace {

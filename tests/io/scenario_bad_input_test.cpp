@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario_loader.hpp"
+#include "formation/io/scenario_loader.hpp"
 
 namespace formation {
 namespace {

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario_loader.hpp"
-#include "io/scenario_schema.hpp"
-#include "io/yaml_tree.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/io/scenario_schema.hpp"
+#include "formation/io/yaml_tree.hpp"
 
 namespace formation {
 namespace {

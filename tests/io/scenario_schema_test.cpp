@@ -2,7 +2,7 @@
 // every listed key is accepted by the loader (in a file or by --set) and unlisted ones are
 // refused; the table quotes the settings structs' range constants.
 
-#include "io/scenario_schema.hpp"
+#include "formation/io/scenario_schema.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario_loader.hpp"
+#include "formation/io/scenario_loader.hpp"
 
 namespace formation {
 namespace {

@@ -10,9 +10,9 @@
 #include <random>
 #include <vector>
 
-#include "model/angles.hpp"
-#include "model/linear_model.hpp"
-#include "model/relative.hpp"
+#include "formation/model/angles.hpp"
+#include "formation/model/linear_model.hpp"
+#include "formation/model/relative.hpp"
 
 namespace formation {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "model/angles.hpp"
-#include "model/relative.hpp"
-#include "model/unicycle.hpp"
+#include "formation/model/angles.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/model/unicycle.hpp"
 
 namespace formation {
 namespace {

@@ -14,9 +14,9 @@
 #include <sstream>
 #include <string>
 
-#include "model/angles.hpp"
-#include "model/plant.hpp"
-#include "model/unicycle.hpp"
+#include "formation/model/angles.hpp"
+#include "formation/model/plant.hpp"
+#include "formation/model/unicycle.hpp"
 
 namespace formation {
 namespace {

@@ -9,10 +9,10 @@
 #include <random>
 #include <vector>
 
-#include "model/angles.hpp"
-#include "model/relative.hpp"
-#include "model/relative_step.hpp"
-#include "model/unicycle.hpp"
+#include "formation/model/angles.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/model/relative_step.hpp"
+#include "formation/model/unicycle.hpp"
 
 namespace formation {
 namespace {

@@ -8,7 +8,7 @@ formation_add_test(test_mpc
 # (-UNDEBUG: Eigen's guard is an eigen_assert), so every Eigen function in the binary carries the
 # guard (no ODR mix with the library build).
 if(NOT FORMATION_SANITIZE)
-  set(src ${PROJECT_SOURCE_DIR}/src)
+  set(src ${PROJECT_SOURCE_DIR}/src)  # sources; headers through ${FORMATION_INCLUDE_ROOT}
   formation_add_test(test_no_allocation
     SOURCES no_allocation_test.cpp
             ${src}/model/relative.cpp ${src}/model/unicycle.cpp ${src}/model/relative_step.cpp
@@ -26,7 +26,7 @@ if(NOT FORMATION_SANITIZE)
             ${src}/mpc/model_set_controller.cpp ${src}/mpc/ampc_controller.cpp
             ${src}/mpc/nmpc_cost.cpp ${src}/mpc/nmpc_controller.cpp
     LIBS Eigen3::Eigen NLopt::nlopt)
-  target_include_directories(test_no_allocation PRIVATE ${src})
+  target_include_directories(test_no_allocation PRIVATE ${FORMATION_INCLUDE_ROOT})
   target_compile_definitions(test_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
   target_compile_options(test_no_allocation PRIVATE -UNDEBUG)
   target_compile_features(test_no_allocation PRIVATE cxx_std_17)

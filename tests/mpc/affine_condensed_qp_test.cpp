@@ -13,11 +13,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/linear_model.hpp"
-#include "mpc/affine_condensed_qp.hpp"
-#include "mpc/condensed_qp.hpp"
+#include "formation/model/linear_model.hpp"
+#include "formation/mpc/affine_condensed_qp.hpp"
+#include "formation/mpc/condensed_qp.hpp"
 #include "random_prediction.hpp"
-#include "reference/model_set.hpp"
+#include "formation/reference/model_set.hpp"
 
 namespace formation {
 namespace {

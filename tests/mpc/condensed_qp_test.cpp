@@ -7,7 +7,7 @@
 #include <Eigen/Cholesky>
 #include <random>
 
-#include "mpc/condensed_qp.hpp"
+#include "formation/mpc/condensed_qp.hpp"
 #include "random_prediction.hpp"
 
 namespace formation {

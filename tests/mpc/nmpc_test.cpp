@@ -20,13 +20,13 @@
 #include <random>
 #include <vector>
 
-#include "model/relative.hpp"
-#include "model/relative_step.hpp"
-#include "model/unicycle.hpp"
-#include "mpc/controller.hpp"
-#include "mpc/controller_factory.hpp"
-#include "mpc/model_set_controller.hpp"
-#include "mpc/nmpc_controller.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/model/relative_step.hpp"
+#include "formation/model/unicycle.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/controller_factory.hpp"
+#include "formation/mpc/model_set_controller.hpp"
+#include "formation/mpc/nmpc_controller.hpp"
 
 namespace formation {
 namespace {

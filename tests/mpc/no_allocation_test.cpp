@@ -11,9 +11,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "mpc/controller.hpp"
-#include "mpc/controller_factory.hpp"
-#include "qp/active_set_solver.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/controller_factory.hpp"
+#include "formation/qp/active_set_solver.hpp"
 
 extern "C" {
 void* __libc_malloc(size_t);

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <random>
 
-#include "mpc/condensed_qp.hpp"
+#include "formation/mpc/condensed_qp.hpp"
 
 namespace formation {
 

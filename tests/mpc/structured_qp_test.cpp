@@ -10,12 +10,12 @@
 #include <memory>
 #include <random>
 
-#include "model/linear_model.hpp"
-#include "mpc/affine_condensed_qp.hpp"
-#include "mpc/condensed_qp.hpp"
-#include "mpc/controller_factory.hpp"
-#include "mpc/structured_qp.hpp"
-#include "qp/active_set_solver.hpp"
+#include "formation/model/linear_model.hpp"
+#include "formation/mpc/affine_condensed_qp.hpp"
+#include "formation/mpc/condensed_qp.hpp"
+#include "formation/mpc/controller_factory.hpp"
+#include "formation/mpc/structured_qp.hpp"
+#include "formation/qp/active_set_solver.hpp"
 #include "random_prediction.hpp"
 
 namespace formation {

@@ -13,7 +13,7 @@ formation_add_test(test_qp_no_malloc
           ${PROJECT_SOURCE_DIR}/src/qp/active_set_warm_start.cpp
           ${PROJECT_SOURCE_DIR}/src/qp/qp_problem.cpp
   LIBS Eigen3::Eigen)
-target_include_directories(test_qp_no_malloc PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(test_qp_no_malloc PRIVATE ${FORMATION_INCLUDE_ROOT})
 target_compile_definitions(test_qp_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(test_qp_no_malloc PRIVATE -UNDEBUG)
 target_compile_features(test_qp_no_malloc PRIVATE cxx_std_17)

@@ -13,9 +13,9 @@
 
 #include <Eigen/LU>
 
-#include "qp/active_set_solver.hpp"
-#include "qp/kkt.hpp"
-#include "qp/nlopt_solver.hpp"
+#include "formation/qp/active_set_solver.hpp"
+#include "formation/qp/kkt.hpp"
+#include "formation/qp/nlopt_solver.hpp"
 #include "qp_checks.hpp"
 #include "qp_test_problems.hpp"
 

@@ -7,9 +7,9 @@
 
 #include <random>
 
-#include "mpc/condensed_qp.hpp"
+#include "formation/mpc/condensed_qp.hpp"
 #include "qp_test_problems.hpp"
-#include "reference/model_set.hpp"
+#include "formation/reference/model_set.hpp"
 
 namespace formation {
 namespace {

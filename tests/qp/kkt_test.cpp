@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "qp/kkt.hpp"
+#include "formation/qp/kkt.hpp"
 
 namespace formation::qp {
 namespace {

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlopt.h>  // the enum only (header of the system's NLopt)
 
-#include "qp/nlopt_glue.hpp"
+#include "formation/qp/nlopt_glue.hpp"
 
 namespace formation::qp {
 namespace {

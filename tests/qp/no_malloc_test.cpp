@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 
-#include "qp/active_set_solver.hpp"
+#include "formation/qp/active_set_solver.hpp"
 #include "qp_test_problems.hpp"
 
 // ---- Counting replacement of the global allocation functions (this binary only).

@@ -22,8 +22,8 @@
 
 #include <Eigen/Core>
 
-#include "qp/kkt.hpp"
-#include "qp/qp_problem.hpp"
+#include "formation/qp/kkt.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation::qp::testutil {
 

@@ -16,8 +16,8 @@
 
 #include <gtest/gtest.h>
 
-#include "qp/active_set_solver.hpp"
-#include "qp/nlopt_solver.hpp"
+#include "formation/qp/active_set_solver.hpp"
+#include "formation/qp/nlopt_solver.hpp"
 #include "qp_checks.hpp"
 #include "qp_test_problems.hpp"
 

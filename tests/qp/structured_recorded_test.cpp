@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "io/scenario_loader.hpp"
-#include "mpc/controller_factory.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/mpc/controller_factory.hpp"
 #include "qp_instances.hpp"
 
 namespace formation::bench {

@@ -8,13 +8,13 @@
 
 #include <random>
 
-#include "io/scenario_loader.hpp"
-#include "mpc/condensed_qp.hpp"
-#include "qp/active_set_solver.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/mpc/condensed_qp.hpp"
+#include "formation/qp/active_set_solver.hpp"
 #include "qp_checks.hpp"
 #include "qp_instances.hpp"
 #include "qp_test_problems.hpp"
-#include "sim/closed_loop.hpp"
+#include "formation/sim/closed_loop.hpp"
 
 namespace formation::qp {
 namespace {

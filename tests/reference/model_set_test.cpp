@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "model/linear_model.hpp"
-#include "model/relative.hpp"
-#include "mpc/model_set_controller.hpp"  // choose_model_axis
-#include "reference/model_set.hpp"
-#include "reference/reference.hpp"
+#include "formation/model/linear_model.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/mpc/model_set_controller.hpp"  // choose_model_axis
+#include "formation/reference/model_set.hpp"
+#include "formation/reference/reference.hpp"
 
 namespace formation {
 namespace {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "model/plant.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "scenario/scenario.hpp"
+#include "formation/model/plant.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/scenario/scenario.hpp"
 
 namespace formation {
 namespace {

@@ -10,13 +10,13 @@
 #include <memory>
 #include <string>
 
-#include "io/scenario_loader.hpp"
-#include "qp/active_set_solver.hpp"
-#include "mpc/controller_factory.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/convexity_check.hpp"
-#include "sim/metrics.hpp"
-#include "sim/sensors.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/qp/active_set_solver.hpp"
+#include "formation/mpc/controller_factory.hpp"
+#include "formation/sim/closed_loop.hpp"
+#include "formation/sim/convexity_check.hpp"
+#include "formation/sim/metrics.hpp"
+#include "formation/sim/sensors.hpp"
 
 namespace formation {
 namespace {

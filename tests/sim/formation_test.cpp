@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario_loader.hpp"
-#include "model/plant.hpp"
-#include "model/unicycle.hpp"
-#include "mpc/controller.hpp"
-#include "mpc/controller_factory.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/leader_program.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/model/plant.hpp"
+#include "formation/model/unicycle.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/controller_factory.hpp"
+#include "formation/sim/closed_loop.hpp"
+#include "formation/sim/leader_program.hpp"
 
 namespace formation {
 namespace {

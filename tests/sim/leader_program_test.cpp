@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "model/angles.hpp"
-#include "sim/leader_program.hpp"
+#include "formation/model/angles.hpp"
+#include "formation/sim/leader_program.hpp"
 
 namespace formation {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sim/metrics.hpp"
+#include "formation/sim/metrics.hpp"
 
 namespace formation {
 namespace {
