@@ -1,9 +1,16 @@
 cmake_minimum_required(VERSION 3.18)
 project(formation_sim VERSION 0.1.0 LANGUAGES C CXX)
 
-option(FORMATION_BUILD_TESTS "Build the GoogleTest suite" ON)
+# Built on its own or inside another project (add_subdirectory): the tests, the benchmarks and
+# the install rules default to on only on its own.
+set(formation_top_level OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(formation_top_level ON)
+endif()
+option(FORMATION_BUILD_TESTS "Build the GoogleTest suite" ${formation_top_level})
 option(FORMATION_WERROR "Treat compiler warnings as errors" OFF)
-option(FORMATION_BUILD_BENCH "Build apps/formation-bench (needs Google Benchmark)" ON)
+option(FORMATION_BUILD_BENCH "Build apps/formation-bench (needs Google Benchmark)" ${formation_top_level})
+option(FORMATION_INSTALL "Install rules and the CMake package (docs/library.md)" ${formation_top_level})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -80,12 +87,13 @@ else()
 endif()
 
 # Version string with the git commit when built from a checkout (`formation-sim --version` and
-# the result file's provenance, docs/result-format.md).
+# the result file's provenance, docs/result-format.md), of this project's own checkout (also
+# under another project's add_subdirectory).
 set(FORMATION_GIT_COMMIT "")
 find_package(Git QUIET)
-if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
   execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
-                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                   OUTPUT_VARIABLE FORMATION_GIT_COMMIT
                   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 endif()
@@ -111,6 +119,7 @@ add_subdirectory(src/sim)
 add_subdirectory(src/io)
 add_subdirectory(src/analysis)
 add_subdirectory(apps/formation-sim)
+include(cmake/formation_install.cmake)  # formation::formation, install rules, package config
 # The benchmarks (Google Benchmark, Debian's libbenchmark-dev; docs/performance.md); skipped when
 # it is not installed.
 find_package(benchmark QUIET)

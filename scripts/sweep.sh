@@ -40,6 +40,8 @@ die() { echo "sweep.sh: $*" >&2; exit 2; }
 repo_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 scenario=""
 exe="$repo_dir/build/apps/formation-sim/formation-sim"
+# Installed (share/formation/scripts/, docs/library.md): the prefix's bin/formation-sim.
+[[ -x $exe || ! -x $repo_dir/../../bin/formation-sim ]] || exe=$(cd "$repo_dir/../../bin" && pwd)/formation-sim
 jobs=""
 out_dir=""
 slice=""

@@ -8,6 +8,9 @@ target_link_libraries(formation-bench PRIVATE formation::sim formation::scenario
 target_include_directories(formation-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(formation-bench PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_features(formation-bench PRIVATE cxx_std_17)
+if(FORMATION_INSTALL)
+  install(TARGETS formation-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 
 # formation-qp-count: solves the N = 5 noise-free paper-scenario QPs cold or warm with callgrind's
 # instrumentation switched on around the solves only, for instruction counts per solve:

@@ -18,8 +18,9 @@ formation_add_library(scenario_io
 # result_writer, result_reader, on the private hdf5_handles) and the --summary-csv appender
 # (summary_csv), both replacing their file atomically (atomic_file).
 # Its headers include scenario/run_result.hpp; HDF5 appears in the .cpp files and the private
-# io/hdf5_handles.hpp only.
+# io/hdf5_handles.hpp only (not installed).
 formation_add_library(results_io
   SOURCES hdf5_handles.cpp result_writer.cpp result_reader.cpp summary_csv.cpp atomic_file.cpp
   PUBLIC formation::scenario
-  PRIVATE formation_hdf5)
+  PRIVATE formation_hdf5
+  PRIVATE_HEADERS hdf5_handles.hpp)
