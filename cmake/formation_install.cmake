@@ -43,8 +43,7 @@ install(TARGETS ${formation_libraries} formation_all formation_yaml_cpp formatio
         EXPORT formationTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS formation-sim EXPORT formationTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT formationTargets NAMESPACE formation:: DESTINATION ${formation_cmake_dir})
 
