@@ -12,8 +12,8 @@ option(FORMATION_WERROR "Treat compiler warnings as errors" OFF)
 option(FORMATION_BUILD_BENCH "Build apps/formation-bench (needs Google Benchmark)" ${formation_top_level})
 option(FORMATION_INSTALL "Install rules and the CMake package (docs/library.md)" ${formation_top_level})
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+if(formation_top_level AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)  # a parent project chooses its own
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
