@@ -79,7 +79,10 @@ if(formation_hdf5_static)
   target_include_directories(formation_hdf5 INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
   target_compile_definitions(formation_hdf5 INTERFACE ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})
 elseif(TARGET hdf5::hdf5)
-  target_link_libraries(formation_hdf5 INTERFACE hdf5::hdf5)
+  # Installed (docs/library.md): the libraries FindHDF5 found, so that a consumer of the package
+  # needs no FindHDF5 (which wants the C language enabled).
+  target_link_libraries(formation_hdf5 INTERFACE $<BUILD_INTERFACE:hdf5::hdf5>
+                        "$<INSTALL_INTERFACE:${HDF5_C_LIBRARIES}>")
 else()
   target_link_libraries(formation_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
   target_include_directories(formation_hdf5 INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

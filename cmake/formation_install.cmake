@@ -36,7 +36,8 @@ endforeach()
 
 # The libraries are static (the default): a consumer links their private dependencies too, so
 # the two wrappers of yaml-cpp and HDF5 (the archives with FORMATION_STATIC_DEPS, else the
-# packages' targets) are exported beside them, and the package config finds what they name.
+# packages' targets; HDF5 by its library paths) are exported beside them, and the package config
+# finds what they name.
 set_target_properties(formation_yaml_cpp PROPERTIES EXPORT_NAME deps_yaml_cpp)
 set_target_properties(formation_hdf5 PROPERTIES EXPORT_NAME deps_hdf5)
 install(TARGETS ${formation_libraries} formation_all formation_yaml_cpp formation_hdf5
@@ -51,10 +52,6 @@ install(EXPORT formationTargets NAMESPACE formation:: DESTINATION ${formation_cm
 set(FORMATION_FIND_YAML_CPP OFF)
 if(NOT formation_yaml_static)
   set(FORMATION_FIND_YAML_CPP ON)
-endif()
-set(FORMATION_FIND_HDF5 OFF)
-if(NOT formation_hdf5_static AND TARGET hdf5::hdf5)
-  set(FORMATION_FIND_HDF5 ON)
 endif()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/formationConfig.cmake.in
     ${PROJECT_BINARY_DIR}/formationConfig.cmake
