@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <iostream>
 
-#include "mpc/controller_kind.hpp"
+#include "formation/mpc/controller_kind.hpp"
 
 namespace formation {
 namespace {

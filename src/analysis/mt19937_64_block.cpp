@@ -1,4 +1,4 @@
-#include "analysis/mt19937_64_block.hpp"
+#include "formation/analysis/mt19937_64_block.hpp"
 
 namespace formation {
 namespace {

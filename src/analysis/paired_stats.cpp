@@ -1,4 +1,4 @@
-#include "analysis/paired_stats.hpp"
+#include "formation/analysis/paired_stats.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <numeric>
 
-#include "analysis/mt19937_64_block.hpp"
+#include "formation/analysis/mt19937_64_block.hpp"
 
 namespace formation {
 namespace {

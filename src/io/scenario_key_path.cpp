@@ -1,4 +1,4 @@
-#include "io/scenario_key_path.hpp"
+#include "formation/io/scenario_key_path.hpp"
 
 namespace formation::scenario_schema {
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario_schema.hpp"
-#include "io/yaml_tree.hpp"
+#include "formation/io/scenario_schema.hpp"
+#include "formation/io/yaml_tree.hpp"
 
 namespace formation::scenario_schema {
 

@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "io/errors.hpp"
-#include "io/yaml_tree.hpp"
-#include "scenario/scenario.hpp"
+#include "formation/io/errors.hpp"
+#include "formation/io/yaml_tree.hpp"
+#include "formation/scenario/scenario.hpp"
 
 namespace formation {
 

@@ -1,9 +1,9 @@
-#include "io/scenario_variation.hpp"
+#include "formation/io/scenario_variation.hpp"
 
 #include <string>
 
-#include "io/scenario_key_path.hpp"
-#include "io/scenario_schema.hpp"
+#include "formation/io/scenario_key_path.hpp"
+#include "formation/io/scenario_schema.hpp"
 
 namespace formation {
 namespace {

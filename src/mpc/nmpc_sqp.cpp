@@ -1,4 +1,4 @@
-#include "mpc/nmpc_sqp.hpp"
+#include "formation/mpc/nmpc_sqp.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "mpc/condensed_qp.hpp"  // shift_active_set
-#include "mpc/structured_step.hpp"  // uses_structured_qp
+#include "formation/mpc/condensed_qp.hpp"  // shift_active_set
+#include "formation/mpc/structured_step.hpp"  // uses_structured_qp
 
 namespace formation {
 

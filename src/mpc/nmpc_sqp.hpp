@@ -34,11 +34,11 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "mpc/affine_condensed_qp.hpp"
-#include "mpc/mpc_settings.hpp"
-#include "mpc/nmpc_cost.hpp"
-#include "mpc/structured_qp.hpp"
-#include "qp/qp_problem.hpp"
+#include "formation/mpc/affine_condensed_qp.hpp"
+#include "formation/mpc/mpc_settings.hpp"
+#include "formation/mpc/nmpc_cost.hpp"
+#include "formation/mpc/structured_qp.hpp"
+#include "formation/qp/qp_problem.hpp"
 
 namespace formation {
 

@@ -1,4 +1,4 @@
-#include "scenario/feasibility_warnings.hpp"
+#include "formation/scenario/feasibility_warnings.hpp"
 
 namespace formation {
 namespace {

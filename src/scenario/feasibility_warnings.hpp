@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario/scenario.hpp"
+#include "formation/scenario/scenario.hpp"
 
 namespace formation {
 

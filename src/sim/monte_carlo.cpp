@@ -1,4 +1,4 @@
-#include "sim/monte_carlo.hpp"
+#include "formation/sim/monte_carlo.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -6,10 +6,10 @@
 #include <thread>
 #include <utility>
 
-#include "sim/closed_loop.hpp"
-#include "sim/metrics.hpp"
-#include "sim/rank_select.hpp"
-#include "sim/result_export.hpp"
+#include "formation/sim/closed_loop.hpp"
+#include "formation/sim/metrics.hpp"
+#include "formation/sim/rank_select.hpp"
+#include "formation/sim/result_export.hpp"
 
 namespace formation {
 

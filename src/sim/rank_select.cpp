@@ -1,4 +1,4 @@
-#include "sim/rank_select.hpp"
+#include "formation/sim/rank_select.hpp"
 
 #include <algorithm>
 #include <cmath>

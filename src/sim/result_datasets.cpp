@@ -1,4 +1,4 @@
-#include "sim/result_datasets.hpp"
+#include "formation/sim/result_datasets.hpp"
 
 #include <stdexcept>
 #include <utility>

@@ -1,11 +1,11 @@
-#include "sim/result_export.hpp"
+#include "formation/sim/result_export.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "qp/qp_problem.hpp"
-#include "sim/result_datasets.hpp"
+#include "formation/qp/qp_problem.hpp"
+#include "formation/sim/result_datasets.hpp"
 
 namespace formation {
 

@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "analysis/mt19937_64_block.hpp"
-#include "analysis/paired_stats.hpp"
+#include "formation/analysis/mt19937_64_block.hpp"
+#include "formation/analysis/paired_stats.hpp"
 
 namespace formation {
 namespace {

@@ -15,13 +15,13 @@
 #include <memory>
 #include <vector>
 
-#include "model/relative_step.hpp"
-#include "mpc/controller.hpp"
-#include "mpc/input_constraints.hpp"
-#include "mpc/nmpc_controller.hpp"
-#include "mpc/nmpc_sqp.hpp"
+#include "formation/model/relative_step.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/input_constraints.hpp"
+#include "formation/mpc/nmpc_controller.hpp"
+#include "formation/mpc/nmpc_sqp.hpp"
 #include "nmpc_test_support.hpp"
-#include "qp/active_set_solver.hpp"
+#include "formation/qp/active_set_solver.hpp"
 
 namespace formation {
 namespace {

@@ -11,11 +11,11 @@
 #include <random>
 #include <vector>
 
-#include "model/relative.hpp"
-#include "model/relative_step.hpp"
-#include "model/unicycle.hpp"
-#include "mpc/controller.hpp"
-#include "mpc/nmpc_cost.hpp"
+#include "formation/model/relative.hpp"
+#include "formation/model/relative_step.hpp"
+#include "formation/model/unicycle.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/mpc/nmpc_cost.hpp"
 
 namespace formation::nmpc_test {
 

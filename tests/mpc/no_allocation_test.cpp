@@ -11,10 +11,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "mpc/controller.hpp"
-#include "model/relative_step.hpp"
-#include "mpc/controller_factory.hpp"
-#include "qp/active_set_solver.hpp"
+#include "formation/mpc/controller.hpp"
+#include "formation/model/relative_step.hpp"
+#include "formation/mpc/controller_factory.hpp"
+#include "formation/qp/active_set_solver.hpp"
 
 extern "C" {
 void* __libc_malloc(size_t);

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "scenario/feasibility_warnings.hpp"
+#include "formation/scenario/feasibility_warnings.hpp"
 
 namespace formation {
 namespace {

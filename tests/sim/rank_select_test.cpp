@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "sim/metrics.hpp"
-#include "sim/rank_select.hpp"
+#include "formation/sim/metrics.hpp"
+#include "formation/sim/rank_select.hpp"
 
 namespace formation {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario_loader.hpp"
-#include "sim/closed_loop.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/sim/closed_loop.hpp"
 
 namespace formation {
 namespace {

@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "io/scenario_loader.hpp"
-#include "sim/closed_loop.hpp"
-#include "sim/monte_carlo.hpp"
-#include "sim/result_datasets.hpp"
-#include "sim/result_export.hpp"
+#include "formation/io/scenario_loader.hpp"
+#include "formation/sim/closed_loop.hpp"
+#include "formation/sim/monte_carlo.hpp"
+#include "formation/sim/result_datasets.hpp"
+#include "formation/sim/result_export.hpp"
 
 namespace formation {
 namespace {
