@@ -40,19 +40,23 @@ generate() {
   mkdir -p "$dir"
   case $exe in /*) ;; */*) exe="$(cd "$(dirname "$exe")" && pwd)/$(basename "$exe")" ;; esac
   rm -f "$dir"/*.h5 "$dir/verdicts.txt"
+  ln -sfn "$root/scenarios" "$dir/scenarios"
+  ln -sfn "$root/configs" "$dir/configs"
   : >"$dir/verdicts.txt.tmp"
   for entry in "${cases[@]}"; do
     IFS='|' read -r name scenario sets <<<"$entry"
     args=()
     for s in $sets; do args+=(--set "$s"); done
-    # From inside DIR with a relative -o: the command_line attribute names no temporary folder.
-    (cd "$dir" && "$exe" run "$root/$scenario" -o "$name.h5" --quiet "${args[@]}")
+    # From inside DIR, the scenarios reached through links to the checkout, argv[0] the bare
+    # program name: the command_line attribute names neither a temporary folder nor this machine.
+    (cd "$dir" && exec -a formation-sim "$exe" run "$scenario" -o "$name.h5" --quiet "${args[@]}")
     verdict=$("$exe" compare "$dir/$name.h5" --json |
               /usr/bin/python3 -c 'import json, sys; v = json.load(sys.stdin)["verdict"]; print(v or "")')
     if [ -z "$verdict" ]; then echo "bless_golden.sh: no verdict for $name" >&2; exit 3; fi
     echo "$name $verdict" >>"$dir/verdicts.txt.tmp"
   done
   mv "$dir/verdicts.txt.tmp" "$dir/verdicts.txt"
+  rm -f "$dir/scenarios" "$dir/configs"
 }
 
 if [ -n "$exe" ] || [ -n "$out" ]; then
