@@ -6,12 +6,4 @@
 #   REPS=3 scripts/bench_horizon.sh     # fewer repetitions
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="${FORMATION_BUILD_DIR:-$root/build}"
-case "$build" in /*) ;; *) build="$root/$build" ;; esac
-cmake --build "$build" -j2 --target formation-bench >&2
-mkdir -p "$root/results/bench"
-out="$root/results/bench/horizon-$(date -u +%Y%m%dT%H%M%SZ).json"
-"$build/apps/formation-bench/formation-bench" --benchmark_filter='BM_Horizon/' \
-  --benchmark_repetitions="${REPS:-5}" --benchmark_out="$out" --benchmark_out_format=json >&2
-echo "JSON: ${out#"$root"/}"
-/usr/bin/python3 "$root/scripts/plot_horizon.py" "$out" "$root/docs/horizon.png"
+exec "$root/scripts/bench_series.sh" horizon 'BM_Horizon/' plot_horizon.py "$root/docs/horizon.png"

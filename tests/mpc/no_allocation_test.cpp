@@ -64,6 +64,17 @@ void free(void* p) { __libc_free(p); }
 namespace formation {
 namespace {
 
+// One control step with our allocation counter and Eigen's own guard armed (Eigen asserts on a
+// heap allocation under it); the caller checks g_allocations.
+StepResult counted_step(FormationController& controller, int k, const RelativeState& s) {
+  g_counting = true;
+  Eigen::internal::set_is_malloc_allowed(false);
+  const StepResult step = controller.step(k, s, 40.0);
+  Eigen::internal::set_is_malloc_allowed(true);
+  g_counting = false;
+  return step;
+}
+
 // The guard is live in this binary: a dynamic Eigen allocation under it aborts.
 TEST(NoAllocationGuard, EigenGuardFiresOnAHeapAllocation) {
   EXPECT_DEATH(
@@ -104,11 +115,7 @@ TEST_P(NoAllocation, ControlStepAfterStart) {
 
   int warm_steps = 0;  // steps solved on the warm-start path (mpc.warm_start, on by default)
   for (int k = 0; k < 200; ++k) {
-    g_counting = true;
-    Eigen::internal::set_is_malloc_allowed(false);  // Eigen's own guard: asserts on a heap alloc
-    const StepResult step = controller.step(k, s, 40.0);
-    Eigen::internal::set_is_malloc_allowed(true);
-    g_counting = false;
+    const StepResult step = counted_step(controller, k, s);
     ASSERT_EQ(g_allocations.load(), 0) << "step " << k;
     ASSERT_EQ(step.status, qp::QpStatus::kOptimal) << "step " << k;
     warm_steps += solver->last_solve_was_warm() ? 1 : 0;
@@ -140,11 +147,7 @@ TEST_P(NoAllocationStructured, ControlStepAfterStart) {
   g_allocations = 0;
   int one_iteration_steps = 0;  // solved by the warm guess's single Riccati recursion
   for (int k = 0; k < 200; ++k) {
-    g_counting = true;
-    Eigen::internal::set_is_malloc_allowed(false);
-    const StepResult step = controller.step(k, s, 40.0);
-    Eigen::internal::set_is_malloc_allowed(true);
-    g_counting = false;
+    const StepResult step = counted_step(controller, k, s);
     ASSERT_EQ(g_allocations.load(), 0) << "step " << k;
     ASSERT_EQ(step.status, qp::QpStatus::kOptimal) << "step " << k;
     one_iteration_steps += step.iterations == 1 ? 1 : 0;
@@ -176,11 +179,7 @@ TEST_P(NoAllocationNmpc, ControlStepAfterStart) {
   g_allocations = 0;
   int multi_iteration_steps = 0;
   for (int k = 0; k < 200; ++k) {
-    g_counting = true;
-    Eigen::internal::set_is_malloc_allowed(false);
-    const StepResult step = controller.step(k, s, 40.0);
-    Eigen::internal::set_is_malloc_allowed(true);
-    g_counting = false;
+    const StepResult step = counted_step(controller, k, s);
     ASSERT_EQ(g_allocations.load(), 0) << "step " << k;
     ASSERT_EQ(step.status, qp::QpStatus::kOptimal) << "step " << k;
     multi_iteration_steps += step.iterations > 1 ? 1 : 0;

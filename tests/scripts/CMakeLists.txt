@@ -22,4 +22,5 @@ add_test(NAME scripts_sweep_interrupt
          COMMAND /usr/bin/python3 ${scripts_test_dir}/sweep_interrupt_test.py
                  $<TARGET_FILE:formation-sim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts_plot scripts_plot_overlay scripts_plot_yaml scripts_sweep scripts_sweep_slurm
-                     scripts_sweep_interrupt PROPERTIES LABELS scripts TIMEOUT 120)
+                     scripts_sweep_interrupt PROPERTIES LABELS scripts TIMEOUT 300)
+# (each needs 10-20 s of CPU; 300 s of wall leaves room for a loaded 2-core machine)

@@ -23,19 +23,19 @@ def check(ok, what):
     failures += 0 if ok else 1
 
 
+def command_line(pid):
+    """The command line of process pid, b"" when it has already exited."""
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            return f.read()
+    except OSError:
+        return b""
+
+
 def processes_naming(text):
     """PIDs of the processes whose command line contains text."""
-    found = []
-    for pid in os.listdir("/proc"):
-        if not pid.isdigit():
-            continue
-        try:
-            with open(f"/proc/{pid}/cmdline", "rb") as f:
-                if text.encode() in f.read():
-                    found.append(int(pid))
-        except OSError:
-            pass
-    return found
+    return [int(pid) for pid in os.listdir("/proc")
+            if pid.isdigit() and text.encode() in command_line(pid)]
 
 
 def snapshot(folder):
@@ -65,8 +65,7 @@ for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
         running = []
         while time.time() < deadline and not running:
             running = [p for p in processes_naming(out) if p != sweep_proc.pid and
-                       "formation-sim" in open(f"/proc/{p}/cmdline", "rb").read().decode(
-                           errors="replace")] if os.path.isdir(out) else []
+                       b"formation-sim" in command_line(p)] if os.path.isdir(out) else []
             time.sleep(0.05)
         check(bool(running), f"{name}: points are running before the signal")
         time.sleep(0.3)
