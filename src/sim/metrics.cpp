@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "formation/sim/closed_loop.hpp"
+#include "formation/sim/rank_select.hpp"
 
 namespace formation {
 namespace {
@@ -27,23 +28,21 @@ double overshoot(const std::vector<double>& values, std::size_t first, double ta
 
 double nearest_rank(const std::vector<double>& sorted, double percent) {
   if (sorted.empty()) return kNaN;
-  const auto n = static_cast<double>(sorted.size());
-  long rank = static_cast<long>(std::ceil(percent / 100.0 * n)) - 1;
-  rank = std::clamp(rank, 0L, static_cast<long>(sorted.size()) - 1);
-  return sorted[rank];
+  return sorted[nearest_rank_index(sorted.size(), percent)];
 }
 
+// The percentiles by selection (sim/rank_select.hpp: the values a sort gives, in O(n)); the
+// mean sums the values in their recorded order.
 TimingStats timing_stats(std::vector<double> values) {
   TimingStats s;
   if (values.empty()) return {kNaN, kNaN, kNaN, kNaN, kNaN};
-  std::sort(values.begin(), values.end());
   double sum = 0.0;
   for (const double v : values) sum += v;
   s.mean = sum / static_cast<double>(values.size());
-  s.p50 = nearest_rank(values, 50.0);
-  s.p95 = nearest_rank(values, 95.0);
-  s.p99 = nearest_rank(values, 99.0);
-  s.max = values.back();
+  s.max = *std::max_element(values.begin(), values.end());
+  s.p99 = nearest_rank_select(values, 99.0);
+  s.p95 = nearest_rank_select(values, 95.0);
+  s.p50 = nearest_rank_select(values, 50.0);
   return s;
 }
 

@@ -8,7 +8,6 @@
 
 #include "formation/sim/closed_loop.hpp"
 #include "formation/sim/metrics.hpp"
-#include "formation/sim/rank_select.hpp"
 #include "formation/sim/result_export.hpp"
 
 namespace formation {
@@ -35,21 +34,10 @@ const std::vector<SummaryMetric>& monte_carlo_metrics() {
 
 namespace {
 
-/// The summary of one run (monte_carlo_metrics' order). compute_metrics would sort the solve and
-/// QP times of the run for statistics the summary does not keep (two sorts of K per run): it gets
-/// the record without them, and the two percentiles kept are found by selection (the same
-/// values). Reorders run.record.solve_time_us; the record is otherwise unchanged.
-std::vector<double> summary_of(const Scenario& scenario, ClosedLoopRun& run) {
-  ClosedLoopRecord& r = run.record;
-  std::vector<double> solve_times = std::move(r.solve_time_us);
-  std::vector<double> qp_times = std::move(r.qp_time_us);
-  r.solve_time_us.clear();
-  r.qp_time_us.clear();
+/// The summary of one run (monte_carlo_metrics' order).
+std::vector<double> summary_of(const Scenario& scenario, const ClosedLoopRun& run) {
   const Metrics m = compute_metrics(scenario, run);
-  r.qp_time_us = std::move(qp_times);
-  const double p50 = nearest_rank_select(solve_times, 50.0);
-  const double p99 = nearest_rank_select(solve_times, 99.0);
-  r.solve_time_us = std::move(solve_times);
+  const ClosedLoopRecord& r = run.record;
   const bool any = !r.relative_x_m.empty();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   return {m.settle_time_s,
@@ -59,8 +47,8 @@ std::vector<double> summary_of(const Scenario& scenario, ClosedLoopRun& run) {
           m.overshoot_y_m,
           m.min_separation_m,
           static_cast<double>(m.qp_failures),
-          p50,
-          p99,
+          m.solve_time_us.p50,
+          m.solve_time_us.p99,
           run.completed ? 1.0 : 0.0,
           any ? r.relative_x_m[0] : nan,
           any ? r.relative_y_m[0] : nan,
@@ -109,7 +97,7 @@ MonteCarloOutcome run_monte_carlo(const std::vector<Scenario>& runs, int jobs,
       bool interrupted = false;
       double cpu_s = 0.0;
       for (std::size_t c = 0; c < num_controllers; ++c) {
-        const auto summarise = [&](ClosedLoopRun& f) {
+        const auto summarise = [&](const ClosedLoopRun& f) {
           if (!f.completed && f.status_text == "interrupted") interrupted = true;
           add_solve_times_s(f.record, cpu_s);
           summaries.push_back(summary_of(s, f));

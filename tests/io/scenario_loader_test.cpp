@@ -385,18 +385,18 @@ sensors:
 TEST(ScenarioLoader, IncludedTextsByPathRelativeToTheTopFile) {
   TempDir dir;
   const std::string base = "dt: 0.1\n# base\n";
-  const std::string mid = "include: ../../shared/base.yaml\nseed: 4\n";
-  dir.Write("shared/base.yaml", base);
+  const std::string mid = "include: ../../common/base.yaml\nseed: 4\n";
+  dir.Write("common/base.yaml", base);
   dir.Write("scenarios/parts/mid.yaml", mid);
   const std::string top = dir.Write(
       "scenarios/top.yaml",
-      "include: [parts/mid.yaml, ../shared/base.yaml]\nduration: 2\n"
+      "include: [parts/mid.yaml, ../common/base.yaml]\nduration: 2\n"
       "leader: {speed: 40}\nfollower: {relative: [-20, -20]}\nformation: {target: [-10, -10]}\n");
   const LoadedScenario loaded = load_scenario(top);
   ASSERT_EQ(loaded.included_texts.size(), 2u);
   EXPECT_EQ(loaded.included_texts[0], (std::pair<std::string, std::string>{"parts/mid.yaml", mid}));
   EXPECT_EQ(loaded.included_texts[1],
-            (std::pair<std::string, std::string>{"../shared/base.yaml", base}));
+            (std::pair<std::string, std::string>{"../common/base.yaml", base}));
   EXPECT_EQ(loaded.include_files.size(), 3u);  // base.yaml read twice, stored once
   EXPECT_EQ(loaded.scenario.seed, 4u);
 }

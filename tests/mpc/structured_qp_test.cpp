@@ -81,6 +81,22 @@ void expect_same(const qp::QpProblem& qp, double constant, StructuredQp& structu
   }
 }
 
+// Condenses `problem` with the dense path (CondensedQp for local models, AffineCondensedQp for
+// affine ones) and compares its solution with `structured` (set up here) on `stages`.
+template <class Condenser, class Problem>
+void expect_same_as_condensed(const Problem& problem, const StageProblem& stages,
+                              StructuredQp& structured, const MpcSettings& mpc,
+                              const LimitsSettings& limits, Counts& counts) {
+  const int n = static_cast<int>(stages.reference_m.cols());
+  Condenser condensed;
+  condensed.setup(n);
+  qp::QpProblem qp;
+  qp.resize(2 * n, n - 1);
+  condensed.build(problem, mpc, limits, qp);
+  structured.setup(n);
+  expect_same(qp, condensed.constant_term(), structured, stages, mpc, limits, counts);
+}
+
 TEST(StructuredQp, MatchesCondensedOnRandomLocalModelProblems) {
   std::mt19937_64 rng(7);
   MpcSettings mpc;
@@ -92,14 +108,8 @@ TEST(StructuredQp, MatchesCondensedOnRandomLocalModelProblems) {
       PredictionProblem p = random_prediction_problem(rng, n);
       mpc.lambda_speed = trial % 3 == 0 ? 0.1 : 1.0;  // a light speed weight: more rows bind
       mpc.lambda_turn = trial % 2 == 0 ? 10.0 : 1000.0;
-      CondensedQp condensed;
-      condensed.setup(n);
-      qp::QpProblem qp;
-      qp.resize(2 * n, n - 1);
-      condensed.build(p, mpc, limits, qp);
       StructuredQp structured;
-      structured.setup(n);
-      expect_same(qp, condensed.constant_term(), structured, stages_of(p), mpc, limits, counts);
+      expect_same_as_condensed<CondensedQp>(p, stages_of(p), structured, mpc, limits, counts);
     }
   }
   EXPECT_GT(counts.active_rows, 50);  // the speed-step rows were exercised
@@ -136,14 +146,8 @@ TEST(StructuredQp, MatchesAffineCondensedOnRandomModels) {
       s.correction_m = a.correction_m;
       s.previous_speed_mps = a.previous_speed_mps;
       s.reference_m = a.reference_m;
-      AffineCondensedQp condensed;
-      condensed.setup(n);
-      qp::QpProblem qp;
-      qp.resize(2 * n, n - 1);
-      condensed.build(a, mpc, limits, qp);
       StructuredQp structured;
-      structured.setup(n);
-      expect_same(qp, condensed.constant_term(), structured, s, mpc, limits, counts);
+      expect_same_as_condensed<AffineCondensedQp>(a, s, structured, mpc, limits, counts);
     }
   }
   EXPECT_GT(counts.active_rows, 20);
@@ -182,15 +186,9 @@ TEST(StructuredQp, StatusesAsTheCondensedPath) {
   const int n = 8;
   PredictionProblem p = random_prediction_problem(rng, n);
   p.previous_speed_mps = limits.speed_max_mps + 2.0 * limits.speed_step_mps;  // v_0: empty
-  CondensedQp condensed;
-  condensed.setup(n);
-  qp::QpProblem qp;
-  qp.resize(2 * n, n - 1);
-  condensed.build(p, mpc, limits, qp);
   StructuredQp structured;
-  structured.setup(n);
   Counts counts;
-  expect_same(qp, condensed.constant_term(), structured, stages_of(p), mpc, limits, counts);
+  expect_same_as_condensed<CondensedQp>(p, stages_of(p), structured, mpc, limits, counts);
   EXPECT_EQ(structured.solve(stages_of(p), mpc, limits, 1000), qp::QpStatus::kInfeasible);
   // An iteration cap the cold start cannot meet.
   p.previous_speed_mps = 40.0;

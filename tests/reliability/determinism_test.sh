@@ -12,10 +12,9 @@ check=(/usr/bin/python3 "$src/tests/reliability/check_reliability.py")
 work=$(mktemp -d "${TMPDIR:-/tmp}/formation_determinism.XXXXXX") || exit 2
 trap 'rm -rf -- "$work"' EXIT
 cd "$work" || exit 2
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok   $1"; }
-bad() { failed=$((failed + 1)); echo "FAIL $1"; }
+tmp=$work
+# shellcheck source=../cli_checks.sh
+source "$src/tests/cli_checks.sh"  # passed / failed, ok, bad
 turn="$src/scenarios/paper_turn.yaml"
 
 all=smpc,mmpc,ampc,nmpc

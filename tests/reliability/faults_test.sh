@@ -17,10 +17,9 @@ cleanup() {
 }
 trap cleanup EXIT
 cd "$work" || exit 2
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok   $1"; }
-bad() { failed=$((failed + 1)); echo "FAIL $1"; }
+tmp=$work
+# shellcheck source=../cli_checks.sh
+source "$src/tests/cli_checks.sh"  # passed / failed, ok, bad
 # expect_rc NAME WANT RC
 expect_rc() { if [[ $3 -eq $2 ]]; then ok "$1: exit $3"; else bad "$1: exit $3, expected $2"; cat err 2>/dev/null | head -5; fi; }
 # only_files DIR NAME...: the folder holds exactly these files (no temporary file left)

@@ -14,10 +14,9 @@ py=/usr/bin/python3
 work=$(mktemp -d "${TMPDIR:-/tmp}/formation_hostile.XXXXXX") || exit 2
 trap 'rm -rf -- "$work"' EXIT
 cd "$work" || exit 2
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok   $1"; }
-bad() { failed=$((failed + 1)); echo "FAIL $1"; }
+tmp=$work
+# shellcheck source=../cli_checks.sh
+source "$src/tests/cli_checks.sh"  # passed / failed, ok, bad
 # expect NAME RC GREP: the last command's exit code (in $rc) is RC and stderr (file err)
 # contains GREP (fixed string)
 expect() {
