@@ -46,28 +46,27 @@ std::vector<FeasibilityWarning> feasibility_warnings(const Scenario& s) {
   }
 
   std::vector<FeasibilityWarning> out;
+  // One warning per leader value outside a follower's band [lo, hi] of the limit `name`.
+  const auto check_band = [&](std::size_t f, const std::vector<Value>& values, double lo,
+                              double hi, const char* name, const char* units,
+                              const char* quantity, const char* consequence) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const Value& v = values[i];
+      if (v.value >= lo && v.value <= hi) continue;
+      if (seen_before(values, i)) continue;
+      const std::string key = limits_key(s, f, name);
+      out.push_back({key, who(s, f) + key + " " + band(lo, hi) + " " + units +
+                              " does not include the leader's " + quantity + " " +
+                              format_value(v.value) + " " + units + " (" + v.key + "): " +
+                              consequence});
+    }
+  };
   for (std::size_t f = 0; f < s.followers.size(); ++f) {
     const LimitsSettings& l = s.followers[f].limits;
-    for (std::size_t i = 0; i < speeds.size(); ++i) {
-      const Value& v = speeds[i];
-      if (v.value >= l.speed_min_mps && v.value <= l.speed_max_mps) continue;
-      if (seen_before(speeds, i)) continue;  // one warning per value
-      const std::string key = limits_key(s, f, "speed");
-      out.push_back({key, who(s, f) + key + " " + band(l.speed_min_mps, l.speed_max_mps) +
-                              " m/s does not include the leader's speed " +
-                              format_value(v.value) + " m/s (" + v.key +
-                              "): the follower cannot hold the formation at that speed"});
-    }
-    for (std::size_t i = 0; i < turn_rates.size(); ++i) {
-      const Value& v = turn_rates[i];
-      if (v.value >= l.turn_rate_min_rps && v.value <= l.turn_rate_max_rps) continue;
-      if (seen_before(turn_rates, i)) continue;
-      const std::string key = limits_key(s, f, "turn_rate");
-      out.push_back({key, who(s, f) + key + " " + band(l.turn_rate_min_rps, l.turn_rate_max_rps) +
-                              " rad/s does not include the leader's turn rate " +
-                              format_value(v.value) + " rad/s (" + v.key +
-                              "): the follower cannot turn with the leader"});
-    }
+    check_band(f, speeds, l.speed_min_mps, l.speed_max_mps, "speed", "m/s", "speed",
+               "the follower cannot hold the formation at that speed");
+    check_band(f, turn_rates, l.turn_rate_min_rps, l.turn_rate_max_rps, "turn_rate", "rad/s",
+               "turn rate", "the follower cannot turn with the leader");
   }
   if (s.metrics.settle_hold_s > s.duration_s) {
     out.push_back({"metrics.settle_hold",
