@@ -21,6 +21,7 @@
 #include "formation/sim/convexity_check.hpp"
 #include "formation/sim/metrics.hpp"
 #include "formation/sim/result_export.hpp"
+#include "heap_pages.hpp"
 
 namespace {
 
@@ -81,6 +82,7 @@ void one_pass(const std::string& path, const std::string& out, double* t) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  formation::prefer_huge_page_heap();  // as formation-sim's main
   if (argc < 3) {
     std::fprintf(stderr, "usage: formation-phases SCENARIO OUT.h5 [REPEATS]\n");
     return 2;

@@ -3,6 +3,7 @@ add_executable(formation-sim
     # run, check and schema: the entry point, the run command (its output path checks, the stdout
     # check, terminal-safe text), the summary table, the version strings, the key table
     main.cpp
+    heap_pages.cpp
     run_command.cpp
     output_path.cpp
     stdout_check.cpp

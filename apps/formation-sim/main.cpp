@@ -6,6 +6,7 @@
 
 #include "analysis_commands.hpp"
 #include "command_line.hpp"
+#include "heap_pages.hpp"
 #include "help_command.hpp"
 #include "run_command.hpp"
 #include "schema_command.hpp"
@@ -100,4 +101,7 @@ int dispatch(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return formation::finish_stdout(dispatch(argc, argv)); }
+int main(int argc, char** argv) {
+  formation::prefer_huge_page_heap();
+  return formation::finish_stdout(dispatch(argc, argv));
+}

@@ -320,7 +320,7 @@ std::vector<unsigned char> build_hdf5_image(const std::string& file_name, const 
   Hid fapl = checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot create property list");
   // H5Fclose fails instead of silently keeping the file open should an object remain open.
   check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI), "cannot set file close degree");
-  check(H5Pset_fapl_core(fapl.get(), std::size_t{1} << 20, /*backing_store=*/0),
+  check(H5Pset_fapl_core(fapl.get(), std::size_t{1} << 16, /*backing_store=*/0),
         "cannot select the in-memory file driver");
 
   WriteContext ctx;
