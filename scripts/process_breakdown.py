@@ -5,6 +5,9 @@ formation-sim processes (medians of interleaved runs), the dynamic loader's shar
 (formation-phases). Called by scripts/process_breakdown.sh, which builds the binaries.
 
     process_breakdown.py FORMATION_SIM FORMATION_PHASES SCENARIO [RUNS]
+
+With BASE=<another formation-sim> in the environment, its --version and run join the
+interleaved runs ("base: ..." rows): a before/after in the same run.
 """
 import os
 import re
@@ -67,6 +70,13 @@ def main():
     shm = tempfile.mkdtemp(prefix="formation-breakdown-", dir="/dev/shm") if os.path.isdir("/dev/shm") else None
     if shm:
         cases["run, output on tmpfs"] = [sim, "run", scenario, "-o", os.path.join(shm, "run.h5"), "--quiet"]
+    base = os.environ.get("BASE")
+    if base:
+        cases["base: --version"] = [base, "--version"]
+        cases["base: run"] = [base, "run", scenario, "-o", os.path.join(tmp, "base.h5"), "--quiet"]
+        if shm:
+            cases["base: run, output on tmpfs"] = [base, "run", scenario, "-o",
+                                                   os.path.join(shm, "base.h5"), "--quiet"]
     samples = {k: [] for k in cases}
     for _ in range(runs):  # interleaved: load drifts over all cases alike
         for k, argv in cases.items():

@@ -6,6 +6,7 @@
 #   scripts/process_breakdown.sh                          # scenarios/paper_turn.yaml, 21 runs each
 #   scripts/process_breakdown.sh scenarios/X.yaml 41      # another scenario, more runs
 #   FORMATION_BUILD_DIR=build-perf scripts/process_breakdown.sh
+#   BASE=/path/to/older/formation-sim scripts/process_breakdown.sh   # before/after, interleaved
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${FORMATION_BUILD_DIR:-$root/build}"
