@@ -11,8 +11,8 @@ namespace formation {
 namespace {
 // Kept for the process's life (reachable, so leak checkers do not report them); never written,
 // so they cost address space only.
-void* heap_probe = nullptr;
-void* heap_spacer = nullptr;
+void* volatile heap_probe = nullptr;  // volatile: the compiler may not drop the allocations
+void* volatile heap_spacer = nullptr;
 }  // namespace
 
 // Not under AddressSanitizer, whose allocator does not use glibc's heap.
