@@ -302,6 +302,50 @@ void ActiveSetSolver::write_solution(const QpProblem& problem, QpSolution& solut
   solution.status = status;
 }
 
+// Every bound and row side free of NaN and not contradictory on its own, in one branch-free
+// pass (lo <= up is false for a NaN on either side).
+bool ActiveSetSolver::sides_consistent(const QpProblem& problem) const {
+  bool ok = true;
+  for (int i = 0; i < n_; ++i) {
+    const double lo = problem.lb(i), up = problem.ub(i);
+    ok &= (lo <= up) & (lo != kInf) & (up != -kInf);
+  }
+  for (int i = 0; i < m_; ++i) {
+    const double lo = problem.cl(i), up = problem.cu(i);
+    ok &= (lo <= up) & (lo != kInf) & (up != -kInf);
+  }
+  return ok;
+}
+
+// The input checks in full, in their order (docs/model.md): kOptimal when they pass; otherwise
+// the status, with `solution` written as the failed solve returns it (x_ = 0, nothing active).
+QpStatus ActiveSetSolver::check_inputs(const QpProblem& problem, QpSolution& solution) {
+  const int n = n_;
+  const int m = m_;
+  if (!all_finite(problem.H) || !all_finite(problem.g) || !all_finite(problem.C) ||
+      !no_nan(problem.lb) || !no_nan(problem.ub) || !no_nan(problem.cl) || !no_nan(problem.cu)) {
+    solution.x.setZero();
+    solution.y_bounds.setZero();
+    solution.y_rows.setZero();
+    solution.objective = 0.0;
+    solution.iterations = 0;
+    solution.status = QpStatus::kNumericalError;
+    return solution.status;
+  }
+  bool contradiction = false;
+  for (int i = 0; i < n && !contradiction; ++i)
+    contradiction = contradictory(problem.lb(i), problem.ub(i));
+  for (int i = 0; i < m && !contradiction; ++i)
+    contradiction = contradictory(problem.cl(i), problem.cu(i));
+  if (contradiction) {
+    x_.setZero();
+    q_ = 0;
+    write_solution(problem, solution, QpStatus::kInfeasible, 0);
+    return QpStatus::kInfeasible;
+  }
+  return QpStatus::kOptimal;
+}
+
 QpStatus ActiveSetSolver::solve(const QpProblem& problem, QpSolution& solution) {
   const int n = problem.num_variables();
   const int m = problem.num_rows();
@@ -328,31 +372,34 @@ QpStatus ActiveSetSolver::solve(const QpProblem& problem, QpSolution& solution) 
     return status;
   };
 
-  // Input checks: NaN anywhere, or an infinite H / g / C entry, is a numerical error; a bound or
-  // row whose own two sides contradict makes the problem infeasible.
-  if (!all_finite(problem.H) || !all_finite(problem.g) || !all_finite(problem.C) ||
-      !no_nan(problem.lb) || !no_nan(problem.ub) || !no_nan(problem.cl) || !no_nan(problem.cu)) {
-    solution.x.setZero();
-    solution.y_bounds.setZero();
-    solution.y_rows.setZero();
-    solution.objective = 0.0;
-    solution.iterations = 0;
-    solution.status = QpStatus::kNumericalError;
+  // Input checks (check_inputs): NaN anywhere, or an infinite H / g / C entry, is a numerical
+  // error; a bound or row whose own two sides contradict makes the problem infeasible. With a
+  // guess the sides are checked first in one pass (sides_consistent) and H, g, C in full only
+  // before the cold method: the warm path reaches every entry of them through H x, C x and the
+  // objective (x finite: a NaN or infinite entry makes its product NaN or infinite) and checks
+  // those few numbers instead.
+  bool inputs_checked = false;
+  if (has_guess_) {
+    if (!sides_consistent(problem)) return check_inputs(problem, solution);  // NaN or lo > up
+    GuessResult guess = try_guess(problem, solution, false);
+    if (guess == GuessResult::kSuspect) {
+      // A non-finite warm point or objective: a non-finite input (the full check fails), or an
+      // overflow (it passes: the warm path is taken again without its own check, as before).
+      if (check_inputs(problem, solution) != QpStatus::kOptimal) return solution.status;
+      inputs_checked = true;
+      guess = try_guess(problem, solution, true);
+    }
+    if (guess == GuessResult::kAccepted) {
+      last_warm_ = true;
+      has_final_ = true;
+      return QpStatus::kOptimal;
+    }
+  }
+  if (!inputs_checked && check_inputs(problem, solution) != QpStatus::kOptimal) {
     return solution.status;
   }
-  for (int i = 0; i < n; ++i)
-    if (contradictory(problem.lb(i), problem.ub(i))) return fail(QpStatus::kInfeasible, 0);
-  for (int i = 0; i < m; ++i)
-    if (contradictory(problem.cl(i), problem.cu(i))) return fail(QpStatus::kInfeasible, 0);
-
-  for (int i = 0; i < m; ++i) row_norm_(i) = problem.C.row(i).norm();
-
-  if (has_guess_ && try_guess(problem, solution)) {
-    last_warm_ = true;
-    has_final_ = true;
-    return QpStatus::kOptimal;
-  }
   x_.setZero();
+  for (int i = 0; i < m; ++i) row_norm_(i) = problem.C.row(i).norm();
 
   if (!factorize(problem.H)) return fail(QpStatus::kNumericalError, 0);
 

@@ -62,7 +62,13 @@ class ActiveSetSolver final : public QpSolver {
   void polish(const QpProblem& problem);
   void write_solution(const QpProblem& problem, QpSolution& solution, QpStatus status,
                       int iterations);
-  bool try_guess(const QpProblem& problem, QpSolution& solution);
+  bool sides_consistent(const QpProblem& problem) const;
+  QpStatus check_inputs(const QpProblem& problem, QpSolution& solution);
+  // kAccepted: the guess (as corrected) is optimal, `solution` written. kRefused: fall back to
+  // the cold method. kSuspect: the point or objective is not finite (only when inputs_checked is
+  // false): the inputs must be checked in full.
+  enum class GuessResult { kAccepted, kRefused, kSuspect };
+  GuessResult try_guess(const QpProblem& problem, QpSolution& solution, bool inputs_checked);
   void record_active_set();
 
   QpSettings settings_;

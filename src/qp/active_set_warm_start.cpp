@@ -21,18 +21,44 @@ constexpr int kMaxGuessRounds = 2;
 
 // In-place Cholesky of the leading k x k block of `a` (lower triangle read and written).
 // False when a pivot is not clearly positive (the same test as ActiveSetSolver::factorize()).
+// Dot-product (left-looking) form: l_ij = (a_ij - l_i0 l_j0 - l_i1 l_j1 - ...) / l_jj, the
+// products subtracted in increasing p. Below the diagonal four rows of a column are done at
+// once (four running sums over the same p: each sum keeps its order, so the bits are those of
+// one row at a time, and the four are independent for the compiler to pack).
 bool cholesky_in_place(Eigen::MatrixXd& a, int k) {
+  const Eigen::Index stride = a.outerStride();
+  double* const base = a.data();
   for (int j = 0; j < k; ++j) {
-    const double diag = a(j, j);
+    double* const cj = base + j * stride;
+    const double diag = cj[j];
     double pivot = diag;
-    for (int p = 0; p < j; ++p) pivot -= a(j, p) * a(j, p);
+    for (int p = 0; p < j; ++p) {
+      const double ljp = base[p * stride + j];
+      pivot -= ljp * ljp;
+    }
     if (!(pivot > kPivotRelTol * std::abs(diag)) || !std::isfinite(pivot)) return false;
     const double ljj = std::sqrt(pivot);
-    a(j, j) = ljj;
-    for (int i = j + 1; i < k; ++i) {
-      double s = a(i, j);
-      for (int p = 0; p < j; ++p) s -= a(i, p) * a(j, p);
-      a(i, j) = s / ljj;
+    cj[j] = ljj;
+    int i = j + 1;
+    for (; i + 4 <= k; i += 4) {
+      double s0 = cj[i], s1 = cj[i + 1], s2 = cj[i + 2], s3 = cj[i + 3];
+      for (int p = 0; p < j; ++p) {
+        const double* const cp = base + p * stride;
+        const double ljp = cp[j];
+        s0 -= cp[i] * ljp;
+        s1 -= cp[i + 1] * ljp;
+        s2 -= cp[i + 2] * ljp;
+        s3 -= cp[i + 3] * ljp;
+      }
+      cj[i] = s0 / ljj;
+      cj[i + 1] = s1 / ljj;
+      cj[i + 2] = s2 / ljj;
+      cj[i + 3] = s3 / ljj;
+    }
+    for (; i < k; ++i) {
+      double s = cj[i];
+      for (int p = 0; p < j; ++p) s -= base[p * stride + i] * base[p * stride + j];
+      cj[i] = s / ljj;
     }
   }
   return true;
@@ -82,7 +108,9 @@ void ActiveSetSolver::record_active_set() {
 // satisfy the KKT conditions and x is the unique optimum. Otherwise the set is corrected as in a
 // primal-dual active-set method (violated sides added, wrong-sign multipliers dropped, all at
 // once) and solved again, at most kMaxGuessRounds times; then the cold method takes over.
-bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) {
+ActiveSetSolver::GuessResult ActiveSetSolver::try_guess(const QpProblem& problem,
+                                                        QpSolution& solution,
+                                                        bool inputs_checked) {
   constexpr double kSignTol = 1e-12;
   const int n = n_;
   const int m = m_;
@@ -91,7 +119,7 @@ bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) 
   trial_.rows = guess_.rows;
   int nr = 0;
   for (int round = 0;; ++round) {
-    if (round > kMaxGuessRounds) return false;
+    if (round > kMaxGuessRounds) return GuessResult::kRefused;
     bool changed = false;
     int nf = 0;
     for (int i = 0; i < n; ++i) {
@@ -101,7 +129,7 @@ bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) 
         x_(i) = 0.0;
       } else {
         x_(i) = side < 0 ? problem.lb(i) : problem.ub(i);
-        if (!std::isfinite(x_(i))) return false;
+        if (!std::isfinite(x_(i))) return GuessResult::kRefused;
       }
     }
     nr = 0;
@@ -109,12 +137,12 @@ bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) 
       const int side = trial_.rows(r);
       if (side == 0) continue;
       const double b = side < 0 ? problem.cl(r) : problem.cu(r);
-      if (!std::isfinite(b)) return false;
+      if (!std::isfinite(b)) return GuessResult::kRefused;
       rows_[nr] = r;
       yr_(nr) = b;  // b_R for now
       ++nr;
     }
-    if (nr > nf) return false;  // more equations than free variables: dependent
+    if (nr > nf) return GuessResult::kRefused;  // more equations than free variables: dependent
     // h = g_F + H_FB x_B and H_FF (lower triangle) into Lf_ (no bound in the set: h = g).
     const bool any_bound = nf < n;
     for (int a = 0; a < nf; ++a) {
@@ -128,7 +156,7 @@ bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) 
       h_(a) = s;
       for (int b = a; b < nf; ++b) Lf_(b, a) = H(free_[b], i);
     }
-    if (!cholesky_in_place(Lf_, nf)) return false;
+    if (!cholesky_in_place(Lf_, nf)) return GuessResult::kRefused;
     // x0 = -L^{-T} L^{-1} h, in h_.
     for (int a = 0; a < nf; ++a) {
       double s = -h_(a);
@@ -163,7 +191,7 @@ bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) 
           for (int a = 0; a < nf; ++a) s += W_(a, l) * W_(a, k);
           S_(l, k) = s;
         }
-      if (!cholesky_in_place(S_, nr)) return false;  // dependent rows and bounds
+      if (!cholesky_in_place(S_, nr)) return GuessResult::kRefused;  // dependent rows and bounds
       for (int k = 0; k < nr; ++k) {
         double s = yr_(k);
         for (int p = 0; p < k; ++p) s -= S_(k, p) * yr_(p);
@@ -188,7 +216,7 @@ bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) 
       for (int a = 0; a < nf; ++a) h_(a) -= work_(a);
     }
     for (int a = 0; a < nf; ++a) x_(free_[a]) = h_(a);
-    if (!all_finite(x_)) return false;
+    if (!all_finite(x_)) return GuessResult::kRefused;
 
     // Multiplier signs: rows (+ upper, - lower), then bounds from the gradient.
     for (int k = 0; k < nr; ++k) {
@@ -242,31 +270,40 @@ bool ActiveSetSolver::try_guess(const QpProblem& problem, QpSolution& solution) 
       for (int r = 0; r < m; ++r) {
         if (trial_.rows(r) != 0) continue;
         const double lo = problem.cl(r), up = problem.cu(r);
-        const double norm = row_norm_(r);
-        if (lo - cx_(r) > kFeasibilityTol * (norm + std::abs(lo))) {
-          trial_.rows(r) = -1;
-          changed = true;
-        } else if (cx_(r) - up > kFeasibilityTol * (norm + std::abs(up))) {
-          trial_.rows(r) = 1;
-          changed = true;
+        // ||C_r|| only when the side is violated by more than its |b| part alone: the test
+        // tol (||C_r|| + |b|) can hold only then (||C_r|| >= 0), and this is how it is every step.
+        const double viol_lo = lo - cx_(r), viol_up = cx_(r) - up;
+        if (viol_lo > kFeasibilityTol * std::abs(lo) || viol_up > kFeasibilityTol * std::abs(up)) {
+          const double norm = problem.C.row(r).norm();
+          if (viol_lo > kFeasibilityTol * (norm + std::abs(lo))) {
+            trial_.rows(r) = -1;
+            changed = true;
+          } else if (viol_up > kFeasibilityTol * (norm + std::abs(up))) {
+            trial_.rows(r) = 1;
+            changed = true;
+          }
         }
       }
     }
     if (!changed) break;
   }  // rounds
 
+  const double objective = 0.5 * x_.dot(work_) + problem.g.dot(x_);
+  if (!inputs_checked && (!std::isfinite(objective) || (m > 0 && !all_finite(cx_)))) {
+    return GuessResult::kSuspect;
+  }
   solution.x = x_;
   solution.y_bounds.setZero();
   solution.y_rows.setZero();
   for (int i = 0; i < n; ++i)
     if (trial_.bounds(i) != 0) solution.y_bounds(i) = grad_(i);
   for (int k = 0; k < nr; ++k) solution.y_rows(rows_[k]) = yr_(k);
-  solution.objective = 0.5 * x_.dot(work_) + problem.g.dot(x_);
+  solution.objective = objective;
   solution.iterations = 0;
   solution.status = QpStatus::kOptimal;
   final_.bounds = trial_.bounds;
   final_.rows = trial_.rows;
-  return true;
+  return GuessResult::kAccepted;
 }
 
 }  // namespace formation::qp
