@@ -45,4 +45,59 @@ bool all_finite(const Eigen::DenseBase<Derived>& a) {
   return true;
 }
 
+// In-place Cholesky of the leading k x k block of `a` (lower triangle read and written).
+// False when a pivot is not clearly positive (the pivot below kPivotRelTol times the original
+// diagonal entry, or not finite).
+// Dot-product (left-looking) form: l_ij = (a_ij - l_i0 l_j0 - l_i1 l_j1 - ...) / l_jj, the
+// products subtracted in increasing p. Below the diagonal four rows of a column are done at
+// once (four running sums over the same p: each sum keeps its order, so the bits are those of
+// one row at a time, and the four are independent for the compiler to pack).
+// kSkipZeroMultipliers: the terms with l_jp = 0 are left out, as the right-looking update of
+// ActiveSetSolver::factorize() always did (they differ only in the sign of a zero: -0 - (-0)).
+template <bool kSkipZeroMultipliers>
+inline bool cholesky_in_place(Eigen::MatrixXd& a, int k) {
+  const Eigen::Index stride = a.outerStride();
+  double* const base = a.data();
+  for (int j = 0; j < k; ++j) {
+    double* const cj = base + j * stride;
+    const double diag = cj[j];
+    double pivot = diag;
+    for (int p = 0; p < j; ++p) {
+      const double ljp = base[p * stride + j];
+      if (kSkipZeroMultipliers && ljp == 0.0) continue;
+      pivot -= ljp * ljp;
+    }
+    if (!(pivot > kPivotRelTol * std::abs(diag)) || !std::isfinite(pivot)) return false;
+    const double ljj = std::sqrt(pivot);
+    cj[j] = ljj;
+    int i = j + 1;
+    for (; i + 4 <= k; i += 4) {
+      double s0 = cj[i], s1 = cj[i + 1], s2 = cj[i + 2], s3 = cj[i + 3];
+      for (int p = 0; p < j; ++p) {
+        const double* const cp = base + p * stride;
+        const double ljp = cp[j];
+        if (kSkipZeroMultipliers && ljp == 0.0) continue;
+        s0 -= cp[i] * ljp;
+        s1 -= cp[i + 1] * ljp;
+        s2 -= cp[i + 2] * ljp;
+        s3 -= cp[i + 3] * ljp;
+      }
+      cj[i] = s0 / ljj;
+      cj[i + 1] = s1 / ljj;
+      cj[i + 2] = s2 / ljj;
+      cj[i + 3] = s3 / ljj;
+    }
+    for (; i < k; ++i) {
+      double s = cj[i];
+      for (int p = 0; p < j; ++p) {
+        const double ljp = base[p * stride + j];
+        if (kSkipZeroMultipliers && ljp == 0.0) continue;
+        s -= base[p * stride + i] * ljp;
+      }
+      cj[i] = s / ljj;
+    }
+  }
+  return true;
+}
+
 }  // namespace formation::qp::active_set_detail

@@ -59,7 +59,6 @@ namespace {
 
 using active_set_detail::all_finite;
 using active_set_detail::kFeasibilityTol;
-using active_set_detail::kPivotRelTol;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -116,30 +115,45 @@ void ActiveSetSolver::setup(int num_variables, int num_rows) {
   grad_.setZero(n_);
 }
 
-// H = L L' (right-looking, column oriented, L stored in R_ as scratch), then J = L^{-T}, the
+// H = L L' (L stored in R_ as scratch), then J = L^{-T}, the
 // initial J of the paper (Q = I for the empty active set). Only the lower triangle of H is read.
 bool ActiveSetSolver::factorize(const Eigen::MatrixXd& H) {
   const int n = n_;
   Eigen::MatrixXd& L = R_;
   for (int j = 0; j < n; ++j)
     for (int i = j; i < n; ++i) L(i, j) = H(i, j);
-  for (int j = 0; j < n; ++j) {
-    const double pivot = L(j, j);
-    if (!(pivot > kPivotRelTol * std::abs(H(j, j))) || !std::isfinite(pivot)) return false;
-    const double ljj = std::sqrt(pivot);
-    L(j, j) = ljj;
-    for (int i = j + 1; i < n; ++i) L(i, j) /= ljj;
-    // Trailing update A(k:n, k) -= L(k, j) L(k:n, j), k > j (columns stay contiguous).
-    for (int k = j + 1; k < n; ++k) {
-      const double lkj = L(k, j);
-      if (lkj == 0.0) continue;
-      for (int i = k; i < n; ++i) L(i, k) -= lkj * L(i, j);
-    }
-  }
+  // Left-looking, four rows at a time (active_set_detail.hpp): entry (i, k) receives
+  // -= L(k, j) L(i, j) for j = 0, 1, ..., k-1 in that order, skipping L(k, j) = 0, the
+  // operations of the right-looking update this replaced, bit for bit.
+  if (!active_set_detail::cholesky_in_place<true>(L, n)) return false;
   // J = L^{-T}: solve L' J = I column by column (J upper triangular): J(j,j) = 1/L(j,j),
   // J(i,j) = -(sum_{k=i+1..j} L(k,i) J(k,j)) / L(i,i) for i < j.
+  // Two columns j, j + 1 at a time: column j + 1's sum has the same terms in the same order
+  // plus k = j + 1 last, so each sum is formed exactly as one column at a time would.
   J_.setZero();
-  for (int j = 0; j < n; ++j) {
+  const Eigen::Index stride_l = L.outerStride(), stride_j = J_.outerStride();
+  const double* const l = L.data();
+  double* const jm = J_.data();
+  int j = 0;
+  for (; j + 2 <= n; j += 2) {
+    double* const c0 = jm + j * stride_j;
+    double* const c1 = c0 + stride_j;
+    c0[j] = 1.0 / l[j * stride_l + j];
+    c1[j + 1] = 1.0 / l[(j + 1) * stride_l + j + 1];
+    c1[j] = -(0.0 + l[j * stride_l + j + 1] * c1[j + 1]) / l[j * stride_l + j];
+    for (int i = j - 1; i >= 0; --i) {
+      const double* const li = l + i * stride_l;  // column i of L: L(k, i) = li[k]
+      double s0 = 0.0, s1 = 0.0;
+      for (int k = i + 1; k <= j; ++k) {
+        s0 += li[k] * c0[k];
+        s1 += li[k] * c1[k];
+      }
+      s1 += li[j + 1] * c1[j + 1];
+      c0[i] = -s0 / li[i];
+      c1[i] = -s1 / li[i];
+    }
+  }
+  for (; j < n; ++j) {
     J_(j, j) = 1.0 / L(j, j);
     for (int i = j - 1; i >= 0; --i) {
       double s = 0.0;
@@ -322,8 +336,11 @@ bool ActiveSetSolver::sides_consistent(const QpProblem& problem) const {
 QpStatus ActiveSetSolver::check_inputs(const QpProblem& problem, QpSolution& solution) {
   const int n = n_;
   const int m = m_;
+  // Consistent sides (one pass) leave only H, g and C to check; otherwise the checks in order.
+  const bool sides_ok = sides_consistent(problem);
   if (!all_finite(problem.H) || !all_finite(problem.g) || !all_finite(problem.C) ||
-      !no_nan(problem.lb) || !no_nan(problem.ub) || !no_nan(problem.cl) || !no_nan(problem.cu)) {
+      (!sides_ok && (!no_nan(problem.lb) || !no_nan(problem.ub) || !no_nan(problem.cl) ||
+                     !no_nan(problem.cu)))) {
     solution.x.setZero();
     solution.y_bounds.setZero();
     solution.y_rows.setZero();
@@ -332,6 +349,7 @@ QpStatus ActiveSetSolver::check_inputs(const QpProblem& problem, QpSolution& sol
     solution.status = QpStatus::kNumericalError;
     return solution.status;
   }
+  if (sides_ok) return QpStatus::kOptimal;
   bool contradiction = false;
   for (int i = 0; i < n && !contradiction; ++i)
     contradiction = contradictory(problem.lb(i), problem.ub(i));

@@ -13,55 +13,13 @@ namespace {
 
 using active_set_detail::all_finite;
 using active_set_detail::kFeasibilityTol;
-using active_set_detail::kPivotRelTol;
 
 // Corrections of a warm-start guess before giving up on it (each one reduced solve; measured on
 // the recorded paper-scenario QPs, see docs/performance.md).
 constexpr int kMaxGuessRounds = 2;
 
-// In-place Cholesky of the leading k x k block of `a` (lower triangle read and written).
-// False when a pivot is not clearly positive (the same test as ActiveSetSolver::factorize()).
-// Dot-product (left-looking) form: l_ij = (a_ij - l_i0 l_j0 - l_i1 l_j1 - ...) / l_jj, the
-// products subtracted in increasing p. Below the diagonal four rows of a column are done at
-// once (four running sums over the same p: each sum keeps its order, so the bits are those of
-// one row at a time, and the four are independent for the compiler to pack).
 bool cholesky_in_place(Eigen::MatrixXd& a, int k) {
-  const Eigen::Index stride = a.outerStride();
-  double* const base = a.data();
-  for (int j = 0; j < k; ++j) {
-    double* const cj = base + j * stride;
-    const double diag = cj[j];
-    double pivot = diag;
-    for (int p = 0; p < j; ++p) {
-      const double ljp = base[p * stride + j];
-      pivot -= ljp * ljp;
-    }
-    if (!(pivot > kPivotRelTol * std::abs(diag)) || !std::isfinite(pivot)) return false;
-    const double ljj = std::sqrt(pivot);
-    cj[j] = ljj;
-    int i = j + 1;
-    for (; i + 4 <= k; i += 4) {
-      double s0 = cj[i], s1 = cj[i + 1], s2 = cj[i + 2], s3 = cj[i + 3];
-      for (int p = 0; p < j; ++p) {
-        const double* const cp = base + p * stride;
-        const double ljp = cp[j];
-        s0 -= cp[i] * ljp;
-        s1 -= cp[i + 1] * ljp;
-        s2 -= cp[i + 2] * ljp;
-        s3 -= cp[i + 3] * ljp;
-      }
-      cj[i] = s0 / ljj;
-      cj[i + 1] = s1 / ljj;
-      cj[i + 2] = s2 / ljj;
-      cj[i + 3] = s3 / ljj;
-    }
-    for (; i < k; ++i) {
-      double s = cj[i];
-      for (int p = 0; p < j; ++p) s -= base[p * stride + i] * base[p * stride + j];
-      cj[i] = s / ljj;
-    }
-  }
-  return true;
+  return active_set_detail::cholesky_in_place<false>(a, k);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 # Tests of formation::qp (each file states the truth it checks against).
 formation_add_test(test_qp
   SOURCES random_qp_test.cpp closed_form_test.cpp kkt_test.cpp nlopt_glue_test.cpp
+          paths_test.cpp
   LIBS formation::qp)
 
 # Allocation test: its own binary, compiling the active-set solver's sources itself with
