@@ -115,8 +115,8 @@ void ActiveSetSolver::setup(int num_variables, int num_rows) {
   grad_.setZero(n_);
 }
 
-// H = L L' (L stored in R_ as scratch), then J = L^{-T}, the
-// initial J of the paper (Q = I for the empty active set). Only the lower triangle of H is read.
+// H = L L' (L stored in R_ as scratch), then J = L^{-T}, the initial J of the paper (Q = I for
+// the empty active set). Only the lower triangle of H is read.
 bool ActiveSetSolver::factorize(const Eigen::MatrixXd& H) {
   const int n = n_;
   Eigen::MatrixXd& L = R_;
@@ -331,8 +331,9 @@ bool ActiveSetSolver::sides_consistent(const QpProblem& problem) const {
   return ok;
 }
 
-// The input checks in full, in their order (docs/model.md): kOptimal when they pass; otherwise
-// the status, with `solution` written as the failed solve returns it (x_ = 0, nothing active).
+// The input checks in full, with the outcome they always had (NaN or a non-finite H, g, C entry
+// before a contradictory side): kOptimal when they pass; otherwise the status, with `solution`
+// written as the failed solve returns it (x_ = 0, nothing active).
 QpStatus ActiveSetSolver::check_inputs(const QpProblem& problem, QpSolution& solution) {
   const int n = n_;
   const int m = m_;
