@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "formation/model/relative_step.hpp"  // RelativeStepInputJacobian
 #include "formation/mpc/condensed_qp.hpp"  // shift_active_set
+#include "formation/mpc/input_constraints.hpp"
 #include "formation/mpc/structured_step.hpp"  // uses_structured_qp
 
 namespace formation {
@@ -30,8 +32,7 @@ void NmpcSqp::setup(int horizon, const MpcSettings& mpc) {
     stages_.resize(n, n);
   } else {
     if (!solver_) throw std::invalid_argument("NmpcSqp::setup: no QP backend");
-    prediction_.resize(n, n);
-    condensed_.setup(n);
+    weighted_input_.setZero(3, 2 * n);
     qp_.resize(2 * n, n - 1);
     qp_solution_.resize(2 * n, n - 1);
     solver_->setup(2 * n, n - 1);
@@ -52,15 +53,89 @@ void NmpcSqp::clear_warm_start() {
   }
 }
 
+// The condensed QP along u^j. With S_lm = d s_{l+1} / d u_m = A_l ... A_{m+1} B_m (3 x 2, m <= l)
+// and P = [I 0] the xy rows, the output block i of Gamma from u_m is P S_im, so
+//   (Gamma'Gamma)(m, l) = sum_{i >= l} S_im' P'P S_il = S_lm' W_l B_l,
+//   W_l = sum_{i >= l} (A_i ... A_{l+1})' P'P (A_i ... A_{l+1}):  W_{N-1} = P'P,
+//   W_l = P'P + A_{l+1}' W_{l+1} A_{l+1}
+// (O(N^2), Gamma never formed). The map's structure (model/relative_step.hpp: psi+ = psi + omega h)
+// gives A_m = [R_m a_m; 0 0 1] and B_m = [X_m; 0 beta_m]: the psi row of every S_lm is (0, beta_m),
+// so only the xy rows are propagated (X <- R X, plus beta_m a in its omega column), and W is kept
+// as its blocks W11 (2 x 2), w (2), omega_w. The QP's objective is J (39) on the affine
+// prediction, which passes through J's prediction at u^j with its first derivative: its Hessian is
+// H = 2 (Gamma'Gamma + diag(lambda)) and its gradient at u^j is grad J(u^j), so
+// g = grad J(u^j) - H u^j (the adjoint's gradient; no free response needed). H is symmetric by
+// construction. The bounds and rows (40) were filled for the step (solve()). Allocation-free.
+void NmpcSqp::condense(const NmpcCost& cost) {
+  const int n = horizon_;
+  const NmpcProblem& p = cost.problem();
+  const Eigen::Matrix3Xd& a = cost.state_jacobians();  // block m: A_m
+  const Eigen::Matrix3Xd& b = cost.input_jacobians();  // block m: B_m
+  Eigen::Matrix2d w11 = Eigen::Matrix2d::Identity();  // W_{N-1} = P'P
+  Eigen::Vector2d w = Eigen::Vector2d::Zero();
+  double omega_w = 0.0;
+  for (int l = n - 1;; --l) {  // weighted_input_ block l = W_l B_l
+    const Eigen::Matrix2d x = b.block<2, 2>(0, 2 * l);
+    const double beta = b(2, 2 * l + 1);
+    Eigen::Matrix2d v_xy = w11 * x;
+    v_xy.col(1) += beta * w;
+    Eigen::RowVector2d v_psi = w.transpose() * x;
+    v_psi(1) += beta * omega_w;
+    weighted_input_.block<2, 2>(0, 2 * l) = v_xy;
+    weighted_input_.block<1, 2>(2, 2 * l) = v_psi;
+    if (l == 0) break;
+    const Eigen::Matrix2d r = a.block<2, 2>(0, 3 * l);  // A_l
+    const Eigen::Vector2d av = a.block<2, 1>(0, 3 * l + 2);
+    const Eigen::Vector2d w11_a = w11 * av;
+    omega_w += av.dot(w11_a) + 2.0 * av.dot(w);
+    w = r.transpose() * (w11_a + w);
+    const Eigen::Matrix2d w11_r = w11 * r;
+    w11.noalias() = r.transpose() * w11_r;
+    w11(0, 0) += 1.0;
+    w11(1, 1) += 1.0;
+  }
+  qp_.g = gradient_;
+  for (int m = 0; m < n; ++m) {
+    Eigen::Matrix2d x = b.block<2, 2>(0, 2 * m);  // the xy rows of S_lm, from l = m
+    const double beta = b(2, 2 * m + 1);
+    for (int l = m;; ++l) {
+      Eigen::Matrix2d h = x.transpose() * weighted_input_.block<2, 2>(0, 2 * l);
+      h.row(1) += beta * weighted_input_.block<1, 2>(2, 2 * l);
+      h *= 2.0;
+      if (l == m) {
+        h(1, 0) = h(0, 1);  // the diagonal block, symmetric to round-off: made exactly so
+        h(0, 0) += 2.0 * p.lambda_speed;  // the input terms of (39)
+        h(1, 1) += 2.0 * p.lambda_turn;
+      }
+      qp_.H.block<2, 2>(2 * m, 2 * l) = h;
+      qp_.g.segment<2>(2 * m).noalias() -= h * u_.segment<2>(2 * l);
+      if (l != m) {
+        qp_.H.block<2, 2>(2 * l, 2 * m) = h.transpose();
+        qp_.g.segment<2>(2 * l).noalias() -= h.transpose() * u_.segment<2>(2 * m);
+      }
+      if (l + 1 == n) break;
+      const Eigen::Matrix2d next = a.block<2, 2>(0, 3 * (l + 1)) * x;  // R_{l+1} X
+      x = next;
+      x.col(1) += beta * a.block<2, 1>(0, 3 * (l + 1) + 2);
+    }
+  }
+}
+
 qp::QpStatus NmpcSqp::solve_subproblem(NmpcCost& cost, const MpcSettings& mpc,
                                        const LimitsSettings& limits) {
+  if (!structured_) {
+    condense(cost);
+    const qp::QpStatus status = solver_->solve(qp_, qp_solution_);
+    qp_iterations_ += qp_solution_.iterations;
+    u_qp_ = qp_solution_.x;
+    return status;
+  }
   const NmpcProblem& p = cost.problem();
   const Eigen::Matrix3Xd& s = cost.predicted_states();
   const Eigen::Matrix3Xd& a = cost.state_jacobians();
   const Eigen::Matrix3Xd& b = cost.input_jacobians();
-  std::vector<LinearModel>& models = structured_ ? stages_.models : prediction_.models;
   for (int m = 0; m < horizon_; ++m) {
-    LinearModel& model = models[static_cast<std::size_t>(m)];
+    LinearModel& model = stages_.models[static_cast<std::size_t>(m)];
     model.A = a.block<3, 3>(0, 3 * m);
     model.B = b.block<3, 2>(0, 2 * m);
     // c_m: the affine model passes through the nonlinear prediction at u^j.
@@ -71,23 +146,10 @@ qp::QpStatus NmpcSqp::solve_subproblem(NmpcCost& cost, const MpcSettings& mpc,
   qp_mpc.horizon = horizon_;
   qp_mpc.lambda_speed = p.lambda_speed;
   qp_mpc.lambda_turn = p.lambda_turn;
-  qp::QpStatus status;
-  if (structured_) {
-    stages_.set_step(p.initial_state, p.correction_m, p.previous_speed_mps, p.reference_m);
-    status = structured_qp_.solve(stages_, qp_mpc, limits, mpc.qp_max_iterations);
-    qp_iterations_ += structured_qp_.solution().iterations;
-    u_qp_ = structured_qp_.solution().x;
-  } else {
-    prediction_.initial_state = p.initial_state;
-    prediction_.correction_m = p.correction_m;
-    prediction_.dt_s = p.dt_s;
-    prediction_.previous_speed_mps = p.previous_speed_mps;
-    prediction_.reference_m = p.reference_m;
-    condensed_.build(prediction_, qp_mpc, limits, qp_);
-    status = solver_->solve(qp_, qp_solution_);
-    qp_iterations_ += qp_solution_.iterations;
-    u_qp_ = qp_solution_.x;
-  }
+  stages_.set_step(p.initial_state, p.correction_m, p.previous_speed_mps, p.reference_m);
+  const qp::QpStatus status = structured_qp_.solve(stages_, qp_mpc, limits, mpc.qp_max_iterations);
+  qp_iterations_ += structured_qp_.solution().iterations;
+  u_qp_ = structured_qp_.solution().x;
   return status;
 }
 
@@ -120,6 +182,10 @@ qp::QpStatus NmpcSqp::solve(NmpcCost& cost, const MpcSettings& mpc, const Limits
   step_measure_ = std::numeric_limits<double>::quiet_NaN();
   u_ = start;
   cost_value_ = cost.evaluate(u_.data(), gradient_.data());  // also the prediction at u^0
+  if (!structured_) {  // (40) is the same for every QP of the step
+    fill_input_box(horizon_, cost.problem().previous_speed_mps, limits, qp_.lb, qp_.ub);
+    fill_speed_step_rows(horizon_, limits, qp_.C, qp_.cl, qp_.cu);
+  }
   const double tol = mpc.nmpc_tolerance;
   const int cap = one_iteration ? 1 : max_iterations;
   bool full_step_before = false;  // the last iteration took alpha = 1
@@ -184,6 +250,17 @@ qp::QpStatus NmpcSqp::solve(NmpcCost& cost, const MpcSettings& mpc, const Limits
     if (near && (alpha < 1.0 || (full_step_before && step_measure_ > 0.5 * previous_measure))) {
       status = qp::QpStatus::kOptimal;
       break;
+    }
+    // Contraction: after two full steps in a row, rho = |d_j| / |d_{j-1}| estimates the rate of
+    // the (linearly convergent) Gauss-Newton iteration, and the distance from u^{j+1} to its
+    // fixed point is about the geometric tail rho / (1 - rho) |d_j|: within tol, the next QP
+    // would only confirm it.
+    if (alpha == 1.0 && full_step_before) {
+      const double rho = step_measure_ / previous_measure;
+      if (rho <= kMaxContraction && rho * step_measure_ <= (1.0 - rho) * tol) {
+        status = qp::QpStatus::kOptimal;
+        break;
+      }
     }
     full_step_before = alpha == 1.0;
     if (max_time_s > 0.0 &&

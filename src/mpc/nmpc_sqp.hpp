@@ -9,15 +9,21 @@
 //   transition, AMPC's machinery: mpc/affine_condensed_qp.hpp), exact in value and first
 //   derivative at u^j.
 // - The QP of (39)-(40) on that prediction in u itself (Gauss-Newton: the Hessian 2 (G'G + R)
-//   drops the second derivatives of the prediction): condensed (AffineCondensedQp and our QP
-//   backend) or stage-structured (StructuredQp), by mpc.qp_formulation as for SMPC/MMPC/AMPC
+//   drops the second derivatives of the prediction): condensed (H = 2 (G'G + R) from the step
+//   Jacobians by a backward recursion, O(N^2), g = grad J(u^j) - H u^j from the adjoint gradient, as the QP's objective has J's
+//   value and gradient at u^j; the bounds and rows once per step; our QP backend) or
+//   stage-structured (StructuredQp), by mpc.qp_formulation as for SMPC/MMPC/AMPC
 //   (uses_structured_qp, mpc/structured_step.hpp). Its minimizer u_qp gives the step d = u_qp - u^j,
 //   a descent direction of J: grad J(u^j)' d <= -d' H d.
 // - Line search on the nonlinear J (Armijo, c1 = kArmijo, halving, J's round-off allowed):
 //   u^{j+1} = u^j + alpha d, which stays in (40) (a convex set, both ends in it).
 // - Stop (optimal) when |d_i| <= tol (1 + |u_i|) for every i (tol = mpc.nmpc_tolerance; the full
-//   step is then taken if J allows it), or, within kStallFactor tol, when J no longer accepts the
-//   full step or the measure stopped contracting (the QP's precision floor).
+//   step is then taken if J allows it); or after the second full step in a row when the
+//   distance to the fixed point estimated from the observed contraction rate,
+//   rho / (1 - rho) |d_j| with rho = |d_j| / |d_{j-1}| <= kMaxContraction (|.| the measure
+//   max_i |d_i| / (1 + |u_i|)), is within tol (the next QP would only confirm the step); or,
+//   within kStallFactor tol, when J no longer accepts the full step or the measure stopped
+//   contracting (the QP's precision floor).
 // - Each QP is warm-started from the previous QP's active set, and the first QP of a step from
 //   the last step's final active set shifted one sample (shift_active_set).
 // - rti (one_iteration): the real-time iteration: one QP along the start plan and its full step
@@ -34,7 +40,6 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "formation/mpc/affine_condensed_qp.hpp"
 #include "formation/mpc/mpc_settings.hpp"
 #include "formation/mpc/nmpc_cost.hpp"
 #include "formation/mpc/structured_qp.hpp"
@@ -81,19 +86,23 @@ class NmpcSqp {
   /// Within kStallFactor tol, a step J does not accept in full, or one that shrank by less than
   /// half after a full step, is the QP's precision floor: converged.
   static constexpr double kStallFactor = 100.0;
+  /// The largest observed contraction rate rho = |d_j| / |d_{j-1}| the stop by the estimated
+  /// distance to the fixed point trusts (rho / (1 - rho) <= 1 there).
+  static constexpr double kMaxContraction = 0.5;
 
  private:
-  /// The affine models along the prediction of the last cost.evaluate() into the QP's problem,
-  /// then the QP solve; u_qp_ its minimizer. Returns the QP status.
+  /// The QP along the prediction of the last cost.evaluate() (at u_, gradient_ its gradient),
+  /// then its solve; u_qp_ its minimizer. Returns the QP status.
   qp::QpStatus solve_subproblem(NmpcCost& cost, const MpcSettings& mpc,
                                 const LimitsSettings& limits);
+  /// The condensed path's H and g (the .cpp).
+  void condense(const NmpcCost& cost);
   void remember_active_set(const MpcSettings& mpc);
 
   int horizon_ = 0;
   bool structured_ = false;
   // Condensed path.
-  AffinePrediction prediction_;
-  AffineCondensedQp condensed_;
+  Eigen::Matrix3Xd weighted_input_;  // 3 x 2N: block l = W_l B_l (condense())
   qp::QpProblem qp_;
   qp::QpSolution qp_solution_;
   std::unique_ptr<qp::QpSolver> solver_;
