@@ -71,10 +71,11 @@ void NmpcSqp::condense(const NmpcCost& cost) {
   const NmpcProblem& p = cost.problem();
   const Eigen::Matrix3Xd& a = cost.state_jacobians();  // block m: A_m
   const Eigen::Matrix3Xd& b = cost.input_jacobians();  // block m: B_m
-  Eigen::Matrix2d w11 = Eigen::Matrix2d::Identity();  // W_{N-1} = P'P
+  // 2 W (the factor of H = 2 Gamma'Gamma folded in): 2 W_{N-1} = 2 P'P.
+  Eigen::Matrix2d w11 = 2.0 * Eigen::Matrix2d::Identity();
   Eigen::Vector2d w = Eigen::Vector2d::Zero();
   double omega_w = 0.0;
-  for (int l = n - 1;; --l) {  // weighted_input_ block l = W_l B_l
+  for (int l = n - 1;; --l) {  // weighted_input_ block l = 2 W_l B_l
     const Eigen::Matrix2d x = b.block<2, 2>(0, 2 * l);
     const double beta = b(2, 2 * l + 1);
     Eigen::Matrix2d v_xy = w11 * x;
@@ -91,8 +92,8 @@ void NmpcSqp::condense(const NmpcCost& cost) {
     w = r.transpose() * (w11_a + w);
     const Eigen::Matrix2d w11_r = w11 * r;
     w11.noalias() = r.transpose() * w11_r;
-    w11(0, 0) += 1.0;
-    w11(1, 1) += 1.0;
+    w11(0, 0) += 2.0;
+    w11(1, 1) += 2.0;
   }
   qp_.g = gradient_;
   for (int m = 0; m < n; ++m) {
@@ -100,8 +101,7 @@ void NmpcSqp::condense(const NmpcCost& cost) {
     const double beta = b(2, 2 * m + 1);
     for (int l = m;; ++l) {
       Eigen::Matrix2d h = x.transpose() * weighted_input_.block<2, 2>(0, 2 * l);
-      h.row(1) += beta * weighted_input_.block<1, 2>(2, 2 * l);
-      h *= 2.0;
+      h.row(1) += beta * weighted_input_.block<1, 2>(2, 2 * l);  // 2 (Gamma'Gamma)(m, l)
       if (l == m) {
         h(1, 0) = h(0, 1);  // the diagonal block, symmetric to round-off: made exactly so
         h(0, 0) += 2.0 * p.lambda_speed;  // the input terms of (39)

@@ -102,7 +102,7 @@ class NmpcSqp {
   int horizon_ = 0;
   bool structured_ = false;
   // Condensed path.
-  Eigen::Matrix3Xd weighted_input_;  // 3 x 2N: block l = W_l B_l (condense())
+  Eigen::Matrix3Xd weighted_input_;  // 3 x 2N: block l = 2 W_l B_l (condense())
   qp::QpProblem qp_;
   qp::QpSolution qp_solution_;
   std::unique_ptr<qp::QpSolver> solver_;

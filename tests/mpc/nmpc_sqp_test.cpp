@@ -159,6 +159,53 @@ TEST(NmpcSqp, ReachesTheSlsqpOptimumWithActiveBounds) {
   EXPECT_LE(a.worst_stationarity_relative, kAgreementTol);
 }
 
+// The stops (mpc/nmpc_sqp.hpp) leave the plan near the Gauss-Newton fixed point: the step test
+// and the contraction-rate estimate within about tol, the precision-floor exits within
+// kStallFactor tol. Checked against the same problems solved to 1e-14 (the QP's precision floor)
+// on the paper-turn closed loop, cold from the held plan. Measured: 1.3e-10 (2.0e-9 with the
+// step test and the precision-floor exits alone).
+TEST(NmpcSqp, TheStopEndsWithinTheToleranceOfTheFixedPoint) {
+  const ControllerConfig config = paper_turn_config(NmpcSolver::kSqp);
+  const MpcSettings& mpc = config.mpc;
+  MpcSettings tight = mpc;
+  tight.nmpc_tolerance = 1e-14;
+  const int n = mpc.horizon;
+  NmpcController nmpc(config);
+  NmpcSqp sqp(std::make_unique<qp::ActiveSetSolver>());
+  NmpcSqp reference(std::make_unique<qp::ActiveSetSolver>());
+  sqp.setup(n, mpc);
+  reference.setup(n, tight);
+  Plant plant(Eigen::Vector2d(-100.0, -100.0), 40.0);
+  nmpc.start(plant.measured().head<2>(), 40.0, 0.0);
+  double worst = 0.0;
+  int compared = 0, fewer = 0;
+  for (int k = 0; k < 600; ++k) {
+    const StepResult r = nmpc.step(k, plant.measured(), plant.leader_speed_mps);
+    ASSERT_TRUE(qp::is_optimal(r.status)) << "step " << k;
+    if (k % 3 == 0) {
+      NmpcCost cost = nmpc.cost();
+      const Eigen::VectorXd start = held_plan(n, cost.problem().previous_speed_mps);
+      sqp.clear_warm_start();
+      reference.clear_warm_start();
+      ASSERT_EQ(sqp.solve(cost, mpc, config.limits, start, false, 200, 0.0),
+                qp::QpStatus::kOptimal);
+      reference.solve(cost, tight, config.limits, start, false, 200, 0.0);
+      const Eigen::VectorXd& u = sqp.solution();
+      const Eigen::VectorXd& u_ref = reference.solution();
+      worst = std::max(
+          worst, ((u - u_ref).array().abs() / (1.0 + u_ref.array().abs())).maxCoeff());
+      fewer += sqp.iterations() < reference.iterations() ? 1 : 0;
+      ++compared;
+    }
+    plant.advance(r.speed_mps, r.turn_rate_rps, config.dt_s, true);
+  }
+  std::printf("[stop] %d problems: max_i |u_i - u*_i| / (1 + |u*_i|) <= %.2e (tolerance %.0e); "
+              "fewer iterations than to 1e-14 in %d\n",
+              compared, worst, mpc.nmpc_tolerance, fewer);
+  EXPECT_EQ(compared, 200);
+  EXPECT_LE(worst, NmpcSqp::kStallFactor * mpc.nmpc_tolerance);
+}
+
 // The controller: closed loops with sqp and rti on the paper's turn scenario.
 struct Loop {
   std::vector<Eigen::Vector2d> positions;
