@@ -46,7 +46,7 @@ RelativeState relative_step(const RelativeState& s, double follower_speed_mps,
   const double half = 0.5 * theta;
   const double c = std::cos(theta), sn = std::sin(theta);
   const double ch = std::cos(half), sh = std::sin(half);
-  const double sinc_half = sinc(half);
+  const double sinc_half = sinc_of(half, sh);
   const double chord_m = follower_speed_mps * h_s * sinc_half;
   const double leader_m = leader_speed_mps * h_s;
   const double heading = s(2) + theta;

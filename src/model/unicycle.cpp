@@ -11,6 +11,10 @@ double sinc(double z) {
   return std::sin(z) / z;
 }
 
+double sinc_of(double z, double sin_z) {
+  return std::abs(z) < 1e-4 ? sinc(z) : sin_z / z;  // sinc's own branch, or its closed form
+}
+
 Pose propagate_exact(const Pose& pose, double speed_mps, double turn_rate_rps, double h_s) {
   const double theta = turn_rate_rps * h_s;
   const double chord_m = speed_mps * h_s * sinc(0.5 * theta);

@@ -14,6 +14,9 @@ struct Pose {
 
 /// sin(z)/z, 1 at 0, with its Taylor series near 0 so it stays accurate for tiny z.
 double sinc(double z);
+/// sinc(z) from sin_z = sin(z) the caller already has: the same value as sinc(z), bit for bit,
+/// without a second sine.
+double sinc_of(double z, double sin_z);
 
 /// Exact solution of (4) over h seconds with speed and turn rate held constant. Uses the chord
 /// form v h sinc(theta/2) (cos, sin)(phi + theta/2), theta = omega h: exact for every omega,

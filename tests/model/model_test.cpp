@@ -40,6 +40,12 @@ TEST(Sinc, SeriesMatchesClosedFormAcrossTheSwitch) {
   }
 }
 
+TEST(Sinc, FromAKnownSineIsTheSameValue) {
+  for (double z : {0.0, 1e-8, -5e-5, 9.9e-5, 1e-4, -1.01e-4, 1e-3, 0.5, -2.0}) {
+    EXPECT_EQ(sinc_of(z, std::sin(z)), sinc(z)) << "z = " << z;
+  }
+}
+
 TEST(Plant, ExactArcMatchesFineRk4) {
   const Pose start{{12.0, -7.0}, 0.7};
   for (double w : {0.0, 1e-12, 1e-6, 0.1, -0.1, -0.35, 2.0}) {
