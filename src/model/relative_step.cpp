@@ -44,8 +44,10 @@ RelativeState relative_step(const RelativeState& s, double follower_speed_mps,
   const double x = s(0), y = s(1);
   const double theta = follower_turn_rate_rps * h_s;
   const double half = 0.5 * theta;
-  const double c = std::cos(theta), sn = std::sin(theta);
   const double ch = std::cos(half), sh = std::sin(half);
+  // The full angle from the half (one sine and cosine fewer; accurate to round-off for every
+  // theta: 1 - 2 sin^2 has no cancellation near 0): the plain overload's value to round-off.
+  const double c = 1.0 - 2.0 * sh * sh, sn = 2.0 * sh * ch;
   const double sinc_half = sinc_of(half, sh);
   const double chord_m = follower_speed_mps * h_s * sinc_half;
   const double leader_m = leader_speed_mps * h_s;
