@@ -304,6 +304,41 @@ TEST(NmpcSqp, CondensedAndStructuredPathsGiveTheSamePlans) {
   EXPECT_LT(worst_cost, 1e-7);
 }
 
+// rti takes one Gauss-Newton QP step a control step, so its plans show the QP itself: the
+// condensed path's Hessian and gradient (NmpcSqp::condense, a backward recursion on the step
+// Jacobians) against the stage-structured path's, built from the same affine models by other
+// code. A wrong Hessian would still let sqp converge to the same optimum, not rti's single step.
+TEST(NmpcSqp, CondensedAndStructuredRtiStepsAgree) {
+  ControllerConfig a = paper_turn_config(NmpcSolver::kRti);
+  a.mpc.horizon = 12;
+  ControllerConfig b = a;
+  a.mpc.qp_formulation = QpFormulation::kCondensed;
+  b.mpc.qp_formulation = QpFormulation::kStructured;
+  NmpcController ca(a), cb(b);
+  ASSERT_FALSE(ca.sqp()->structured());
+  ASSERT_TRUE(cb.sqp()->structured());
+  const RelativeState s(-100.0, -100.0, 0.0);
+  Plant plant(s.head<2>(), 40.0);
+  ca.start(s.head<2>(), 40.0, 0.0);
+  cb.start(s.head<2>(), 40.0, 0.0);
+  double worst_plan = 0.0, largest_step = 0.0;
+  Eigen::VectorXd previous = ca.plan();
+  for (int k = 0; k < 200; ++k) {
+    const StepResult ra = ca.step(k, plant.measured(), 40.0);
+    const StepResult rb = cb.step(k, plant.measured(), 40.0);
+    ASSERT_TRUE(qp::is_optimal(ra.status));
+    ASSERT_TRUE(qp::is_optimal(rb.status));
+    worst_plan = std::max(worst_plan, (ca.plan() - cb.plan()).cwiseAbs().maxCoeff());
+    if (k > 0) largest_step = std::max(largest_step, (ca.plan() - previous).cwiseAbs().maxCoeff());
+    previous = ca.plan();
+    plant.advance(ra.speed_mps, ra.turn_rate_rps, a.dt_s, true);
+  }
+  std::printf("[rti, condensed vs structured, N 12] plans within %.2e (plans move up to %.2e a step)\n",
+              worst_plan, largest_step);
+  EXPECT_GT(largest_step, 1e-3);  // the steps are not trivially small
+  EXPECT_LT(worst_plan, 1e-9);
+}
+
 // A QP backend that fails with a given status.
 class FailingSolver final : public qp::QpSolver {
  public:
