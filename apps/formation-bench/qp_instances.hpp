@@ -6,8 +6,8 @@
 // and delegates (warm start included), so the controller itself is unchanged. The loop below is
 // run_closed_loop's (exact plant, noisy leader position, one step per sample; docs/model.md)
 // without the recording of trajectories, and without the autopilot lags, wind and
-// formation events (the paper scenarios have none). NMPC solves no QP: its recorded run holds
-// the step inputs and commands only.
+// formation events (the paper scenarios have none). NMPC's SQP builds its own QP backend: its
+// recorded run holds the step inputs and commands only.
 
 #include <memory>
 #include <string>
@@ -89,7 +89,7 @@ inline void fly_recorded(const Scenario& scenario, FormationController& controll
 }
 
 /// Flies `scenario` with `kind`: SMPC, MMPC and AMPC through a recording active-set backend
-/// (every QP kept in `qps`); NMPC, which solves no QP, as make_controller builds it (`qps` empty).
+/// (every QP kept in `qps`); NMPC as make_controller builds it (its QPs unrecorded: `qps` empty).
 inline RecordedRun record_run(const Scenario& scenario, ControllerKind kind) {
   RecordedRun out;
   if (kind == ControllerKind::kNmpc) {

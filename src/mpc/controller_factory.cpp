@@ -32,7 +32,8 @@ std::unique_ptr<FormationController> make_controller(const ControllerConfig& con
       return std::make_unique<AmpcController>(config, std::move(solver));
     case ControllerKind::kNmpc: break;
   }
-  throw std::invalid_argument("make_controller: NMPC solves no QP and takes no QP backend");
+  throw std::invalid_argument(
+      "make_controller: NMPC takes no QP backend (its SQP builds its own, mpc/nmpc_sqp.hpp)");
 }
 
 }  // namespace formation

@@ -18,7 +18,9 @@ std::unique_ptr<qp::QpSolver> make_qp_solver(const MpcSettings& mpc);
 std::unique_ptr<FormationController> make_controller(const ControllerConfig& config);
 
 /// A QP controller (SMPC, MMPC or AMPC) with a QP backend of the caller's (fault injection in
-/// tests, recording backends). std::invalid_argument for NMPC, which solves no QP.
+/// tests, recording backends); the backend serves the condensed QP path only (the structured
+/// path has its own solver). std::invalid_argument for NMPC, whose SQP (mpc/nmpc_sqp.hpp) builds
+/// its own backend and solves several QPs a step.
 std::unique_ptr<FormationController> make_controller(const ControllerConfig& config,
                                                      std::unique_ptr<qp::QpSolver> solver);
 

@@ -68,7 +68,8 @@ FaultPlan fault_plan(ControllerKind kind) {
 std::unique_ptr<FormationController> make_controller_with_faults(const ControllerConfig& config,
                                                                 const FaultPlan& faults) {
   if (config.kind == ControllerKind::kNmpc || faults.infeasible_steps.empty()) {
-    return make_controller(config);  // NMPC solves no QP: the QP fault does not apply to it
+    // NMPC's SQP builds its own QP backend (several QPs a step): the QP fault does not reach it.
+    return make_controller(config);
   }
   return make_controller(config, std::make_unique<InfeasibleOnStepsSolver>(
                                      make_qp_solver(config.mpc), faults.infeasible_steps));
