@@ -272,36 +272,55 @@ TEST(NmpcSqp, RtiStaysCloseToSqpInClosedLoop) {
   EXPECT_LT(rti.final_error_m, 0.5);
 }
 
-TEST(NmpcSqp, CondensedAndStructuredPathsGiveTheSamePlans) {
-  ControllerConfig a = paper_turn_config(NmpcSolver::kSqp);
+// The condensed and the stage-structured QP paths flying the same 200 steps at N = 12 (the
+// plant follows the condensed one): the largest plan and relative J differences, and how far
+// the condensed plans move from step to step.
+struct PathComparison {
+  double worst_plan = 0.0;
+  double worst_cost = 0.0;
+  double largest_step = 0.0;
+};
+
+PathComparison compare_qp_paths(NmpcSolver solver) {
+  ControllerConfig a = paper_turn_config(solver);
   a.mpc.horizon = 12;
   ControllerConfig b = a;
   a.mpc.qp_formulation = QpFormulation::kCondensed;
   b.mpc.qp_formulation = QpFormulation::kStructured;
   NmpcController ca(a), cb(b);
-  ASSERT_FALSE(ca.sqp()->structured());
-  ASSERT_TRUE(cb.sqp()->structured());
+  EXPECT_FALSE(ca.sqp()->structured());
+  EXPECT_TRUE(cb.sqp()->structured());
   const RelativeState s(-100.0, -100.0, 0.0);
   Plant plant(s.head<2>(), 40.0);
   ca.start(s.head<2>(), 40.0, 0.0);
   cb.start(s.head<2>(), 40.0, 0.0);
-  double worst_plan = 0.0, worst_cost = 0.0;
+  PathComparison out;
+  Eigen::VectorXd previous = ca.plan();
   for (int k = 0; k < 200; ++k) {
     const StepResult ra = ca.step(k, plant.measured(), 40.0);
     const StepResult rb = cb.step(k, plant.measured(), 40.0);
-    ASSERT_TRUE(qp::is_optimal(ra.status));
-    ASSERT_TRUE(qp::is_optimal(rb.status));
-    worst_plan = std::max(worst_plan, (ca.plan() - cb.plan()).cwiseAbs().maxCoeff());
-    worst_cost =
-        std::max(worst_cost, std::abs(ra.objective - rb.objective) / std::max(1.0, ra.objective));
+    EXPECT_TRUE(qp::is_optimal(ra.status)) << "step " << k;
+    EXPECT_TRUE(qp::is_optimal(rb.status)) << "step " << k;
+    out.worst_plan = std::max(out.worst_plan, (ca.plan() - cb.plan()).cwiseAbs().maxCoeff());
+    out.worst_cost = std::max(
+        out.worst_cost, std::abs(ra.objective - rb.objective) / std::max(1.0, ra.objective));
+    if (k > 0) {
+      out.largest_step = std::max(out.largest_step, (ca.plan() - previous).cwiseAbs().maxCoeff());
+    }
+    previous = ca.plan();
     plant.advance(ra.speed_mps, ra.turn_rate_rps, a.dt_s, true);
   }
+  return out;
+}
+
+TEST(NmpcSqp, CondensedAndStructuredPathsGiveTheSamePlans) {
+  const PathComparison c = compare_qp_paths(NmpcSolver::kSqp);
   std::printf("[condensed vs structured, N 12] plans within %.2e, J within %.2e (relative)\n",
-              worst_plan, worst_cost);
+              c.worst_plan, c.worst_cost);
   // Both stop at the SQP's tolerance (mpc.nmpc_tolerance 1e-10 on the step, 100x at the QP's
   // precision floor): measured 8e-8 on the plan, 2e-9 on J.
-  EXPECT_LT(worst_plan, 1e-6);
-  EXPECT_LT(worst_cost, 1e-7);
+  EXPECT_LT(c.worst_plan, 1e-6);
+  EXPECT_LT(c.worst_cost, 1e-7);
 }
 
 // rti takes one Gauss-Newton QP step a control step, so its plans show the QP itself: the
@@ -309,34 +328,12 @@ TEST(NmpcSqp, CondensedAndStructuredPathsGiveTheSamePlans) {
 // Jacobians) against the stage-structured path's, built from the same affine models by other
 // code. A wrong Hessian would still let sqp converge to the same optimum, not rti's single step.
 TEST(NmpcSqp, CondensedAndStructuredRtiStepsAgree) {
-  ControllerConfig a = paper_turn_config(NmpcSolver::kRti);
-  a.mpc.horizon = 12;
-  ControllerConfig b = a;
-  a.mpc.qp_formulation = QpFormulation::kCondensed;
-  b.mpc.qp_formulation = QpFormulation::kStructured;
-  NmpcController ca(a), cb(b);
-  ASSERT_FALSE(ca.sqp()->structured());
-  ASSERT_TRUE(cb.sqp()->structured());
-  const RelativeState s(-100.0, -100.0, 0.0);
-  Plant plant(s.head<2>(), 40.0);
-  ca.start(s.head<2>(), 40.0, 0.0);
-  cb.start(s.head<2>(), 40.0, 0.0);
-  double worst_plan = 0.0, largest_step = 0.0;
-  Eigen::VectorXd previous = ca.plan();
-  for (int k = 0; k < 200; ++k) {
-    const StepResult ra = ca.step(k, plant.measured(), 40.0);
-    const StepResult rb = cb.step(k, plant.measured(), 40.0);
-    ASSERT_TRUE(qp::is_optimal(ra.status));
-    ASSERT_TRUE(qp::is_optimal(rb.status));
-    worst_plan = std::max(worst_plan, (ca.plan() - cb.plan()).cwiseAbs().maxCoeff());
-    if (k > 0) largest_step = std::max(largest_step, (ca.plan() - previous).cwiseAbs().maxCoeff());
-    previous = ca.plan();
-    plant.advance(ra.speed_mps, ra.turn_rate_rps, a.dt_s, true);
-  }
-  std::printf("[rti, condensed vs structured, N 12] plans within %.2e (plans move up to %.2e a step)\n",
-              worst_plan, largest_step);
-  EXPECT_GT(largest_step, 1e-3);  // the steps are not trivially small
-  EXPECT_LT(worst_plan, 1e-9);
+  const PathComparison c = compare_qp_paths(NmpcSolver::kRti);
+  std::printf("[rti, condensed vs structured, N 12] plans within %.2e (plans move up to %.2e a "
+              "step)\n",
+              c.worst_plan, c.largest_step);
+  EXPECT_GT(c.largest_step, 1e-3);  // the steps are not trivially small
+  EXPECT_LT(c.worst_plan, 1e-9);    // measured 1.1e-13
 }
 
 // A QP backend that fails with a given status.
