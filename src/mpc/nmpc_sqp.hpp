@@ -10,8 +10,9 @@
 //   derivative at u^j.
 // - The QP of (39)-(40) on that prediction in u itself (Gauss-Newton: the Hessian 2 (G'G + R)
 //   drops the second derivatives of the prediction): condensed (H = 2 (G'G + R) from the step
-//   Jacobians by a backward recursion, O(N^2), g = grad J(u^j) - H u^j from the adjoint gradient, as the QP's objective has J's
-//   value and gradient at u^j; the bounds and rows once per step; our QP backend) or
+//   Jacobians by a backward recursion, O(N^2), g = grad J(u^j) - H u^j from the adjoint
+//   gradient, as the QP's objective has J's value and gradient at u^j; the bounds and rows once
+//   per step; our QP backend) or
 //   stage-structured (StructuredQp), by mpc.qp_formulation as for SMPC/MMPC/AMPC
 //   (uses_structured_qp, mpc/structured_step.hpp). Its minimizer u_qp gives the step d = u_qp - u^j,
 //   a descent direction of J: grad J(u^j)' d <= -d' H d.

@@ -18,8 +18,10 @@ using active_set_detail::kFeasibilityTol;
 // the recorded paper-scenario QPs, see docs/performance.md).
 constexpr int kMaxGuessRounds = 2;
 
+// The warm start's factorizations keep every product, zero multipliers included (the loops
+// this kernel replaced did).
 bool cholesky_in_place(Eigen::MatrixXd& a, int k) {
-  return active_set_detail::cholesky_in_place<false>(a, k);
+  return active_set_detail::cholesky_in_place</*kSkipZeroMultipliers=*/false>(a, k);
 }
 
 }  // namespace

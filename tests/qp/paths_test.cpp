@@ -114,8 +114,8 @@ TEST(ColdPath, OneBoundCuttingTheUnconstrainedMinimizerIsActive) {
 bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   // An empty vector's data() may be null, which memcmp must not be given.
   return a.size() == b.size() &&
-         (a.size() == 0 ||
-          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
+         (a.size() == 0 || std::memcmp(a.data(), b.data(),
+                                       sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
 }
 
 // One entry of H, g, C or a side made NaN, +inf or -inf (or a side contradictory), with the
