@@ -249,6 +249,17 @@ write_atomic() {   # write_atomic FILE TEXT
   local tmp="$1.tmp.$$"
   printf '%s\n' "$2" >"$tmp" && mv -f "$tmp" "$1"
 }
+# A signal before any point has started (while the folder is prepared and the points' scenarios
+# are checked, which takes a while under a slow build) also ends the sweep with exit 130 and
+# leaves nothing half-written: write_atomic's temporaries go. The trap below replaces this one
+# once points can be running.
+stop_before_running() {
+  trap '' INT TERM
+  rm -f "$out_dir/sweep.conf.tmp.$$" "$out_dir/points.list.tmp.$$"
+  echo "sweep.sh: interrupted before any point ran; rerun the same command to resume" >&2
+  exit 130
+}
+trap stop_before_running INT TERM
 if [[ -f $out_dir/sweep.conf ]]; then
   # Folders of the earlier form list "grid=KEY=VALUES": compared by their keys.
   [[ $(sed -E 's/^grid=([^=]*)=.*/key=\1/' "$out_dir/sweep.conf") == "$config" ]] ||

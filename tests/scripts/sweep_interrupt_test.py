@@ -32,6 +32,13 @@ def command_line(pid):
         return b""
 
 
+def is_point_run(pid):
+    """True when pid is a formation-sim run (a point), not a forked shell of the sweep whose
+    command line merely names the executable."""
+    argv = command_line(pid).split(b"\0")
+    return len(argv) > 1 and argv[0].endswith(b"formation-sim") and argv[1] == b"run"
+
+
 def processes_naming(text):
     """PIDs of the processes whose command line contains text."""
     return [int(pid) for pid in os.listdir("/proc")
@@ -64,8 +71,8 @@ for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
         deadline = time.time() + 20
         running = []
         while time.time() < deadline and not running:
-            running = [p for p in processes_naming(out) if p != sweep_proc.pid and
-                       b"formation-sim" in command_line(p)] if os.path.isdir(out) else []
+            running = [p for p in processes_naming(out) if is_point_run(p)] \
+                if os.path.isdir(out) else []
             time.sleep(0.05)
         check(bool(running), f"{name}: points are running before the signal")
         time.sleep(0.3)
