@@ -12,6 +12,21 @@ option(FORMATION_WERROR "Treat compiler warnings as errors" OFF)
 option(FORMATION_BUILD_BENCH "Build apps/formation-bench (needs Google Benchmark)" ${formation_top_level})
 option(FORMATION_INSTALL "Install rules and the CMake package (docs/library.md)" ${formation_top_level})
 
+# A compiler cache, when ccache is installed and no launcher was chosen: the second build folder
+# (the sanitizer build) and a fresh clone in another folder reuse what was compiled before with
+# the same flags. CCACHE_BASEDIR makes the paths under this tree relative, so clones in
+# different folders share cache entries. The objects are the same as without it.
+option(FORMATION_CCACHE "Compile through ccache when it is installed" ${formation_top_level})
+if(FORMATION_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(FORMATION_CCACHE_PROGRAM ccache)
+  if(FORMATION_CCACHE_PROGRAM)
+    set(formation_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+        ${FORMATION_CCACHE_PROGRAM})
+    set(CMAKE_C_COMPILER_LAUNCHER ${formation_launcher})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${formation_launcher})
+  endif()
+endif()
+
 if(formation_top_level AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)  # a parent project chooses its own
 endif()

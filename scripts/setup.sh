@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-yaml python3-scipy
   python3-pandas python3-pytest
-  clang libclang-rt-14-dev valgrind
+  clang libclang-rt-14-dev valgrind ccache
 )
 
 missing=()
