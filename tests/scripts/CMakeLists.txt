@@ -17,7 +17,8 @@ add_test(NAME scripts_sweep
 add_test(NAME scripts_sweep_slurm
          COMMAND bash ${scripts_test_dir}/slurm_test.sh $<TARGET_FILE:formation-sim>
                  ${PROJECT_SOURCE_DIR})
-# Ctrl-C (SIGINT) and SIGTERM while points run: no child outlives the sweep, nothing left behind.
+# Ctrl-C (SIGINT) and SIGTERM while points run, and while the sweep still checks them: exit 130,
+# no child outlives the sweep, nothing left behind.
 add_test(NAME scripts_sweep_interrupt
          COMMAND /usr/bin/python3 ${scripts_test_dir}/sweep_interrupt_test.py
                  $<TARGET_FILE:formation-sim> ${PROJECT_SOURCE_DIR})

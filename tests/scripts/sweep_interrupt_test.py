@@ -106,5 +106,40 @@ for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
             check(f"4 points: 4 done ({done_before} reused)".encode() in rerun.stderr,
                   f"rerun reuses the {done_before} points done before the signal")
 
+# A signal before any point runs, while the sweep still checks its points' scenarios: a wrapper
+# named formation-sim marks each `check` call and makes it slow, so the signal lands there.
+for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
+    with tempfile.TemporaryDirectory() as work:
+        out = os.path.join(work, "sw")
+        marker = os.path.join(work, "checking")
+        wrapper = os.path.join(work, "bin", "formation-sim")
+        os.makedirs(os.path.dirname(wrapper))
+        with open(wrapper, "w") as f:
+            f.write(f'#!/bin/bash\n[[ $1 == check ]] && {{ : >"{marker}"; sleep 1; }}\n'
+                    f'exec "{os.path.abspath(exe)}" "$@"\n')
+        os.chmod(wrapper, 0o755)
+        early_args = [sweep, scenario, "--grid", "mpc.e_max=1,2", "--exe", wrapper, "-o", out]
+        sweep_proc = subprocess.Popen(early_args, stdout=subprocess.DEVNULL,
+                                      stderr=subprocess.PIPE, start_new_session=True)
+        deadline = time.time() + 20
+        while time.time() < deadline and not os.path.exists(marker):
+            time.sleep(0.02)
+        check(os.path.exists(marker), f"{name} while checking: the sweep is checking its points")
+        sweep_proc.send_signal(sig)
+        try:
+            _, err = sweep_proc.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            sweep_proc.kill()
+            _, err = sweep_proc.communicate()
+        check(sweep_proc.returncode == 130,
+              f"{name} while checking: sweep exits 130 (got {sweep_proc.returncode})")
+        check(b"interrupted before any point ran" in err,
+              f"{name} while checking: says so ({err.decode(errors='replace').strip()[-200:]})")
+        left = processes_naming(work)
+        check(not left, f"{name} while checking: no process outlives it (left: {left})")
+        files = sorted(os.path.relpath(p, out) for p in snapshot(out))
+        check(not any(".tmp." in f or f.endswith(".h5") for f in files),
+              f"{name} while checking: no temporary file and no point result ({files})")
+
 print(f"sweep interrupt: {failures} failed")
 sys.exit(1 if failures else 0)
