@@ -45,6 +45,16 @@ def processes_naming(text):
             if pid.isdigit() and text.encode() in command_line(pid)]
 
 
+def signal_and_wait(proc, sig):
+    """Sends sig to proc and returns its stderr once it has exited (killed after 30 s)."""
+    proc.send_signal(sig)
+    try:
+        return proc.communicate(timeout=30)[1]
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        return proc.communicate()[1]
+
+
 def snapshot(folder):
     out = {}
     for root, _, files in os.walk(folder):
@@ -76,12 +86,7 @@ for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
             time.sleep(0.05)
         check(bool(running), f"{name}: points are running before the signal")
         time.sleep(0.3)
-        sweep_proc.send_signal(sig)
-        try:
-            _, err = sweep_proc.communicate(timeout=30)
-        except subprocess.TimeoutExpired:
-            sweep_proc.kill()
-            _, err = sweep_proc.communicate()
+        err = signal_and_wait(sweep_proc, sig)
         check(sweep_proc.returncode == 130, f"{name}: sweep exits 130 (got {sweep_proc.returncode})")
         left = processes_naming(out)
         check(not left, f"{name}: no process of the sweep outlives it (left: {left})")
@@ -125,12 +130,7 @@ for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
         while time.time() < deadline and not os.path.exists(marker):
             time.sleep(0.02)
         check(os.path.exists(marker), f"{name} while checking: the sweep is checking its points")
-        sweep_proc.send_signal(sig)
-        try:
-            _, err = sweep_proc.communicate(timeout=30)
-        except subprocess.TimeoutExpired:
-            sweep_proc.kill()
-            _, err = sweep_proc.communicate()
+        err = signal_and_wait(sweep_proc, sig)
         check(sweep_proc.returncode == 130,
               f"{name} while checking: sweep exits 130 (got {sweep_proc.returncode})")
         check(b"interrupted before any point ran" in err,
