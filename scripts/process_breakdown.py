@@ -11,6 +11,7 @@ interleaved runs ("base: ..." rows): a before/after in the same run.
 """
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -58,6 +59,17 @@ def main():
     sim, phases, scenario = sys.argv[1:4]
     runs = int(sys.argv[4]) if len(sys.argv) > 4 else 21
     tmp = tempfile.mkdtemp(prefix="formation-breakdown-")
+    # Both binaries are timed as copies in one folder. The page cache holds a file the linker
+    # has just written in small pages and a copied (or installed, or read from disk) one in large
+    # folios, which a fault maps more of at once: a run of the same binary takes ~25 faults fewer
+    # as a copy. Copies make a before/after fair.
+    binaries = []
+    for name, path in (("formation-sim", sim), ("base-formation-sim", os.environ.get("BASE"))):
+        if path:
+            copy = os.path.join(tmp, name)
+            shutil.copy2(path, copy)
+            binaries.append(copy)
+    sim = binaries[0]
     out = os.path.join(tmp, "run.h5")
     cases = {
         "spawn /bin/true": ["/bin/true"],
@@ -70,7 +82,7 @@ def main():
     shm = tempfile.mkdtemp(prefix="formation-breakdown-", dir="/dev/shm") if os.path.isdir("/dev/shm") else None
     if shm:
         cases["run, output on tmpfs"] = [sim, "run", scenario, "-o", os.path.join(shm, "run.h5"), "--quiet"]
-    base = os.environ.get("BASE")
+    base = binaries[1] if len(binaries) > 1 else None
     if base:
         cases["base: --version"] = [base, "--version"]
         cases["base: run"] = [base, "run", scenario, "-o", os.path.join(tmp, "base.h5"), "--quiet"]
@@ -83,7 +95,7 @@ def main():
             samples[k].append(spawn(argv))
     mhz = cpu_mhz()
     cyc, rel, rrel, libs = loader_stats([sim, "--version"])
-    print(f"binary: {sim} ({os.path.getsize(sim) // 1024} KiB), {libs} shared libraries, "
+    print(f"binary: {sys.argv[1]} ({os.path.getsize(sim) // 1024} KiB), {libs} shared libraries, "
           f"{rel} symbol relocations, {rrel} relative relocations")
     loader_ms = cyc / (mhz * 1e3) if mhz else float("nan")
     print(f"dynamic loader (LD_DEBUG=statistics): {cyc} cycles = {loader_ms:.2f} ms at {mhz} MHz")
@@ -107,9 +119,10 @@ def main():
         total += float(first)
         print(f"| {name} | {float(first) / 1e3:.2f} | {float(med) / 1e3:.2f} |")
     run_med = statistics.median(x[0] for x in samples["run"])
-    ver_med = statistics.median(x[0] for x in samples["--version"])
-    print(f"\nrun = --version {ver_med:.2f} + phases (first pass) {total / 1e3:.2f} + rest "
-          f"{run_med - ver_med - total / 1e3:.2f} ms (exit, HDF5 init/close, scheduling)")
+    floor_med = statistics.median(x[0] for x in samples["spawn /bin/true"])
+    print(f"\nrun = spawn of /bin/true {floor_med:.2f} + phases (first pass) {total / 1e3:.2f} + "
+          f"rest {run_med - floor_med - total / 1e3:.2f} ms (loading this binary, the heap and "
+          f"command-line set-up, HDF5's start, the exit)")
     for d in [tmp] + ([shm] if shm else []):
         for f in os.listdir(d):
             os.remove(os.path.join(d, f))

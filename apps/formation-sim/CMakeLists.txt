@@ -4,6 +4,7 @@ add_executable(formation-sim
     # check, terminal-safe text), the summary table, the version strings, the key table
     main.cpp
     heap_pages.cpp
+    hdf5_exit.cpp
     run_command.cpp
     output_path.cpp
     stdout_check.cpp
@@ -26,9 +27,9 @@ target_compile_definitions(formation-sim PRIVATE
     FORMATION_VERSION="${PROJECT_VERSION}"
     FORMATION_GIT_COMMIT="${FORMATION_GIT_COMMIT}"
     FORMATION_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
-# NLopt, HDF5 and Eigen are here for version.cpp only: it asks the libraries for their versions
+# NLopt, HDF5 and Eigen are here for version.cpp, which asks the libraries for their versions
 # (nlopt_version, H5get_libversion, Eigen's macros) for --version and the result file's
-# `dependencies` attribute.
+# `dependencies` attribute, and HDF5 for hdf5_exit.cpp.
 target_link_libraries(formation-sim PRIVATE
     formation::sim formation::scenario_io formation::results_io formation::analysis
     CLI11::CLI11 NLopt::nlopt formation_hdf5 Eigen3::Eigen formation_warnings)

@@ -3,7 +3,7 @@
 
 namespace formation {
 
-/// Lets glibc serve every allocation below 32 MiB from one heap that grows in 8 MiB steps and is
+/// Lets glibc serve every allocation below 32 MiB from one heap that grows in 16 MiB steps and is
 /// not trimmed, and asks the kernel to back that heap with transparent huge pages
 /// (madvise(MADV_HUGEPAGE); a no-op where THP is off). Call first in main. Where a page fault
 /// is expensive (a virtual machine with software paging: ~16 us per 4 KiB fault measured here)

@@ -2,10 +2,12 @@
 // Usage: `formation-sim --help`; scenario keys: `formation-sim schema` (docs/scenario-format.md).
 
 #include <CLI/CLI.hpp>
+#include <cstring>
 #include <iostream>
 
 #include "analysis_commands.hpp"
 #include "command_line.hpp"
+#include "hdf5_exit.hpp"
 #include "heap_pages.hpp"
 #include "help_command.hpp"
 #include "run_command.hpp"
@@ -102,6 +104,14 @@ int dispatch(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `formation-sim --version` alone prints one line, before the heap is set up and the
+  // command-line parser is built: together they are most of what such a process would do
+  // (docs/performance.md, "The process"). Any other use of --version goes through the parser.
+  if (argc == 2 && std::strcmp(argv[1], "--version") == 0) {
+    std::cout << formation::version_string() << '\n';
+    return formation::finish_stdout(0);
+  }
   formation::prefer_huge_page_heap();
+  formation::skip_hdf5_cleanup_at_exit();
   return formation::finish_stdout(dispatch(argc, argv));
 }
