@@ -140,6 +140,21 @@ cmp -s help_diff.txt diff_help.txt && ok "help diff = diff --help" || bad "help 
 expect_exit 2 "help of an unknown command" -- "$exe" help frobnicate
 expect_grep err.txt "expected a command (run, check, schema, compare, diff, help), found 'frobnicate'" "help names the commands"
 
+# --version: the short path (the flag alone) prints what the parser prints for it, the same
+# version the result file records, as one line; a failed write of it is exit 3.
+expect_exit 0 "--version" -- "$exe" --version
+cp out.txt version.txt
+expect_exit 0 "--version through the parser" -- "$exe" --version schema
+cmp -s version.txt out.txt && ok "--version alone = through the parser" || { bad "--version differs"; cat version.txt out.txt; }
+[[ $(wc -l <version.txt) -eq 1 ]] && grep -qE '^[0-9]+\.[0-9]+\.[0-9]+' version.txt \
+  && ok "--version: one line, a version number" || { bad "--version line"; cat version.txt; }
+recorded=$(/usr/bin/python3 -c 'import h5py, sys; v = h5py.File(sys.argv[1]).attrs["version"]; print(v.decode() if isinstance(v, bytes) else v)' out.h5)
+[[ $recorded == "$(cat version.txt)" ]] && ok "--version = the result file's version" \
+  || bad "--version '$(cat version.txt)' vs the file's '$recorded'"
+"$exe" --version >/dev/full 2>err.txt; rc=$?
+[[ $rc -eq 3 ]] && grep -q "cannot write to standard output" err.txt && ok "--version > /dev/full: exit 3, said" \
+  || { bad "--version > /dev/full: exit $rc"; cat err.txt; }
+
 # The summary table: step time mean, p50, p99, max; the failure column is solve_fail.
 expect_exit 0 "run with all four controllers" -- "$exe" run "$src/scenarios/paper_turn.yaml" -o four.h5 \
   --set duration=10 --controllers smpc,mmpc,ampc,nmpc
