@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <string>
 #include <type_traits>
@@ -86,16 +87,24 @@ void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type,
   attr.close(what);
 }
 
-/// `value` as an integer of type T, or a Failure naming `what` when T cannot hold it exactly
-/// (a fraction, NaN, out of range): counts are whole numbers below 2^53 in the double form.
+/// Whether the integer type T holds `value` exactly (not a fraction, NaN or out of range):
+/// counts are whole numbers below 2^53 in the double form.
 template <typename T>
-T exact_integer(double value, const std::string& what) {
+bool holds_exactly(double value) {
   constexpr double kLimit = 9223372036854775808.0;  // 2^63
   const double low = std::is_signed<T>::value ? -kLimit : 0.0;
   const double high = std::is_signed<T>::value ? kLimit : 2.0 * kLimit;
-  if (!(value >= low && value < high) || std::trunc(value) != value) {
-    throw Failure(what + ": " + std::to_string(value) + " is not an integer of the stored type");
-  }
+  return value >= low && value < high && std::trunc(value) == value;
+}
+
+[[noreturn]] void throw_not_an_integer(const std::string& what, double value) {
+  throw Failure(what + ": " + std::to_string(value) + " is not an integer of the stored type");
+}
+
+/// `value` as an integer of type T, or a Failure naming `what` when T cannot hold it exactly.
+template <typename T>
+T exact_integer(double value, const std::string& what) {
+  if (!holds_exactly<T>(value)) throw_not_an_integer(what, value);
   return static_cast<T>(value);
 }
 
@@ -134,14 +143,16 @@ void write_values(hid_t dset, NumberType type, const std::vector<double>& values
   const hid_t mem_type = hdf5_types(type).second;
   if (type == NumberType::kInt64 || type == NumberType::kUInt64) {
     // One buffer of 64-bit words for either signedness (the memory type tells HDF5 which).
+    // The message is built only for a value that does not fit (a dataset holds ~1,000).
     std::vector<std::uint64_t> words(values.size());
     for (std::size_t i = 0; i < values.size(); ++i) {
-      const std::string at = what + ", value " + std::to_string(i);
-      if (type == NumberType::kInt64) {
-        words[i] = static_cast<std::uint64_t>(exact_integer<std::int64_t>(values[i], at));
-      } else {
-        words[i] = exact_integer<std::uint64_t>(values[i], at);
-      }
+      const double v = values[i];
+      const bool fits = type == NumberType::kInt64 ? holds_exactly<std::int64_t>(v)
+                                                   : holds_exactly<std::uint64_t>(v);
+      if (!fits) throw_not_an_integer(what + ", value " + std::to_string(i), v);
+      words[i] = type == NumberType::kInt64
+                     ? static_cast<std::uint64_t>(static_cast<std::int64_t>(v))
+                     : static_cast<std::uint64_t>(v);
     }
     check(H5Dwrite(dset, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, words.data()), what);
     return;
@@ -182,8 +193,13 @@ Hid open_or_create_group(hid_t parent, const std::string& name, const WriteConte
                  H5Gclose, "cannot create group " + squote(where));
 }
 
+/// The groups inside one entry opened so far, by their path from the file's root
+/// ("smpc/leader"): a group that holds several datasets is looked up and opened once, not once
+/// per dataset. Closed when the entry is done.
+using OpenGroups = std::map<std::string, Hid>;
+
 void write_dataset(hid_t controller_group, const std::string& controller, const Dataset& ds,
-                   const WriteContext& ctx) {
+                   const WriteContext& ctx, OpenGroups& groups) {
   const std::string where = controller + "/" + ds.path;
   const std::vector<std::string> parts = split_path(ds.path, "dataset of controller " +
                                                                   squote(controller));
@@ -199,13 +215,15 @@ void write_dataset(hid_t controller_group, const std::string& controller, const 
   }
 
   // Intermediate groups, created with our creation properties.
-  Hid parent;
   hid_t loc = controller_group;
   std::string prefix = controller;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     prefix += "/" + parts[i];
-    parent = open_or_create_group(loc, parts[i], ctx, prefix);
-    loc = parent.get();
+    auto open = groups.find(prefix);
+    if (open == groups.end()) {
+      open = groups.emplace(prefix, open_or_create_group(loc, parts[i], ctx, prefix)).first;
+    }
+    loc = open->second.get();
   }
   const std::string& leaf = parts.back();
   if (link_exists(loc, leaf, where)) {
@@ -296,7 +314,9 @@ void write_controller(hid_t file, const ControllerResult& result, const WriteCon
                          name);
   write_string_attribute(group.get(), kStatusText, result.status_text, ctx, name);
 
-  for (const Dataset& ds : result.datasets) write_dataset(group.get(), name, ds, ctx);
+  OpenGroups groups;
+  for (const Dataset& ds : result.datasets) write_dataset(group.get(), name, ds, ctx, groups);
+  for (auto& [path, open] : groups) open.close("cannot close group " + squote(path));
 
   if (!result.status_names.empty()) {  // formation entries have none, and no solver group
     const std::string solver_where = name + "/" + kSolverGroup;
