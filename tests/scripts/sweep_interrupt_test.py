@@ -112,7 +112,8 @@ for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
                   f"rerun reuses the {done_before} points done before the signal")
 
 # A signal before any point runs, while the sweep still checks its points' scenarios: a wrapper
-# named formation-sim marks each `check` call and makes it slow, so the signal lands there.
+# named formation-sim marks each `check` call and makes it slow (3 s: room for a loaded
+# machine), so the signal lands there.
 for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
     with tempfile.TemporaryDirectory() as work:
         out = os.path.join(work, "sw")
@@ -120,7 +121,7 @@ for sig, name in ((signal.SIGINT, "SIGINT"), (signal.SIGTERM, "SIGTERM")):
         wrapper = os.path.join(work, "bin", "formation-sim")
         os.makedirs(os.path.dirname(wrapper))
         with open(wrapper, "w") as f:
-            f.write(f'#!/bin/bash\n[[ $1 == check ]] && {{ : >"{marker}"; sleep 1; }}\n'
+            f.write(f'#!/bin/bash\n[[ $1 == check ]] && {{ : >"{marker}"; sleep 3; }}\n'
                     f'exec "{os.path.abspath(exe)}" "$@"\n')
         os.chmod(wrapper, 0o755)
         early_args = [sweep, scenario, "--grid", "mpc.e_max=1,2", "--exe", wrapper, "-o", out]
