@@ -26,7 +26,7 @@ enum class Schedule { kTime, kState };
 /// recursion per active-set iteration (O(N)); `auto`, structured from the measured crossover
 /// horizon kStructuredCrossoverHorizon on.
 enum class QpFormulation { kAuto, kCondensed, kStructured };
-inline constexpr int kStructuredCrossoverHorizon = 8;  // measured: docs/performance.md
+inline constexpr int kStructuredCrossoverHorizon = 18;  // measured: docs/performance.md
 /// How NMPC minimizes (39) on the nonlinear prediction (docs/model.md, NMPC): `sqp`, Gauss-Newton
 /// SQP on our QP iterated to convergence (mpc/nmpc_sqp.hpp); `rti`, one such iteration per step
 /// (real-time iteration); `slsqp`, NLopt's SLSQP (the cross-check).

@@ -124,7 +124,13 @@ void NmpcSqp::condense(const NmpcCost& cost) {
 qp::QpStatus NmpcSqp::solve_subproblem(NmpcCost& cost, const MpcSettings& mpc,
                                        const LimitsSettings& limits) {
   if (!structured_) {
-    condense(cost);
+    if (iterations_ <= kFreshHessianQps) {
+      condense(cost);
+    } else {
+      // The Hessian of QP kFreshHessianQps, the gradient at u^j: g = grad J(u^j) - H u^j.
+      qp_.g = gradient_;
+      qp_.g.noalias() -= qp_.H * u_;
+    }
     const qp::QpStatus status = solver_->solve(qp_, qp_solution_);
     qp_iterations_ += qp_solution_.iterations;
     u_qp_ = qp_solution_.x;

@@ -11,8 +11,9 @@
 // - The QP of (39)-(40) on that prediction in u itself (Gauss-Newton: the Hessian 2 (G'G + R)
 //   drops the second derivatives of the prediction): condensed (H = 2 (G'G + R) from the step
 //   Jacobians by a backward recursion, O(N^2), g = grad J(u^j) - H u^j from the adjoint
-//   gradient, as the QP's objective has J's value and gradient at u^j; the bounds and rows once
-//   per step; our QP backend) or
+//   gradient, as the QP's objective has J's value and gradient at u^j; from the third QP of a
+//   step on, H of the second with the gradient at u^j (kFreshHessianQps); the bounds and rows
+//   once per step; our QP backend) or
 //   stage-structured (StructuredQp), by mpc.qp_formulation as for SMPC/MMPC/AMPC
 //   (uses_structured_qp, mpc/structured_step.hpp). Its minimizer u_qp gives the step d = u_qp - u^j,
 //   a descent direction of J: grad J(u^j)' d <= -d' H d.
@@ -90,6 +91,14 @@ class NmpcSqp {
   /// The largest observed contraction rate rho = |d_j| / |d_{j-1}| the stop by the estimated
   /// distance to the fixed point trusts (rho / (1 - rho) <= 1 there).
   static constexpr double kMaxContraction = 0.5;
+  /// The condensed path condenses the first kFreshHessianQps QPs of a step along their iterate;
+  /// the later ones keep the last of those Hessians with the gradient at their own iterate. By
+  /// then the iterate moves by ~1e-5 (relative) and the Gauss-Newton Hessian with it: the rate is
+  /// unchanged (4.07 QPs a step on the paper turn either way; keeping the first Hessian instead
+  /// raised it to 4.33), and with the exact gradient the fixed point is the same KKT point of
+  /// (39)-(40). Saves the O(N^2) condensing of the last QPs. The structured path re-linearizes
+  /// every QP.
+  static constexpr int kFreshHessianQps = 2;
 
  private:
   /// The QP along the prediction of the last cost.evaluate() (at u_, gradient_ its gradient),

@@ -23,8 +23,8 @@ FaultPlan fault_plan(ControllerKind kind);
 
 /// The controller of `config` (make_controller), its QP backend wrapped so the solves of
 /// faults.infeasible_steps report kInfeasible. The fault reaches the condensed QP path only: not
-/// the stage-structured one (mpc.qp_formulation, N >= 8 under auto), which has its own solver, nor
-/// NMPC, whose SQP builds its own backend.
+/// the stage-structured one (mpc.qp_formulation, N >= kStructuredCrossoverHorizon under auto),
+/// which has its own solver, nor NMPC, whose SQP builds its own backend.
 std::unique_ptr<FormationController> make_controller_with_faults(const ControllerConfig& config,
                                                                 const FaultPlan& faults);
 
