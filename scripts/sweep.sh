@@ -251,11 +251,11 @@ write_atomic() {   # write_atomic FILE TEXT
 }
 # A signal before any point has started (while the folder is prepared and the points' scenarios
 # are checked, which takes a while under a slow build) also ends the sweep with exit 130 and
-# leaves nothing half-written: write_atomic's temporaries go. The trap below replaces this one
-# once points can be running.
+# leaves nothing half-written: this process's write_atomic temporaries go. The trap below
+# replaces this one once points can be running.
 stop_before_running() {
   trap '' INT TERM
-  rm -f "$out_dir/sweep.conf.tmp.$$" "$out_dir/points.list.tmp.$$"
+  rm -f "$out_dir"/*.tmp.$$
   echo "sweep.sh: interrupted before any point ran; rerun the same command to resume" >&2
   exit 130
 }

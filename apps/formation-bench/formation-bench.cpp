@@ -507,8 +507,9 @@ BENCHMARK_CAPTURE(BM_QpReplay, mmpc_state, kMmpcState)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK_CAPTURE(BM_QpReplay, ampc, kAmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK(BM_Horizon)->Arg(5)->Arg(6)->Arg(7)->Arg(8)->Arg(10)->Arg(12)->Arg(14)->Arg(16)->Arg(17)->Arg(18)->Arg(19)->Arg(20)
-    ->Arg(40)->Arg(100)->Arg(200)
+// N = 12-19 around the crossover of mpc.qp_formulation: auto (kStructuredCrossoverHorizon).
+BENCHMARK(BM_Horizon)->Arg(5)->Arg(6)->Arg(7)->Arg(8)->Arg(10)->Arg(12)->Arg(14)->Arg(16)
+    ->Arg(17)->Arg(18)->Arg(19)->Arg(20)->Arg(40)->Arg(100)->Arg(200)
     ->Unit(benchmark::kMillisecond)->ArgName("N")->Iterations(1);
 BENCHMARK(BM_Nmpc)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond)->ArgName("N");
 BENCHMARK(BM_PaperTurnRun)->Unit(benchmark::kMillisecond)->UseRealTime();

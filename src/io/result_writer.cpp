@@ -137,23 +137,30 @@ void write_number_attribute(hid_t loc, const std::string& name, NumberType type,
   write_scalar_attribute(loc, name, file_type, mem_type, value, where);
 }
 
-/// Writes `values` into `dset` as `type` (converted exactly, see exact_integer).
+/// `values` as the 64-bit words of integer type T (either signedness; HDF5's memory type tells
+/// which), or a Failure naming the first value T cannot hold exactly. The message is built only
+/// for that value (a dataset holds ~1,000).
+template <typename T>
+std::vector<std::uint64_t> integer_words(const std::vector<double>& values,
+                                         const std::string& what) {
+  std::vector<std::uint64_t> words(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!holds_exactly<T>(values[i])) {
+      throw_not_an_integer(what + ", value " + std::to_string(i), values[i]);
+    }
+    words[i] = static_cast<std::uint64_t>(static_cast<T>(values[i]));
+  }
+  return words;
+}
+
+/// Writes `values` into `dset` as `type` (converted exactly, see holds_exactly).
 void write_values(hid_t dset, NumberType type, const std::vector<double>& values,
                   const std::string& what) {
   const hid_t mem_type = hdf5_types(type).second;
   if (type == NumberType::kInt64 || type == NumberType::kUInt64) {
-    // One buffer of 64-bit words for either signedness (the memory type tells HDF5 which).
-    // The message is built only for a value that does not fit (a dataset holds ~1,000).
-    std::vector<std::uint64_t> words(values.size());
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      const double v = values[i];
-      const bool fits = type == NumberType::kInt64 ? holds_exactly<std::int64_t>(v)
-                                                   : holds_exactly<std::uint64_t>(v);
-      if (!fits) throw_not_an_integer(what + ", value " + std::to_string(i), v);
-      words[i] = type == NumberType::kInt64
-                     ? static_cast<std::uint64_t>(static_cast<std::int64_t>(v))
-                     : static_cast<std::uint64_t>(v);
-    }
+    const std::vector<std::uint64_t> words = type == NumberType::kInt64
+                                                 ? integer_words<std::int64_t>(values, what)
+                                                 : integer_words<std::uint64_t>(values, what);
     check(H5Dwrite(dset, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, words.data()), what);
     return;
   }
