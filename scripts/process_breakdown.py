@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """The process breakdown of docs/performance.md ("The process"): wall time of whole
 formation-sim processes (medians of interleaved runs), the dynamic loader's share
-(LD_DEBUG=statistics), page faults, and the phases of a run timed in one process
-(formation-phases). Called by scripts/process_breakdown.sh, which builds the binaries.
+(LD_DEBUG=statistics), page faults and what one costs here, and the phases of a run timed in
+one process (formation-phases). Called by scripts/process_breakdown.sh, which builds the binaries.
 
     process_breakdown.py FORMATION_SIM FORMATION_PHASES SCENARIO [RUNS]
 
 With BASE=<another formation-sim> in the environment, its --version and run join the
 interleaved runs ("base: ..." rows): a before/after in the same run.
 """
+import mmap
 import os
 import re
 import shutil
@@ -42,6 +43,22 @@ def cpu_mhz():
         return float(m.group(1)) / 2 if m else None
     except OSError:
         return None
+
+
+def fault_cost_us(pages=2000, rounds=5):
+    """Median µs of one minor page fault: a first write to a fresh anonymous 4 KiB page, kept
+    off transparent huge pages (the loop's own cost, ~0.1 µs a page, is included)."""
+    costs = []
+    for _ in range(rounds):
+        m = mmap.mmap(-1, pages * mmap.PAGESIZE)
+        if hasattr(mmap, "MADV_NOHUGEPAGE"):
+            m.madvise(mmap.MADV_NOHUGEPAGE)
+        t0 = time.perf_counter()
+        for i in range(0, pages * mmap.PAGESIZE, mmap.PAGESIZE):
+            m[i] = 1
+        costs.append((time.perf_counter() - t0) * 1e6 / pages)
+        m.close()
+    return statistics.median(costs)
 
 
 def loader_stats(argv):
@@ -123,6 +140,15 @@ def main():
     print(f"\nrun = spawn of /bin/true {floor_med:.2f} + phases (first pass) {total / 1e3:.2f} + "
           f"rest {run_med - floor_med - total / 1e3:.2f} ms (loading this binary, the heap and "
           f"command-line set-up, HDF5's start, the exit)")
+    # What a fault costs differs between machines by two orders of magnitude (~0.25 µs on bare
+    # metal, ~10 µs in a virtual machine that manages the page tables in software), and with it
+    # what the faults of a run weigh. A fault on a page of a file in the page cache costs
+    # differently again: this is the anonymous kind (heap, stack, copied-on-write data).
+    fault_us = fault_cost_us()
+    extra = statistics.median(x[1] for x in samples["run"]) - \
+        statistics.median(x[1] for x in samples["spawn /bin/true"])
+    print(f"one page fault here: {fault_us:.1f} µs (first write to a fresh anonymous page); "
+          f"the run takes {extra:.0f} faults more than /bin/true")
     for d in [tmp] + ([shm] if shm else []):
         for f in os.listdir(d):
             os.remove(os.path.join(d, f))
