@@ -1,6 +1,7 @@
 // Closed loops on the shipped paper scenarios. Truths: the paper's requirement (formation within
 // 40 s), the constraints (40) checked on every applied command, bit-for-bit repeatability with the
-// same seed, the second QP backend on the same step, and the paired noise of docs/model.md.
+// same seed, the second QP backend on the same step, the paired noise of docs/model.md, and the
+// fallback rule recomputed from the controller's own plans.
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 #include "formation/io/scenario_loader.hpp"
 #include "formation/qp/active_set_solver.hpp"
 #include "formation/mpc/controller_factory.hpp"
+#include "formation/mpc/structured_step.hpp"
 #include "formation/sim/closed_loop.hpp"
 #include "formation/sim/convexity_check.hpp"
 #include "formation/sim/metrics.hpp"
@@ -167,7 +169,50 @@ class FailingSolver : public qp::QpSolver {
 
 // The fallback (docs/model.md, Fallback): on a failed solve the previous plan's next move,
 // projected onto (40), is applied (the previous input when there is no plan); the status is
-// recorded.
+// recorded. The oracle recomputes that rule from the plans the controller reported, step by
+// step, and flies the toy relative kinematics of the paper turn's start.
+class FallbackOracle {
+ public:
+  explicit FallbackOracle(int horizon) : horizon_(horizon) {}
+
+  /// Checks step k's result against the rule, then advances the state with its command.
+  void check(int k, const StepResult& step, const FormationController& controller,
+             qp::QpStatus expected_failure) {
+    if (!qp::is_optimal(step.status)) {
+      EXPECT_EQ(step.status, expected_failure) << k;
+      ++since_;
+      EXPECT_TRUE(std::isnan(step.objective)) << k;
+      const bool use_plan = last_plan_.size() > 0 && since_ < horizon_;
+      const double v = use_plan ? last_plan_(2 * since_) : previous_speed_;
+      const double w = use_plan ? last_plan_(2 * since_ + 1) : previous_turn_;
+      const double v_lo = std::max(35.0, previous_speed_ - 0.5);
+      const double v_hi = std::min(45.0, previous_speed_ + 0.5);
+      EXPECT_EQ(step.speed_mps, std::clamp(v, v_lo, v_hi)) << k;
+      EXPECT_EQ(step.turn_rate_rps, std::clamp(w, -0.1, 0.1)) << k;
+      ++(use_plan ? from_plan : held);
+    } else {
+      EXPECT_TRUE(std::isfinite(step.objective)) << k;
+      last_plan_ = controller.plan();
+      since_ = 0;
+      ++optimal;
+    }
+    previous_speed_ = step.speed_mps;
+    previous_turn_ = step.turn_rate_rps;
+    state(0) += 0.2 * (step.speed_mps - 40.0 + step.turn_rate_rps * state(1));
+    state(1) += 0.2 * (40.0 * std::sin(state(2)) - step.turn_rate_rps * state(0));
+    state(2) += 0.2 * step.turn_rate_rps;
+  }
+
+  RelativeState state{-141.4, 0.0, 0.0};
+  int from_plan = 0, held = 0, optimal = 0;
+
+ private:
+  int horizon_;
+  Eigen::VectorXd last_plan_;  // of the last optimal step, made `since_` steps ago
+  int since_ = 0;
+  double previous_speed_ = 40.0, previous_turn_ = 0.0;
+};
+
 TEST(Fallback, FailedSolveAppliesThePreviousPlansNextMove) {
   ControllerConfig config;
   config.kind = ControllerKind::kMmpc;
@@ -179,39 +224,53 @@ TEST(Fallback, FailedSolveAppliesThePreviousPlansNextMove) {
       make_controller(config, std::make_unique<FailingSolver>(failing, qp::QpStatus::kInfeasible));
   FormationController& controller = *owner;
   controller.start({-141.4, 0.0}, 40.0, 0.0);
-  RelativeState s(-141.4, 0.0, 0.0);
-  Eigen::VectorXd last_plan;  // of the last optimal step, made `since` steps ago
-  int since = 0, from_plan = 0, held = 0;
-  double previous_speed = 40.0, previous_turn = 0.0;
+  FallbackOracle oracle(config.mpc.horizon);
   for (int k = 0; k < 40; ++k) {
-    const StepResult step = controller.step(k, s, 40.0);
+    const StepResult step = controller.step(k, oracle.state, 40.0);
     const bool should_fail = std::find(failing.begin(), failing.end(), k) != failing.end();
     ASSERT_EQ(step.status, should_fail ? qp::QpStatus::kInfeasible : qp::QpStatus::kOptimal);
-    if (should_fail) {
-      ++since;
-      EXPECT_TRUE(std::isnan(step.objective));
-      const bool use_plan = last_plan.size() > 0 && since < config.mpc.horizon;
-      const double v = use_plan ? last_plan(2 * since) : previous_speed;
-      const double w = use_plan ? last_plan(2 * since + 1) : previous_turn;
-      const double v_lo = std::max(35.0, previous_speed - 0.5);
-      const double v_hi = std::min(45.0, previous_speed + 0.5);
-      EXPECT_EQ(step.speed_mps, std::clamp(v, v_lo, v_hi)) << k;
-      EXPECT_EQ(step.turn_rate_rps, std::clamp(w, -0.1, 0.1)) << k;
-      ++(use_plan ? from_plan : held);
-    } else {
-      EXPECT_TRUE(std::isfinite(step.objective));
-      last_plan = controller.plan();
-      since = 0;
-    }
-    previous_speed = step.speed_mps;
-    previous_turn = step.turn_rate_rps;
-    s(0) += 0.2 * (step.speed_mps - 40.0 + step.turn_rate_rps * s(1));
-    s(1) += 0.2 * (40.0 * std::sin(s(2)) - step.turn_rate_rps * s(0));
-    s(2) += 0.2 * step.turn_rate_rps;
+    oracle.check(k, step, controller, qp::QpStatus::kInfeasible);
   }
-  EXPECT_EQ(from_plan, 5);  // steps 6, 7, 8, 9 and 20
-  EXPECT_EQ(held, 3);       // step 0 (no plan), steps 10 and 11 (plan exhausted)
+  EXPECT_EQ(oracle.from_plan, 5);  // steps 6, 7, 8, 9 and 20
+  EXPECT_EQ(oracle.held, 3);       // step 0 (no plan), steps 10 and 11 (plan exhausted)
 }
+
+// Real failures of the controller's own solver, on both QP paths: the stage-structured one (long
+// horizons) has its own solver, which no backend wrapper reaches. An iteration cap of 4 is met
+// while the follower holds the formation but not after a glitch in the measured position (80 m,
+// -30 m off at steps 0, 20 and 21): those solves stop at the cap, and so does the first one after
+// each (the failures drop the warm start). The rule must hold at every failed step, whether a
+// plan is at hand (here steps 20-22) or not (steps 0-1).
+class FallbackOnEachQpPath : public ::testing::TestWithParam<QpFormulation> {};
+
+TEST_P(FallbackOnEachQpPath, AnIterationCapFailsSomeStepsAndTheRuleHolds) {
+  ControllerConfig config;
+  config.kind = ControllerKind::kMmpc;
+  config.num_steps = 60;
+  config.target_m = {-60.0, 30.0};
+  config.mpc.horizon = 20;
+  config.mpc.qp_formulation = GetParam();
+  config.mpc.qp_max_iterations = 4;
+  ASSERT_EQ(uses_structured_qp(config.mpc), GetParam() == QpFormulation::kStructured);
+  const std::unique_ptr<FormationController> owner = make_controller(config);
+  FormationController& controller = *owner;
+  FallbackOracle oracle(config.mpc.horizon);
+  oracle.state = RelativeState(-60.0, 30.0, 0.0);  // in formation
+  controller.start({-60.0, 30.0}, 40.0, 0.0);
+  for (int k = 0; k < config.num_steps; ++k) {
+    RelativeState measured = oracle.state;
+    if (k == 0 || k == 20 || k == 21) measured += RelativeState(80.0, -30.0, 0.0);
+    const StepResult step = controller.step(k, measured, 40.0);
+    oracle.check(k, step, controller, qp::QpStatus::kIterationLimit);
+  }
+  // Each branch of the rule was taken; the oracle checked every failed step's command.
+  EXPECT_GT(oracle.optimal, 40);
+  EXPECT_GT(oracle.from_plan, 0);
+  EXPECT_GT(oracle.held, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothPaths, FallbackOnEachQpPath,
+                         ::testing::Values(QpFormulation::kCondensed, QpFormulation::kStructured));
 
 TEST(Fallback, FailedSolvesAreCountedAndTheRunCompletes) {
   Scenario s = load_scenario(scenario_path("paper_straight")).scenario;
