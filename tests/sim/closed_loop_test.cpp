@@ -170,7 +170,8 @@ class FailingSolver : public qp::QpSolver {
 // The fallback (docs/model.md, Fallback): on a failed solve the previous plan's next move,
 // projected onto (40), is applied (the previous input when there is no plan); the status is
 // recorded. The oracle recomputes that rule from the plans the controller reported, step by
-// step, and flies the toy relative kinematics of the paper turn's start.
+// step. Its plant is a toy: the relative kinematics (docs/model.md) with cos(psi) taken as 1,
+// Euler steps of 0.2 s, the leader straight at 40 m/s.
 class FallbackOracle {
  public:
   explicit FallbackOracle(int horizon) : horizon_(horizon) {}
