@@ -139,7 +139,7 @@ def main():
     floor_med = statistics.median(x[0] for x in samples["spawn /bin/true"])
     print(f"\nrun = spawn of /bin/true {floor_med:.2f} + phases (first pass) {total / 1e3:.2f} + "
           f"rest {run_med - floor_med - total / 1e3:.2f} ms (loading this binary, the heap and "
-          f"command-line set-up, HDF5's start, the exit)")
+          f"command-line set-up, the exit)")
     # What a fault costs differs between machines by two orders of magnitude (~0.25 µs on bare
     # metal, ~10 µs in a virtual machine that manages the page tables in software), and with it
     # what the faults of a run weigh. A fault on a page of a file in the page cache costs

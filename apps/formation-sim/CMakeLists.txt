@@ -27,8 +27,8 @@ target_compile_definitions(formation-sim PRIVATE
     FORMATION_VERSION="${PROJECT_VERSION}"
     FORMATION_GIT_COMMIT="${FORMATION_GIT_COMMIT}"
     FORMATION_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
-# NLopt, HDF5 and Eigen are here for version.cpp, which asks the libraries for their versions
-# (nlopt_version, H5get_libversion, Eigen's macros) for --version and the result file's
+# NLopt, HDF5 and Eigen are here for version.cpp, which takes the libraries' versions
+# (nlopt_version, HDF5's and Eigen's macros) for --version and the result file's
 # `dependencies` attribute, and HDF5 for hdf5_exit.cpp.
 target_link_libraries(formation-sim PRIVATE
     formation::sim formation::scenario_io formation::results_io formation::analysis

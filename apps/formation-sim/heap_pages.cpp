@@ -19,9 +19,9 @@ void* volatile heap_spacer = nullptr;
 #if defined(__GLIBC__) && defined(MADV_HUGEPAGE) && !defined(__SANITIZE_ADDRESS__)
 void prefer_huge_page_heap() {
   constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
-  // Large blocks (HDF5's cache and file image, the records) from the heap instead of fresh
-  // mmaps of their own, so that they sit on the huge pages too; the heap grows in 16 MiB steps
-  // and is never trimmed.
+  // Large blocks (the records, the result file's metadata, HDF5's cache when reading) from
+  // the heap instead of fresh mmaps of their own, so that they sit on the huge pages too; the
+  // heap grows in 16 MiB steps and is never trimmed.
   if (mallopt(M_MMAP_THRESHOLD, 32 << 20) != 1 || mallopt(M_TRIM_THRESHOLD, 64 << 20) != 1 ||
       mallopt(M_TOP_PAD, 16 << 20) != 1) {
     return;

@@ -9,8 +9,6 @@ std::mutex& hdf5_mutex() {
   return m;
 }
 
-std::string squote(const std::string& s) { return "'" + s + "'"; }
-
 std::string hdf5_error_text() {
   std::vector<std::string> messages;
   const auto walk = [](unsigned, const H5E_error2_t* err, void* data) -> herr_t {

@@ -1,27 +1,20 @@
 #pragma once
-// Small RAII wrappers and helpers around HDF5's C API (1.10), shared by the result writer and
-// reader. Private to src/io: no public header includes it.
+// Small RAII wrappers and helpers around HDF5's C API (1.10), for the result reader. Private to
+// src/io: no public header includes it.
 
 #include <hdf5.h>
 
 #include <mutex>
-#include <stdexcept>
 #include <string>
+
+#include "formation/io/result_failure.hpp"
 
 namespace formation::h5 {
 
-/// Serializes every HDF5 call of the result writer and reader (the library may be built without
+/// Serializes every HDF5 call of the result reader (the library may be built without
 /// thread safety).
 std::mutex& hdf5_mutex();
 
-/// Internal failure; the public functions turn it into IoError or InputError with the path.
-class Failure : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// 'name', for messages.
-std::string squote(const std::string& s);
 
 /// The outermost and innermost messages of the current HDF5 error stack, e.g.
 /// "unable to create file: unable to open file: name = ..., errno = 13, ...".

@@ -29,6 +29,9 @@ using yaml::SourceLocation;
 
 /// Deeper nesting than this is taken for a mistake (a cycle is caught before).
 constexpr std::size_t kMaxIncludeDepth = 32;
+// The result file keeps every included file's path and text, the paths in one attribute of at
+// most 64 KiB (16 bytes a string: docs/result-format.md, "On disk").
+constexpr std::size_t kMaxIncludedFiles = 1000;
 
 [[noreturn]] void fail(const SourceLocation& where, const std::string& path,
                        const std::string& expected, const std::string& found) {
@@ -135,6 +138,11 @@ Node resolve_includes(const std::string& text, const std::string& origin, const 
       if (relative_to_top.empty()) relative_to_top = full;  // another root: as resolved
       bool seen = false;
       for (const auto& entry : chain.texts) seen = seen || entry.first == relative_to_top.string();
+      if (!seen && chain.texts.size() >= kMaxIncludedFiles) {
+        fail(node->where, path,
+             "at most " + std::to_string(kMaxIncludedFiles) + " included files in all",
+             "one more, " + yaml::quote(node->scalar));
+      }
       if (!seen) chain.texts.emplace_back(relative_to_top.string(), *included);
       Node child = resolve_includes(*included, shown, full.parent_path(), chain);
       chain.canonical.pop_back();

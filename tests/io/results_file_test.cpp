@@ -343,34 +343,77 @@ TEST_F(ResultFileTest, EmptyStatusNamesWriteNoSolverGroup) {
   H5Fclose(file);
 }
 
-/// The golden result files (tests/golden, single-follower layout, written by an earlier writer)
-/// read back and written again give the same bytes: the layout of a single-follower file is
-/// unchanged. The folder is found beside this test's h5py checker (tests/io -> tests/golden).
-TEST_F(ResultFileTest, GoldenSingleFollowerFilesRewriteByteIdentical) {
-  const fs::path golden = fs::path(FORMATION_RESULTS_CHECKER).parent_path().parent_path() /
-                          "golden";
-  std::vector<fs::path> files;
-  if (fs::is_directory(golden)) {
-    for (const auto& e : fs::directory_iterator(golden)) {
-      if (e.path().extension() == ".h5") files.push_back(e.path());
+/// `dump` without its first line (which names the file) and, with `drop_offsets`, without the
+/// lines giving where a dataset's values start in the file.
+std::string dump_content(const std::string& dump, bool drop_offsets) {
+  std::istringstream in(dump);
+  std::string line, out;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    if (drop_offsets && line.find("OFFSET") != std::string::npos) continue;
+    out += line + "\n";
+  }
+  return out;
+}
+
+/// The first line where two dumps differ, for the failure message.
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::istringstream ia(a), ib(b);
+  std::string la, lb;
+  for (int n = 1;; ++n) {
+    const bool more_a = static_cast<bool>(std::getline(ia, la));
+    const bool more_b = static_cast<bool>(std::getline(ib, lb));
+    if (!more_a && !more_b) return "none";
+    if (la != lb || more_a != more_b) {
+      return "line " + std::to_string(n) + ": '" + la + "' against '" + lb + "'";
     }
   }
-  if (files.empty()) GTEST_SKIP() << "no golden files in " << golden;
-  std::sort(files.begin(), files.end());
+}
+
+/// Result files HDF5's own library wrote (tests/io/fixtures/written_by_hdf5: one of each layout,
+/// single follower, followers, Monte Carlo; and the golden files as long as they date from
+/// then), read back and written again by our encoder, hold the same content as h5dump sees it:
+/// every group, dataset and attribute with its type, shape and values, listed by name (h5dump's
+/// default) and in creation order (--sort_by=creation_order), and the same storage properties
+/// (-p: layout, fill value, allocation time), file offsets aside. The folders are found beside
+/// this test's h5py checker (tests/io).
+TEST_F(ResultFileTest, FilesHdf5WroteRewriteToTheSameContent) {
+  if (!on_path("h5dump")) GTEST_SKIP() << "h5dump is not on PATH";
+  const fs::path tests = fs::path(FORMATION_RESULTS_CHECKER).parent_path().parent_path();
+  std::vector<fs::path> files;
+  for (const fs::path& folder : {tests / "io" / "fixtures" / "written_by_hdf5", tests / "golden"}) {
+    std::vector<fs::path> here;
+    for (const auto& e : fs::directory_iterator(folder)) {
+      if (e.path().extension() == ".h5") here.push_back(e.path());
+    }
+    std::sort(here.begin(), here.end());
+    files.insert(files.end(), here.begin(), here.end());
+  }
+  ASSERT_GE(files.size(), 3u);
   for (const fs::path& f : files) {
     SCOPED_TRACE(f.string());
-    const ResultFile in = read_result_file(f.string());
+    ResultFile in = read_result_file(f.string());
     ASSERT_FALSE(in.controllers.empty());
-    for (const ControllerResult& c : in.controllers) {
-      EXPECT_EQ(c.controller.find('/'), std::string::npos) << c.controller;
-      EXPECT_FALSE(c.status_names.empty()) << c.controller;
+    std::vector<ControllerResult> entries = in.controllers;
+    if (in.monte_carlo) {  // written last, with the run count at the root
+      ASSERT_FALSE(in.monte_carlo->datasets.empty());
+      in.metadata.root_integers = {
+          {"monte_carlo_runs",
+           static_cast<std::int64_t>(in.monte_carlo->datasets.front().values.size())}};
+      entries.push_back(*in.monte_carlo);
     }
     const std::string copy = path(f.filename().string());
-    write_result_file(copy, in.metadata, in.controllers);
-    const std::string a = read_bytes(f.string());
-    const std::string b = read_bytes(copy);
-    EXPECT_TRUE(a == b) << "rewritten " << copy << " differs (sizes " << a.size() << ", "
-                        << b.size() << ")";
+    write_result_file(copy, in.metadata, entries);
+    for (const std::string options : {"", "--sort_by=creation_order", "-p -H"}) {
+      SCOPED_TRACE("h5dump " + options);
+      std::string want, got;
+      ASSERT_EQ(run("h5dump " + options + " '" + f.string() + "'", want, path("want.txt")), 0);
+      ASSERT_EQ(run("h5dump " + options + " '" + copy + "'", got, path("got.txt")), 0) << got;
+      const bool drop_offsets = options == "-p -H";
+      want = dump_content(want, drop_offsets);
+      got = dump_content(got, drop_offsets);
+      EXPECT_TRUE(want == got) << "first difference: " << first_difference(want, got);
+    }
   }
 }
 

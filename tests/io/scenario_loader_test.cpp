@@ -442,6 +442,28 @@ TEST(ScenarioLoader, MissingIncludeIsReportedAtTheInclude) {
   }
 }
 
+// The result file keeps each included file's path and text: at most 1,000 files in all.
+TEST(ScenarioLoader, AtMostAThousandIncludedFiles) {
+  TempDir dir;
+  std::string list;
+  for (int i = 0; i < 1001; ++i) {
+    const std::string name = "part" + std::to_string(i) + ".yaml";
+    dir.Write(name, "description: part " + std::to_string(i) + "\n");
+    list += (i == 0 ? "" : ", ") + name;
+  }
+  const std::string many = dir.Write("many.yaml", "include: [" + list + "]\n" + kMinimal);
+  try {
+    load_scenario(many);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("include[1000]: expected at most 1000 included files in "
+                                        "all, found one more, \"part1000.yaml\""));
+  }
+  const std::string enough = dir.Write(
+      "enough.yaml", "include: [" + list.substr(0, list.rfind(", ")) + "]\n" + kMinimal);
+  EXPECT_EQ(load_scenario(enough).included_texts.size(), 1000u);
+}
+
 TEST(ScenarioLoader, IncludeCycleNamesTheChain) {
   TempDir dir;
   const std::string a = dir.Write("a.yaml", std::string("include: sub/b.yaml\n") + kMinimal);
