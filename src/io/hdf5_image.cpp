@@ -33,6 +33,14 @@ constexpr std::uint8_t kAttributeMessage = 0x0C;
 constexpr std::uint8_t kAttributeInfoMessage = 0x15;
 constexpr std::uint8_t kConstantMessage = 0x01;  // message flag: never changes
 
+// Bytes of the fixed-size messages as written here.
+constexpr std::size_t kGroupLinkInfoSize = 34;       // creation order tracked and indexed
+constexpr std::size_t kGroupAttributeInfoSize = 28;  // the same
+constexpr std::size_t kDatasetAttributeInfoSize = 18;  // creation order not tracked
+constexpr std::size_t kFillValueSize = 8;
+constexpr std::size_t kLayoutSize = 18;              // contiguous
+std::size_t group_info_size(bool phase_change) { return phase_change ? 6 : 2; }
+
 // Object header flags.
 constexpr std::uint8_t kAttributeOrderTracked = 0x04;
 constexpr std::uint8_t kAttributeOrderIndexed = 0x08;
@@ -155,6 +163,20 @@ int name_length_width(std::size_t length) {
   return 4;
 }
 
+/// Bytes of a link message (IV.A.2.g): version, flags, creation order, name length, name, the
+/// object header's address.
+std::size_t link_message_size(std::size_t name_size) {
+  return 2 + 8 + static_cast<std::size_t>(name_length_width(name_size)) + name_size + 8;
+}
+
+/// Bytes of an attribute message (IV.A.2.m, version 3): version, flags, three sizes, the name's
+/// character set, the name with its NUL, datatype, dataspace, `count` elements.
+std::size_t attribute_message_size(std::size_t name_size, ElementType type, bool scalar,
+                                   std::size_t count) {
+  return 9 + name_size + 1 + datatype_size(type) + dataspace_size(scalar ? 0 : 1) +
+         count * element_size(type);
+}
+
 std::uint32_t rotate(std::uint32_t x, int k) { return (x << k) | (x >> (32 - k)); }
 
 }  // namespace
@@ -221,7 +243,7 @@ std::string Hdf5Image::new_link_name(ObjectId parent, const std::string& name) c
   if (stored.empty() || find_link(parent, stored) != kNoObject) {
     throw ImageError("link name '" + stored + "' is empty or already taken in its group");
   }
-  if (2 + 8 + 4 + stored.size() + 8 > kMaxMessageSize) {
+  if (link_message_size(stored.size()) > kMaxMessageSize) {
     throw ImageError("link name of " + std::to_string(stored.size()) +
                      " bytes: longer than an HDF5 link message can hold");
   }
@@ -264,8 +286,7 @@ std::string Hdf5Image::new_attribute_name(ObjectId object, const std::string& na
   if (objects_[object].attributes.size() >= kMaxMessageSize) {  // 16-bit creation index
     throw ImageError("more than " + std::to_string(kMaxMessageSize) + " attributes on one object");
   }
-  const std::size_t message = 9 + stored.size() + 1 + datatype_size(type) +
-                              dataspace_size(scalar ? 0 : 1) + count * element_size(type);
+  const std::size_t message = attribute_message_size(stored.size(), type, scalar, count);
   if (message > kMaxMessageSize) {
     throw ImageError("attribute '" + stored + "' needs " + std::to_string(message) +
                      " bytes in its object header, more than the " +
@@ -301,24 +322,22 @@ std::size_t Hdf5Image::messages_size(const Object& object) const {
   const std::size_t message_header = tracked ? 6 : 4;  // type, size, flags[, creation order]
   std::size_t messages = 0;
   if (object.group) {
-    messages += message_header + 34;  // link info
-    messages += message_header + (object.links.size() > kDefaultMaxCompact ? 6 : 2);
-    messages += message_header + 28;  // attribute info
+    messages += message_header + kGroupLinkInfoSize;
+    messages += message_header + group_info_size(object.links.size() > kDefaultMaxCompact);
+    messages += message_header + kGroupAttributeInfoSize;
     for (const Link& link : object.links) {
-      messages += message_header + 2 + 8 + name_length_width(link.name.size()) +
-                  link.name.size() + 8;
+      messages += message_header + link_message_size(link.name.size());
     }
   } else {
     messages += message_header + dataspace_size(object.cols > 0 ? 2 : 1);
     messages += message_header + datatype_size(object.type);
-    messages += message_header + 8;   // fill value
-    messages += message_header + 18;  // layout
-    messages += message_header + 18;  // attribute info
+    messages += message_header + kFillValueSize;
+    messages += message_header + kLayoutSize;
+    messages += message_header + kDatasetAttributeInfoSize;
   }
   for (const Attribute& a : object.attributes) {
     const std::size_t count = a.scalar ? 1 : a.heap_objects.size();
-    messages += message_header + 9 + a.name.size() + 1 + datatype_size(a.type) +
-                dataspace_size(a.scalar ? 0 : 1) + count * element_size(a.type);
+    messages += message_header + attribute_message_size(a.name.size(), a.type, a.scalar, count);
   }
   return messages;
 }
@@ -361,7 +380,7 @@ void Hdf5Image::encode_header(const Object& object, std::vector<unsigned char>& 
 
   if (object.group) {
     // Link info (IV.A.2.c): creation order tracked and indexed; no dense storage.
-    message(kLinkInfoMessage, 34, 0, 0);
+    message(kLinkInfoMessage, kGroupLinkInfoSize, 0, 0);
     e.u8(0);
     e.u8(0x03);
     e.u64(object.links.size());  // the next creation order
@@ -370,7 +389,7 @@ void Hdf5Image::encode_header(const Object& object, std::vector<unsigned char>& 
     e.u64(kUndefinedAddress);    // creation order index
     // Group info (IV.A.2.k): the phase change values when the links outnumber the default.
     const bool many_links = object.links.size() > kDefaultMaxCompact;
-    message(kGroupInfoMessage, many_links ? 6 : 2, kConstantMessage, 0);
+    message(kGroupInfoMessage, group_info_size(many_links), kConstantMessage, 0);
     e.u8(0);
     e.u8(many_links ? 0x01 : 0x00);
     if (many_links) {
@@ -378,7 +397,7 @@ void Hdf5Image::encode_header(const Object& object, std::vector<unsigned char>& 
       e.u16(kDefaultMinDense);
     }
     // Attribute info (IV.A.2.v): creation order tracked and indexed; no dense storage.
-    message(kAttributeInfoMessage, 28, 0, 0);
+    message(kAttributeInfoMessage, kGroupAttributeInfoSize, 0, 0);
     e.u8(0);
     e.u8(0x03);
     e.u16(object.attributes.size());  // the next creation index
@@ -389,7 +408,7 @@ void Hdf5Image::encode_header(const Object& object, std::vector<unsigned char>& 
     for (std::size_t i = 0; i < object.links.size(); ++i) {
       const Link& link = object.links[i];
       const int name_width = name_length_width(link.name.size());
-      message(kLinkMessage, 2 + 8 + name_width + link.name.size() + 8, 0, 0);
+      message(kLinkMessage, link_message_size(link.name.size()), 0, 0);
       e.u8(1);  // version
       e.u8(0x04 | (name_width == 1 ? 0 : name_width == 2 ? 1 : 2));
       e.u64(i);
@@ -409,20 +428,20 @@ void Hdf5Image::encode_header(const Object& object, std::vector<unsigned char>& 
     message(kDatatypeMessage, datatype_size(object.type), kConstantMessage, 0);
     encode_datatype(e, object.type);
     // Fill value (IV.A.2.f, version 2): allocated late, written if set, the default (zero).
-    message(kFillValueMessage, 8, kConstantMessage, 0);
+    message(kFillValueMessage, kFillValueSize, kConstantMessage, 0);
     e.u8(2);
     e.u8(2);
     e.u8(2);
     e.u8(1);
     e.u32(0);
     // Layout (IV.A.2.i, version 3): contiguous; an empty dataset has no storage.
-    message(kLayoutMessage, 18, 0, 0);
+    message(kLayoutMessage, kLayoutSize, 0, 0);
     e.u8(3);
     e.u8(1);
     e.u64(object.count > 0 ? object.data_address : kUndefinedAddress);
     e.u64(object.count * element_size(object.type));
     // Attribute info: creation order neither tracked nor indexed; no dense storage.
-    message(kAttributeInfoMessage, 18, 0, 0);
+    message(kAttributeInfoMessage, kDatasetAttributeInfoSize, 0, 0);
     e.u8(0);
     e.u8(0);
     e.u64(kUndefinedAddress);
@@ -434,9 +453,8 @@ void Hdf5Image::encode_header(const Object& object, std::vector<unsigned char>& 
     const Attribute& a = object.attributes[i];
     const std::size_t count = a.scalar ? 1 : a.heap_objects.size();
     const std::size_t space = dataspace_size(a.scalar ? 0 : 1);
-    message(kAttributeMessage,
-            9 + a.name.size() + 1 + datatype_size(a.type) + space + count * element_size(a.type),
-            0, i);
+    message(kAttributeMessage, attribute_message_size(a.name.size(), a.type, a.scalar, count), 0,
+            i);
     e.u8(3);  // version
     e.u8(0);
     e.u16(a.name.size() + 1);
