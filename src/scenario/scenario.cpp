@@ -62,7 +62,7 @@ std::optional<SettingsError> FollowerSettings::validate() const {
 }
 
 bool FollowerSpec::valid_name(const std::string& name) {
-  if (name.empty() || name == "leader") return false;
+  if (name.empty() || name.size() > kMaxNameLength || name == "leader") return false;
   for (const char c : name) {
     const bool ok =
         (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
@@ -73,7 +73,7 @@ bool FollowerSpec::valid_name(const std::string& name) {
 
 std::optional<SettingsError> FollowerSpec::validate() const {
   if (!valid_name(name)) {
-    return SettingsError{"name", "a name of letters, digits and _ (not 'leader')",
+    return SettingsError{"name", "a name of at most 64 letters, digits and _ (not 'leader')",
                          "\"" + name + "\"", ""};
   }
   if (auto e = nested("initial.", initial.validate())) return e;

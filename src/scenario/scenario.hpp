@@ -5,6 +5,7 @@
 // against the range constants beside it; the loader and `formation-sim schema` quote them too.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -63,7 +64,9 @@ struct FollowerSpec {
   LimitsSettings limits;            // the scenario's limits with the entry's own keys over them
   bool own_limits = false;          // the entry has a `limits` map (the printer keeps it)
 
-  /// [A-Za-z0-9_]+ and not "leader".
+  /// [A-Za-z0-9_]{1,64} and not "leader". The bound keeps the result file's group and dataset
+  /// names ("leader-<name>", "<name>-<name>") short.
+  static constexpr std::size_t kMaxNameLength = 64;
   static bool valid_name(const std::string& name);
   /// The name, the initial state, the limits, and the initial speed within the limits.
   std::optional<SettingsError> validate() const;

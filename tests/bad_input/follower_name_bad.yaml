@@ -1,4 +1,4 @@
-# expect: followers[0].name: expected a name of letters, digits and _ (not 'leader'), found "wing/left"
+# expect: followers[0].name: expected a name of at most 64 letters, digits and _ (not 'leader'), found "wing/left"
 # at: 7:12
 duration: 10
 leader:

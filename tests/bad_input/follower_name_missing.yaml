@@ -1,4 +1,4 @@
-# expect: followers[0].name: expected a name of letters, digits and _, found nothing (a required key is missing)
+# expect: followers[0].name: expected a name of at most 64 letters, digits and _, found nothing (a required key is missing)
 # at: 7:5
 duration: 10
 leader:
