@@ -15,7 +15,6 @@ namespace formation::h5 {
 /// thread safety).
 std::mutex& hdf5_mutex();
 
-
 /// The outermost and innermost messages of the current HDF5 error stack, e.g.
 /// "unable to create file: unable to open file: name = ..., errno = 13, ...".
 std::string hdf5_error_text();
@@ -83,12 +82,6 @@ class QuietHdf5Errors {
   H5E_auto2_t func_ = nullptr;
   void* data_ = nullptr;
 };
-
-/// A variable-length UTF-8 string type.
-Hid vlen_utf8_string_type();
-
-/// A scalar dataspace.
-Hid scalar_space();
 
 /// Whether `loc` has a link `name`; `where` names it for errors.
 bool link_exists(hid_t loc, const std::string& name, const std::string& where);

@@ -342,10 +342,16 @@ std::size_t Hdf5Image::messages_size(const Object& object) const {
   return messages;
 }
 
+/// Whether the object header stores its attribute phase change values: a group's, when its
+/// attributes (all in the header) outnumber HDF5's default maximum for compact storage.
+bool Hdf5Image::stores_attribute_phase_change(const Object& object) {
+  return object.group && object.attributes.size() > kDefaultMaxCompact;
+}
+
 /// Bytes of an object header, from "OHDR" to its checksum included.
 std::size_t Hdf5Image::header_size(const Object& object) const {
   const std::size_t messages = messages_size(object);
-  const bool phase_change = object.group && object.attributes.size() > kDefaultMaxCompact;
+  const bool phase_change = stores_attribute_phase_change(object);
   return 6 + (phase_change ? 4 : 0) + chunk_size_width(messages) + messages + 4;
 }
 
@@ -353,7 +359,7 @@ void Hdf5Image::encode_header(const Object& object, std::vector<unsigned char>& 
   const std::size_t start = out.size();
   const std::size_t total = header_size(object);
   const bool tracked = object.group;
-  const bool phase_change = tracked && object.attributes.size() > kDefaultMaxCompact;
+  const bool phase_change = stores_attribute_phase_change(object);
   const std::size_t body = messages_size(object);
   const int width = chunk_size_width(body);
 

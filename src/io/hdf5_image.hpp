@@ -109,6 +109,7 @@ class Hdf5Image {
   std::string new_attribute_name(ObjectId object, const std::string& name, ElementType type,
                                  bool scalar, std::size_t count) const;
   std::size_t add_heap_object(const std::string& text);
+  static bool stores_attribute_phase_change(const Object& object);
   std::size_t messages_size(const Object& object) const;
   std::size_t header_size(const Object& object) const;
   void encode_header(const Object& object, std::vector<unsigned char>& out) const;

@@ -190,10 +190,10 @@ void read_followers(const Node& list, const Scenario& scenario, const Section& l
     }
     const Section f(&item, followers_item_schema(), item_path, item.where);
     FollowerSpec spec;
-    const Node& name = f.require("name", "a name of at most 64 letters, digits and _");
+    const Node& name = f.require("name", "a name of " + FollowerSpec::name_rule());
     spec.name = read_string(name, f.path("name"));
     if (!FollowerSpec::valid_name(spec.name)) {
-      fail(name.where, f.path("name"), "a name of at most 64 letters, digits and _ (not 'leader')",
+      fail(name.where, f.path("name"), "a name of " + FollowerSpec::name_rule() + " (not 'leader')",
            yaml::describe(name));
     }
     for (const FollowerSpec& other : out) {

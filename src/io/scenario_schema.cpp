@@ -113,7 +113,7 @@ const Fields<FollowerSpec>& followers_item_fields() {
     // The initial-state keys are the single follower's, applied to `initial`.
     Fields<S> out;
     Field<S> name =
-        required(special<S>("name", "string", "", "", "at most 64 letters, digits and _; unique; not leader",
+        required(special<S>("name", "string", "", "", S::name_rule() + "; unique; not leader",
                             "the follower's name (its result group)", {"name"}));
     name.read = [](const Node& node, const std::string& path, double, S& spec) {
       spec.name = read_string(node, path);

@@ -71,9 +71,13 @@ bool FollowerSpec::valid_name(const std::string& name) {
   return true;
 }
 
+std::string FollowerSpec::name_rule() {
+  return "at most " + std::to_string(kMaxNameLength) + " letters, digits and _";
+}
+
 std::optional<SettingsError> FollowerSpec::validate() const {
   if (!valid_name(name)) {
-    return SettingsError{"name", "a name of at most 64 letters, digits and _ (not 'leader')",
+    return SettingsError{"name", "a name of " + name_rule() + " (not 'leader')",
                          "\"" + name + "\"", ""};
   }
   if (auto e = nested("initial.", initial.validate())) return e;

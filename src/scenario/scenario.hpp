@@ -68,6 +68,8 @@ struct FollowerSpec {
   /// names ("leader-<name>", "<name>-<name>") short.
   static constexpr std::size_t kMaxNameLength = 64;
   static bool valid_name(const std::string& name);
+  /// valid_name's rule in words, for messages: "at most 64 letters, digits and _".
+  static std::string name_rule();
   /// The name, the initial state, the limits, and the initial speed within the limits.
   std::optional<SettingsError> validate() const;
 };
