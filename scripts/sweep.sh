@@ -30,15 +30,16 @@
 # (round robin: neighbouring points often cost alike, so this balances the tasks) and write
 # DIR/tasks/task-I-of-N.csv; no sweep.csv. --merge DIR then builds DIR/sweep.csv from the point
 # list stored in DIR/points.list, with the same code the local sweep uses.
-# Exit codes: 0 done; 2 usage or input error (the first pending point is checked with
-# `formation-sim check` before anything runs; a point whose values formation-sim rejects fails
-# alone and the sweep ends with 2); 3 a point failed to run (the others still run; rerun to
-# retry it); 130 interrupted.
+# Exit codes: 0 done; 2 usage or input error (an -o that names a file, not a folder; the first
+# pending point is checked with `formation-sim check` before anything runs; a point whose
+# values formation-sim rejects fails alone and the sweep ends with 2); 3 a point failed to run
+# (the others still run; rerun to retry it); 130 interrupted. Values are never expanded by the
+# shell (no globbing, no word splitting): `[30,50]` stays `[30,50]` whatever files are around.
 set -euo pipefail
 
 usage() {   # usage EXIT_CODE: the header comment, to stderr on a usage error
-  if (($1)); then sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//' >&2
-  else sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; fi
+  if (($1)); then sed -n '2,37p' "$0" | sed 's/^# \{0,1\}//' >&2
+  else sed -n '2,37p' "$0" | sed 's/^# \{0,1\}//'; fi
   exit "$1"
 }
 die() { echo "sweep.sh: $*" >&2; exit 2; }
@@ -123,9 +124,10 @@ fi
 split_values() {
   local s=$1
   if [[ $s == *";"* ]]; then
-    local IFS=';'; local part
-    # shellcheck disable=SC2086
-    for part in $s; do printf '%s\n' "$part"; done
+    # read -a splits without pathname expansion: a value is never taken as a file pattern.
+    local parts part
+    IFS=';' read -r -a parts <<<"$s"
+    for part in "${parts[@]}"; do printf '%s\n' "$part"; done
     return
   fi
   local depth=0 quote="" cur="" c i
@@ -244,7 +246,8 @@ if [[ -z $out_dir ]]; then
   out_dir="$repo_dir/sweeps/$base-$(printf '%s' "$config" | sha1sum | cut -c1-8)"
 fi
 out_dir=${out_dir%/}
-mkdir -p "$out_dir/points"
+[[ ! -e $out_dir || -d $out_dir ]] || die "-o '$out_dir': not a folder (it exists as another kind of file)"
+mkdir -p -- "$out_dir/points" 2>/dev/null || die "-o '$out_dir': cannot create the folder $out_dir/points"
 write_atomic() {   # write_atomic FILE TEXT
   local tmp="$1.tmp.$$"
   printf '%s\n' "$2" >"$tmp" && mv -f "$tmp" "$1"
@@ -270,10 +273,10 @@ fi
 write_atomic "$out_dir/points.list" "$(printf '%s\n' "${ids[@]}")"
 
 set_args() {   # the --set arguments of point i, one per line pair
-  local p=${points[$1]} kv
+  local p=${points[$1]} kv kvs
   for kv in "${fixed_sets[@]}"; do printf -- '--set\n%s\n' "$kv"; done
-  local IFS=$'\t'
-  for kv in $p; do printf -- '--set\n%s\n' "$kv"; done
+  IFS=$'\t' read -r -a kvs <<<"$p"   # no pathname expansion of the values
+  for kv in "${kvs[@]}"; do printf -- '--set\n%s\n' "$kv"; done
 }
 
 point_hash() {   # point_hash I -> $REPLY: SHA-1 of point i's resolved scenario ("" if invalid)

@@ -10,8 +10,12 @@ add_test(NAME reliability_determinism
 add_test(NAME reliability_hostile
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_test.sh $<TARGET_FILE:formation-sim>
                  ${PROJECT_SOURCE_DIR})
+add_test(NAME reliability_sweep_literal
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_literal_test.sh $<TARGET_FILE:formation-sim>
+                 ${PROJECT_SOURCE_DIR})
 add_test(NAME run_progress_bar
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.py
                  $<TARGET_FILE:formation-sim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(reliability_faults reliability_determinism reliability_hostile run_progress_bar
+set_tests_properties(reliability_faults reliability_determinism reliability_hostile
+                     reliability_sweep_literal run_progress_bar
                      PROPERTIES LABELS "reliability" TIMEOUT 600)
