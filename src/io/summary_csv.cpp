@@ -6,7 +6,8 @@
 // Fields are quoted as RFC 4180 says (commas, quotes, line breaks); numbers are printed as the
 // shortest text that reads back to the same double, NaN as "nan". Records end with "\n".
 // Concurrent appenders (parallel shell sweeps) are serialized with an advisory flock, so two
-// runs starting on a new file do not both write the header, and rows never interleave.
+// runs starting on a new file do not both write the header, and rows never interleave. Rows
+// are appended whole or not at all: a failed write is undone by truncating the file back.
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -125,16 +126,27 @@ std::vector<std::string> read_first_record(int fd, const std::string& error_pref
   return fields;
 }
 
-void write_all(int fd, const std::string& text, const std::string& error_prefix) {
+/// Appends `text` to the end of the file (opened O_APPEND, `length` bytes long before) whole or
+/// not at all: on a failed or short write (a full disk) or a failed flush the file is truncated
+/// back to `length`, so no reader ever sees half a record.
+void append_whole(int fd, off_t length, const std::string& text, const std::string& error_prefix) {
   std::size_t done = 0;
+  int err = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw IoError(error_prefix + ": write failed (" + std::strerror(errno) + ")");
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      err = n < 0 ? errno : EIO;
+      break;
     }
     done += static_cast<std::size_t>(n);
   }
+  if (err == 0 && ::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) err = errno;
+  if (err == 0) return;
+  const bool restored = ::ftruncate(fd, length) == 0;
+  throw IoError(error_prefix + ": write failed (" + std::strerror(err) + ")" +
+                (restored ? "; the file is as it was" : "; could not truncate it back to " +
+                                                            std::to_string(length) + " bytes"));
 }
 
 std::string describe_header_difference(const std::vector<std::string>& in_file,
@@ -241,7 +253,7 @@ void append_summary_csv(const std::string& path, const std::string& scenario_nam
     }
   }
   text += rows;
-  write_all(fd.get(), text, error_prefix);
+  append_whole(fd.get(), st.st_size, text, error_prefix);
   if (fd.release_close() != 0) {
     throw IoError(error_prefix + ": close failed (" + std::strerror(errno) + ")");
   }
