@@ -10,6 +10,7 @@ add_executable(formation-sim
     stdout_check.cpp
     terminal_text.cpp
     monte_carlo_run.cpp
+    monte_carlo_plan.cpp
     monte_carlo_compare.cpp
     schema_command.cpp
     help_command.cpp

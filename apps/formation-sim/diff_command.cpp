@@ -34,6 +34,9 @@ std::string where(const ValueDifference& d) {
 }
 
 std::string values_text(const ValueDifference& d, const DiffOptions& o) {
+  if (!d.baseline_text.empty()) {  // exact integers (seeds): no tolerance applies
+    return "baseline " + d.baseline_text + ", candidate " + d.candidate_text + " (compared exactly)";
+  }
   const bool finite = std::isfinite(d.baseline) && std::isfinite(d.candidate);
   std::string s = "baseline " + num(d.baseline) + ", candidate " + num(d.candidate);
   if (finite) {

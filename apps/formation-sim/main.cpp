@@ -10,9 +10,11 @@
 #include "hdf5_exit.hpp"
 #include "heap_pages.hpp"
 #include "help_command.hpp"
+#include "monte_carlo_plan.hpp"
 #include "run_command.hpp"
 #include "schema_command.hpp"
 #include "stdout_check.hpp"
+#include "terminal_text.hpp"
 #include "version.hpp"
 
 namespace {
@@ -41,7 +43,9 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_flag("--confine-includes", run.confine_includes,
                     "refuse includes outside the scenario file's folder tree");
   run_cmd->add_option("--runs", run.runs, "Monte Carlo: paired runs (docs/monte-carlo.md)");
-  run_cmd->add_option("--first-seed", run.first_seed, "Monte Carlo: seed of run 0 (default seed)");
+  // Taken as text and parsed here: an integer in [0, 2^64 - 1] or an input error (exit 2).
+  std::string first_seed_text;
+  run_cmd->add_option("--first-seed", first_seed_text, "Monte Carlo: seed of run 0 (default seed)");
   run_cmd->add_option("--jobs", run.jobs, "Monte Carlo: threads (default: the number of cores)")
       ->check(CLI::NonNegativeNumber);
 
@@ -75,6 +79,15 @@ int dispatch(int argc, char** argv) {
   }
 
   if (*run_cmd) {
+    if (run_cmd->count("--first-seed") > 0) {
+      run.first_seed = formation::parse_seed_text(first_seed_text);
+      if (!run.first_seed) {
+        std::cerr << "formation-sim: --first-seed: expected an integer in [0, "
+                     "18446744073709551615], found '"
+                  << formation::terminal_safe(first_seed_text) << "'\n";
+        return 2;
+      }
+    }
     // "--controllers ''" and "smpc,,mmpc" are mistakes, not "the scenario's list".
     if (run_cmd->count("--controllers") > 0) {
       std::string item;

@@ -17,6 +17,9 @@
 #include "formation/sim/convexity_check.hpp"
 #include "formation/sim/monte_carlo.hpp"
 #include "formation/sim/result_datasets.hpp"
+#include "monte_carlo_plan.hpp"
+#include "output_path.hpp"
+#include "terminal_text.hpp"
 #include "version.hpp"
 
 namespace formation {
@@ -47,64 +50,77 @@ bool has(const std::vector<std::string>& names, const char* name) {
 
 }  // namespace
 
+std::vector<std::string> monte_carlo_csv_columns() {
+  std::vector<std::string> columns = {"runs"};
+  for (const SummaryMetric& m : monte_carlo_metrics()) {
+    if (!m.compared) continue;
+    columns.push_back(m.name + "_mean");
+    columns.push_back(m.name + "_median");
+  }
+  columns.push_back("iae_p_value");
+  return columns;
+}
+
 bool wants_monte_carlo(const RunOptions& options, const Scenario& scenario) {
   return options.runs.has_value() || options.first_seed.has_value() ||
          !scenario.monte_carlo.is_default();
 }
 
 int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
-                    const std::string& output) {
+                    std::string output) {
   const Scenario& base = loaded.scenario;
   const MonteCarloSettings& mc = base.monte_carlo;
-  const int runs = options.runs ? *options.runs : mc.runs;
-  const std::uint64_t first_seed =
-      options.first_seed ? *options.first_seed : mc.first_seed ? *mc.first_seed : base.seed;
-  if (runs < 1 || runs > MonteCarloSettings::kRunsRange.max) {
-    std::cerr << "formation-sim: --runs: expected an integer in [1, 1e7], found " << runs << "\n";
-    return 2;
-  }
-  if (base.has_follower_list) {
-    std::cerr << "formation-sim: " << base.name
-              << ": Monte Carlo runs take the single follower: form, found followers:\n";
-    return 2;
-  }
   // From here on SIGINT/SIGTERM stop the preparation or the runs; what finished is written.
   const std::atomic<bool>& stop = install_stop_signal_handlers();
-  // Every run's scenario is drawn and validated before anything flies.
-  std::vector<Scenario> scenarios;
-  std::vector<std::vector<VaryDraw>> draws;
-  std::vector<std::uint64_t> seeds;
-  scenarios.reserve(static_cast<std::size_t>(runs));
+  MonteCarloPlan plan;
   try {
-    for (int i = 0; i < runs && !stop.load(); ++i) {
-      const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
-      draws.push_back(draw_variation(mc.vary, seed));
-      scenarios.push_back(varied_scenario(loaded, draws.back(), i, seed));
-      if (auto problem = strict_convexity_problem(scenarios.back())) {
-        throw InputError("monte_carlo run " + std::to_string(i) + ": " + problem->key + ": " +
-                         problem->message);
-      }
-      seeds.push_back(seed);
-    }
+    // Every run's scenario is drawn and validated before anything flies (and dropped: each is
+    // drawn again when it flies, so nothing here grows with the run count).
+    plan = plan_monte_carlo(loaded, options.runs, options.first_seed, options.jobs, &stop);
   } catch (const InputError& e) {
     std::cerr << "formation-sim: " << e.what() << "\n";
     return 2;
   }
+  if (plan.stopped) {
+    const int sig = received_stop_signal();
+    std::cerr << "formation-sim: interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+              << " before any run flew; nothing written\n";
+    return 128 + sig;
+  }
+  if (!plan.jobs_note.empty()) std::cerr << "formation-sim: " << plan.jobs_note << "\n";
+  const int runs = plan.runs;
+  const std::uint64_t first_seed = plan.first_seed;
 
-  const unsigned cores = std::thread::hardware_concurrency();
-  const int jobs = options.jobs > 0 ? options.jobs : (cores == 0 ? 1 : static_cast<int>(cores));
   ProgressBar bar(progress_bar_wanted(options.quiet), 1);
   bar.begin_controller(0, "runs");
   const auto start = std::chrono::steady_clock::now();
-  const MonteCarloOutcome outcome =
-      run_monte_carlo(scenarios, jobs, &stop, [&](int done, int total) { bar.update(done, total); });
+  MonteCarloOutcome outcome;
+  try {
+    outcome = run_monte_carlo(
+        runs, base.controllers,
+        [&](int i) { return monte_carlo_scenario(loaded, first_seed, i); }, plan.jobs, &stop,
+        [&](int done, int total) { bar.update(done, total); });
+  } catch (const std::exception& e) {
+    bar.clear();
+    std::cerr << "formation-sim: " << e.what() << std::endl;
+    return 3;
+  }
   bar.clear();
+  const int jobs = outcome.threads;
+  if (!outcome.thread_problem.empty()) {
+    std::cerr << "formation-sim: --jobs: only " << jobs << " of " << plan.jobs
+              << " threads could start (" << outcome.thread_problem << "); the runs used "
+              << jobs << "\n";
+  }
   const int stop_signal = stop.load() ? received_stop_signal() : 0;
   const int n = outcome.runs_completed;
-  if (stop_signal != 0) {
-    std::cerr << "formation-sim: interrupted by " << (stop_signal == SIGINT ? "SIGINT" : "SIGTERM")
-              << ": writing the " << n << " of " << runs << " runs completed to " << output
-              << "\n";
+  if (outcome.interrupted) {
+    // Never over a complete result: the partial one goes beside it (docs/result-format.md).
+    output = partial_output_path(output);
+    const int sig = stop_signal != 0 ? stop_signal : SIGINT;
+    std::cerr << "formation-sim: interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+              << ": writing the " << n << " of " << runs << " runs completed to "
+              << terminal_safe(output) << "\n";
   }
 
   // /monte_carlo: seed, <controller>/<metric>, varied/<key> (docs/monte-carlo.md).
@@ -116,9 +132,15 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
                                           : "ok";
   group.metrics = {{"runs_requested", runs}, {"runs_completed", n}, {"first_seed", static_cast<double>(first_seed)}};
   group.metric_types = metric_types(ResultGroup::kMonteCarlo);
+  group.exact_metrics["first_seed"] = first_seed;  // exact: a seed may be above 2^53
   std::vector<double> seed_values;
-  for (int i = 0; i < n; ++i) seed_values.push_back(static_cast<double>(seeds[i]));
+  std::vector<std::uint64_t> seed_words;
+  for (int i = 0; i < n; ++i) {
+    seed_words.push_back(first_seed + static_cast<std::uint64_t>(i));
+    seed_values.push_back(static_cast<double>(seed_words.back()));
+  }
   group.datasets.push_back(make_dataset(ResultGroup::kMonteCarlo, "seed", seed_values));
+  group.datasets.back().integers = std::move(seed_words);
   const auto& metric_list = monte_carlo_metrics();
   for (std::size_t c = 0; c < outcome.controllers.size(); ++c) {
     for (std::size_t m = 0; m < metric_list.size(); ++m) {
@@ -132,7 +154,9 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
     Dataset d = make_dataset(ResultGroup::kMonteCarlo, "varied/" + entry.key, {},
                              entry.dimension() == 2 ? 2 : 1);
     for (int i = 0; i < n; ++i) {
-      const VaryDraw& draw = draws[static_cast<std::size_t>(i)][v];
+      // Drawn again for the runs written (cheap; nothing per run was kept while they flew).
+      const VaryDraw draw =
+          draw_variation(mc.vary, first_seed + static_cast<std::uint64_t>(i))[v];
       if (entry.dimension() == 2) {
         d.values.push_back(draw.values[0]);
         d.values.push_back(draw.values[1]);
@@ -142,11 +166,6 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
     }
     group.datasets.push_back(std::move(d));
   }
-
-  std::vector<ControllerResult> results = outcome.run0;
-  results.push_back(group);
-  RunMetadata metadata = run_metadata(loaded, first_seed, options.command_line);
-  metadata.root_integers = {{"monte_carlo_runs", n}};
 
   const bool paired = has(outcome.controllers, "smpc") && has(outcome.controllers, "mmpc") && n > 0;
   MonteCarloComparison cmp;
@@ -159,9 +178,13 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
     group.metrics.emplace_back("iae_diff_ci95_hi_m_s", iae.ci95.hi);
     group.metrics.emplace_back("iae_p_value", iae.p_value);
   }
+  std::vector<ControllerResult> results = outcome.run0;
+  results.push_back(std::move(group));
+  RunMetadata metadata = run_metadata(loaded, first_seed, options.command_line);
+  metadata.root_integers = {{"monte_carlo_runs", n}};
   try {
     write_result_file(output, metadata, results);
-    if (!options.summary_csv_path.empty() && stop_signal == 0) {
+    if (!options.summary_csv_path.empty() && !outcome.interrupted) {
       std::vector<std::pair<std::string, std::string>> sets;
       for (const std::string& o : options.overrides) {
         const auto eq = o.find('=');
@@ -193,7 +216,15 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
     std::cerr << "formation-sim: " << e.what() << std::endl;
     return 3;
   }
-  if (stop_signal != 0) return 128 + stop_signal;
+  if (outcome.interrupted) return 128 + (stop_signal != 0 ? stop_signal : SIGINT);
+  // A signal after the last run: the complete result is in place, but the run was asked to
+  // stop, so it says so and exits as interrupted (as a single run does).
+  if (stop_signal != 0) {
+    std::cerr << "formation-sim: interrupted by " << (stop_signal == SIGINT ? "SIGINT" : "SIGTERM")
+              << " after the last run; the complete result is in " << terminal_safe(output)
+              << "\n";
+    return 128 + stop_signal;
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!options.quiet) {

@@ -12,6 +12,7 @@
 #include "formation/io/scenario_loader.hpp"
 #include "formation/io/summary_csv.hpp"
 #include "output_path.hpp"
+#include "monte_carlo_plan.hpp"
 #include "monte_carlo_run.hpp"
 #include "progress.hpp"
 #include "formation/scenario/feasibility_warnings.hpp"
@@ -95,6 +96,10 @@ int check_command(const std::string& scenario_path, const std::vector<std::strin
                   bool confine_includes) {
   try {
     const LoadedScenario loaded = load_checked(scenario_path, overrides, {}, confine_includes);
+    // A monte_carlo block is validated as `run` validates it: every run drawn, seeds, memory.
+    if (!loaded.scenario.monte_carlo.is_default()) {
+      plan_monte_carlo(loaded, std::nullopt, std::nullopt, 0, nullptr);
+    }
     std::cout << loaded.resolved_yaml;
     return 0;
   } catch (const InputError& e) {
@@ -129,7 +134,8 @@ int run_command(const RunOptions& options) {
     if (!options.summary_csv_path.empty()) {
       if (options.summary_csv_path == output) throw InputError("--summary-csv: it is the -o file");
       check_summary_csv(options.summary_csv_path, set_pairs(options.overrides),
-                        metric_column_names());
+                        wants_monte_carlo(options, scenario) ? monte_carlo_csv_columns()
+                                                             : metric_column_names());
     }
   } catch (const InputError& e) {
     std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";

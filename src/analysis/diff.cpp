@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 namespace formation {
 namespace {
@@ -29,6 +31,17 @@ std::string shape_text(const Dataset& d) {
   return std::to_string(d.values.size());
 }
 
+/// Seeds name runs: compared as the exact integers, never within a tolerance.
+bool is_seed(const ControllerDiff& out, const std::string& name) {
+  return out.controller == "monte_carlo" && (name == "seed" || name == "first_seed");
+}
+
+/// The exact integer `name` of `r`, when it has one.
+const std::uint64_t* exact_metric(const ControllerResult& r, const std::string& name) {
+  const auto it = r.exact_metrics.find(name);
+  return it == r.exact_metrics.end() ? nullptr : &it->second;
+}
+
 void diff_metrics(const ControllerResult& b, const ControllerResult& c, const DiffOptions& o,
                   ControllerDiff& out) {
   const auto name_of = [](const Attribute& a) -> const std::string& { return a.first; };
@@ -48,7 +61,14 @@ void diff_metrics(const ControllerResult& b, const ControllerResult& c, const Di
       continue;
     }
     ++out.metrics_compared;
-    if (!within_tolerance(a.second, other->second, o.rtol, o.atol)) {
+    const std::uint64_t* xb = exact_metric(b, a.first);
+    const std::uint64_t* xc = exact_metric(c, a.first);
+    if (is_seed(out, a.first) && xb != nullptr && xc != nullptr) {
+      if (*xb != *xc) {
+        out.metrics.push_back({a.first, 0, 1, a.second, other->second, 1, std::to_string(*xb),
+                               std::to_string(*xc)});
+      }
+    } else if (!within_tolerance(a.second, other->second, o.rtol, o.atol)) {
       out.metrics.push_back({a.first, 0, 1, a.second, other->second, 1});
     }
   }
@@ -81,9 +101,18 @@ void diff_datasets(const ControllerResult& b, const ControllerResult& c, const D
     }
     ValueDifference first;
     std::size_t count = 0;
+    const bool exact = is_seed(out, db.path) && db.integers.size() == db.values.size() &&
+                       dc->integers.size() == dc->values.size();
     for (std::size_t i = 0; i < db.values.size(); ++i) {
-      if (within_tolerance(db.values[i], dc->values[i], o.rtol, o.atol)) continue;
+      if (exact ? db.integers[i] == dc->integers[i]
+                : within_tolerance(db.values[i], dc->values[i], o.rtol, o.atol)) {
+        continue;
+      }
       if (count++ == 0) first = {db.path, i, db.cols, db.values[i], dc->values[i], 0};
+      if (count == 1 && exact) {
+        first.baseline_text = std::to_string(db.integers[i]);
+        first.candidate_text = std::to_string(dc->integers[i]);
+      }
     }
     if (count > 0) {
       first.differing_values = count;
@@ -112,7 +141,9 @@ bool within_tolerance(double baseline, double candidate, double rtol, double ato
 }
 
 bool is_excluded_dataset(const std::string& path) {
-  return path == "solver/solve_time_us" || path == "solver/qp_time_us";
+  const std::size_t slash = path.rfind('/');
+  return path == "solver/solve_time_us" || path == "solver/qp_time_us" ||
+         is_excluded_metric(slash == std::string::npos ? path : path.substr(slash + 1));
 }
 
 bool is_excluded_metric(const std::string& name) {
@@ -150,6 +181,18 @@ DiffReport diff_results(const ResultFile& baseline, const ResultFile& candidate,
     if (find_by(baseline.controllers, c.controller, name_of) == nullptr) {
       report.only_in_candidate.push_back(c.controller);
     }
+  }
+  // The Monte Carlo group: one more group, compared the same way.
+  if (baseline.monte_carlo && candidate.monte_carlo) {
+    ControllerDiff d;
+    d.controller = "monte_carlo";
+    diff_metrics(*baseline.monte_carlo, *candidate.monte_carlo, options, d);
+    if (!options.metrics_only) diff_datasets(*baseline.monte_carlo, *candidate.monte_carlo, options, d);
+    report.controllers.push_back(std::move(d));
+  } else if (baseline.monte_carlo) {
+    report.only_in_baseline.push_back("monte_carlo");
+  } else if (candidate.monte_carlo) {
+    report.only_in_candidate.push_back("monte_carlo");
   }
   const RunMetadata& mb = baseline.metadata;
   const RunMetadata& mc = candidate.metadata;

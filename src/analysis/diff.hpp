@@ -3,6 +3,8 @@
 // Same controllers, same datasets with the same shapes and units, every value and every metric
 // within |a - b| <= atol + rtol |a| (a = baseline; NaN equals NaN), solve times excluded.
 // A controller group only in the candidate is an addition, not a regression, unless strict.
+// The /monte_carlo group of a Monte Carlo file is compared as one more group, "monte_carlo"
+// (its attributes, statistics included, and every per-run array); its seeds exactly.
 
 #include <cstddef>
 #include <string>
@@ -23,7 +25,8 @@ struct DiffOptions {
 bool within_tolerance(double baseline, double candidate, double rtol, double atol);
 
 /// Not reproducible run to run, so never compared: datasets solver/solve_time_us and
-/// solver/qp_time_us, metric attributes solve_time_*_us and qp_time_*_us.
+/// solver/qp_time_us and any dataset named like an excluded metric (the Monte Carlo per-run
+/// <controller>/solve_time_p50_us), metric attributes solve_time_*_us and qp_time_*_us.
 bool is_excluded_dataset(const std::string& path);
 bool is_excluded_metric(const std::string& name);
 
@@ -35,6 +38,9 @@ struct ValueDifference {
   double baseline = 0.0;
   double candidate = 0.0;
   std::size_t differing_values = 1;  // how many values of this dataset differ
+  /// Exactly compared integers (seeds): the values as integers, which the doubles may round.
+  std::string baseline_text{};
+  std::string candidate_text{};
 };
 
 struct ControllerDiff {

@@ -22,7 +22,7 @@ formation_add_library(scenario_io
 # io/hdf5_handles.hpp only (not installed).
 formation_add_library(results_io
   SOURCES hdf5_image.cpp hdf5_handles.cpp result_writer.cpp result_reader.cpp summary_csv.cpp
-          atomic_file.cpp
+          atomic_file.cpp monte_carlo_group_check.cpp
   PUBLIC formation::scenario
   PRIVATE formation_hdf5
-  PRIVATE_HEADERS hdf5_handles.hpp hdf5_image.hpp result_failure.hpp)
+  PRIVATE_HEADERS hdf5_handles.hpp hdf5_image.hpp result_failure.hpp monte_carlo_group_check.hpp)

@@ -11,12 +11,15 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "formation/io/hdf5_handles.hpp"
+#include "formation/io/monte_carlo_group_check.hpp"
+#include "formation/io/result_failure.hpp"
 #include "formation/io/result_layout.hpp"
 
 namespace formation {
@@ -244,6 +247,12 @@ Dataset read_dataset(hid_t dset, const std::string& path, const std::string& whe
     ds.description = read_string_attribute(dset, kDescription, where);
   }
   ds.type = number_type(type.get());
+  if (ds.type != NumberType::kFloat64 && count > 0) {  // exact, whatever the double rounded
+    ds.integers.resize(static_cast<std::size_t>(count));
+    check(H5Dread(dset, ds.type == NumberType::kUInt64 ? H5T_NATIVE_UINT64 : H5T_NATIVE_INT64,
+                  H5S_ALL, H5S_ALL, H5P_DEFAULT, ds.integers.data()),
+          "cannot read " + what + " as integers");
+  }
   return ds;
 }
 
@@ -304,7 +313,12 @@ ControllerResult read_controller(hid_t group, const std::string& name, Visited& 
       if (cls == H5T_FLOAT || cls == H5T_INTEGER) {
         c.metrics.emplace_back(attr_name,
                                read_scalar_attribute<double>(attr.get(), H5T_NATIVE_DOUBLE, what));
-        if (cls == H5T_INTEGER) c.metric_types[attr_name] = number_type(type.get());
+        if (cls == H5T_INTEGER) {
+          const NumberType t = number_type(type.get());
+          c.metric_types[attr_name] = t;
+          c.exact_metrics[attr_name] = read_scalar_attribute<std::uint64_t>(
+              attr.get(), t == NumberType::kUInt64 ? H5T_NATIVE_UINT64 : H5T_NATIVE_INT64, what);
+        }
       }
     }
   }
@@ -398,6 +412,17 @@ ResultFile read_result_file(const std::string& path) {
       std::vector<std::string> followers;
       if (name == "monte_carlo") {
         out.monte_carlo = read_controller(obj.get(), name, visited);
+        for (const char* required : {kCompleted, kStatusText}) {
+          if (check(H5Aexists(obj.get(), required), "cannot read '/monte_carlo'") <= 0) {
+            throw Failure("'/monte_carlo': attribute " + squote(required) + " missing");
+          }
+        }
+        std::optional<std::int64_t> written;  // the root's monte_carlo_runs
+        if (check(H5Aexists(r, "monte_carlo_runs"), "cannot read the root attributes") > 0) {
+          written = read_scalar_attribute<std::int64_t>(r, "monte_carlo_runs", H5T_NATIVE_INT64, "/");
+          m.root_integers.emplace_back("monte_carlo_runs", *written);
+        }
+        check_monte_carlo_group(*out.monte_carlo, written);
         continue;
       }
       out.controllers.push_back(read_entry(obj.get(), name, visited, &followers));

@@ -103,6 +103,25 @@ std::vector<std::uint64_t> integer_words(const std::vector<double>& values,
   return words;
 }
 
+/// An integer dataset's exact values (Dataset::integers, e.g. seeds above 2^53): checked to be
+/// one per value, stored as they are.
+const std::uint64_t* exact_integers(const Dataset& ds, const std::string& what) {
+  if (ds.type == NumberType::kFloat64) throw Failure(what + ": exact integers for a float64 dataset");
+  if (ds.integers.size() != ds.values.size()) {
+    throw Failure(what + ": " + std::to_string(ds.integers.size()) + " exact integers for " +
+                  std::to_string(ds.values.size()) + " values");
+  }
+  return ds.integers.data();
+}
+
+/// The exact value of an integer metric (ControllerResult::exact_metrics), or nullptr.
+const std::uint64_t* exact_metric(const ControllerResult& result, const std::string& name,
+                                  NumberType type) {
+  if (type == NumberType::kFloat64) return nullptr;
+  const auto it = result.exact_metrics.find(name);
+  return it == result.exact_metrics.end() ? nullptr : &it->second;
+}
+
 /// Splits "leader/x" into {"leader", "x"}; rejects empty, "." and ".." components.
 std::vector<std::string> split_path(const std::string& path, const std::string& where) {
   std::vector<std::string> parts;
@@ -162,7 +181,9 @@ void write_dataset(WriteContext& ctx, ObjectId controller_group, const std::stri
 
   const std::string what = "cannot write dataset " + squote(where);
   const void* values = ds.values.data();
-  if (ds.type == NumberType::kInt64 || ds.type == NumberType::kUInt64) {
+  if (!ds.integers.empty()) {
+    values = exact_integers(ds, what);
+  } else if (ds.type == NumberType::kInt64 || ds.type == NumberType::kUInt64) {
     ctx.integer_values.push_back(ds.type == NumberType::kInt64
                                      ? integer_words<std::int64_t>(ds.values, what)
                                      : integer_words<std::uint64_t>(ds.values, what));
@@ -233,9 +254,13 @@ void write_controller(WriteContext& ctx, const ControllerResult& result) {
                     " is given twice");
     }
     const auto type = result.metric_types.find(metric.first);
-    add_number_attribute(image, group, metric.first,
-                         type == result.metric_types.end() ? NumberType::kFloat64 : type->second,
-                         metric.second, name);
+    const NumberType number =
+        type == result.metric_types.end() ? NumberType::kFloat64 : type->second;
+    if (const std::uint64_t* exact = exact_metric(result, metric.first, number)) {
+      image.add_number_attribute(group, metric.first, element_type(number), *exact);
+      continue;
+    }
+    add_number_attribute(image, group, metric.first, number, metric.second, name);
   }
   image.add_number_attribute(group, kCompleted, ElementType::kInt32, result.completed ? 1 : 0);
   image.add_string_attribute(group, kStatusText, result.status_text);

@@ -2,6 +2,7 @@
 // `vary:` map of scenario key paths to distributions, with its reader and printer.
 
 #include <limits>
+#include <map>
 
 #include "formation/io/scenario_fields.hpp"
 #include "formation/io/scenario_key_path.hpp"
@@ -18,7 +19,9 @@ namespace {
 /// "leader.path[1].turn_rate" -> the schema key it names (the one key-path parser,
 /// scenario_key_path.hpp); fails at `where` otherwise. Lists must be indexed (a draw is one
 /// value); the path must end at a value (not a section).
-void check_vary_key(const std::string& key, const Node& where, const std::string& path) {
+/// Returns the value's slot: the key path with every step by its table name (an angle key and
+/// its _deg twin alike) and indices as numbers, so two keys of one value are seen as such.
+std::string check_vary_key(const std::string& key, const Node& where, const std::string& path) {
   KeyPath parsed;
   if (auto problem = parse_key_path(key, parsed)) {
     fail(where.where, path, problem->expected + " (at " + problem->at + ")", problem->found);
@@ -26,7 +29,9 @@ void check_vary_key(const std::string& key, const Node& where, const std::string
   for (std::size_t i = 0; i < parsed.steps.size(); ++i) {
     const KeyPathStep& step = parsed.steps[i];
     const std::string& part = step.key->name;
-    if (part == "monte_carlo" || part == "include" || part == "name" || part == "controllers") {
+    // seed: run i flies seed first_seed + i (docs/monte-carlo.md), a drawn one would be ignored.
+    if (part == "monte_carlo" || part == "include" || part == "name" || part == "controllers" ||
+        part == "seed") {
       fail(where.where, path, "a key other than " + part, yaml::quote(key));
     }
     if (step.key->list_items != nullptr && !step.indexed) {
@@ -39,6 +44,12 @@ void check_vary_key(const std::string& key, const Node& where, const std::string
              parsed.text(parsed.steps.size()),
          yaml::quote(key));
   }
+  std::string slot;
+  for (const KeyPathStep& step : parsed.steps) {
+    slot += (slot.empty() ? "" : ".") + step.key->name;
+    if (step.indexed) slot += "[" + std::to_string(step.index) + "]";
+  }
+  return slot;
 }
 
 std::vector<double> read_bounds(const Node& node, const std::string& path) {
@@ -113,7 +124,8 @@ const Fields<MonteCarloSettings>& monte_carlo_fields() {
     Field<S> first_seed =
         special<S>("first_seed", "integer", "", "seed",
                    "in [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]",
-                   "seed of run 0; run i uses first_seed + i for everything random in it",
+                   "seed of run 0; run i uses first_seed + i (refused past 2^64 - 1) for "
+                   "everything random in it",
                    {"first_seed"});
     first_seed.read = [](const Node& node, const std::string& path, double, S& s) {
       s.first_seed = read_uint64(node, path);
@@ -125,14 +137,23 @@ const Fields<MonteCarloSettings>& monte_carlo_fields() {
     Field<S> vary = special<S>(
         "vary", "map of key path to distribution", "", "{} (none)",
         "{uniform: [lo, hi]}, [[lo_x, lo_y], [hi_x, hi_y]], {normal: [mean, sd]}, {choice: [...]}",
-        "scenario keys drawn anew for every run (follower.relative, leader.path[1].turn_rate)",
+        "scenario keys drawn anew for every run (follower.relative, leader.path[1].turn_rate); "
+        "not seed, each value once",
         {"vary"});
     vary.read = [](const Node& node, const std::string& path, double, S& s) {
       if (node.is_null()) return;
       if (!node.is_map()) fail(node.where, path, "a map of key paths", yaml::describe(node));
+      std::map<std::string, std::string> slots;  // slot -> the key that varies it
       for (const yaml::MapEntry& e : node.entries) {
         const std::string key_path = path + "." + e.key;
-        check_vary_key(e.key, e.value, key_path);
+        const std::string slot = check_vary_key(e.key, e.value, key_path);
+        if (const auto twin = slots.find(slot); twin != slots.end()) {
+          // Both would be drawn and only one flown: X and X_deg (or [1] and [01]) are one value.
+          fail(e.value.where, key_path,
+               "each value varied once (" + yaml::quote(twin->second) + " varies the same value)",
+               yaml::quote(e.key));
+        }
+        slots.emplace(slot, e.key);
         s.vary.push_back(read_vary_entry(e.key, e.value, key_path));
       }
     };

@@ -2,7 +2,9 @@
 // What a run produces, in a form the result writer stores without knowing the simulation:
 // named datasets with units and a description, and named scalar attributes
 // (docs/result-format.md). Values are held as double; counts, codes and seeds are stored as
-// integers (NumberType), exact since they are integers below 2^53.
+// integers (NumberType). A double holds an integer exactly only up to 2^53, so a seed (any
+// uint64) also comes as its exact integer (Dataset::integers, ControllerResult::exact_metrics),
+// which is what is stored and what is read back.
 
 #include <cstdint>
 #include <map>
@@ -25,6 +27,10 @@ struct Dataset {
   int cols = 1;
   std::string description{};  // one sentence, the attribute `description` (none when empty)
   NumberType type = NumberType::kFloat64;
+  /// An integer dataset's exact values (int64 as two's complement), one per entry of `values`
+  /// (which holds them rounded to double): stored instead of `values` when non-empty, and
+  /// filled by the reader for every integer dataset.
+  std::vector<std::uint64_t> integers{};
 };
 
 /// A named scalar attribute.
@@ -37,6 +43,10 @@ struct ControllerResult {
   std::vector<Attribute> metrics;  // attributes of the group, in a fixed order
   /// The metrics stored as other than float64 (counts), by name; absent names are float64.
   std::map<std::string, NumberType> metric_types;
+  /// Exact values of integer metrics (int64 as two's complement), by name: stored instead of
+  /// the double of `metrics` (a seed above 2^53), and filled by the reader for every integer
+  /// metric.
+  std::map<std::string, std::uint64_t> exact_metrics;
   std::vector<Dataset> datasets;
   /// Names of the solver status codes (index = code), stored as the attribute "status_names" of
   /// the group's "solver" subgroup.

@@ -2,7 +2,9 @@
 // Many paired runs in one process (docs/monte-carlo.md): run i's scenario (its own seed and
 // drawn values) flown by every controller, on `jobs` threads. Each worker takes the next run
 // index; results land at their index, so the output does not depend on `jobs` (timings aside).
-// Only the per-run summaries are kept, plus the full results of run 0.
+// Only the per-run summaries are kept, plus the full results of run 0; a run's scenario is made
+// when a worker takes it (never all at once), so memory does not grow with the run count beyond
+// the summaries.
 
 #include <atomic>
 #include <functional>
@@ -40,12 +42,23 @@ struct MonteCarloOutcome {
   std::vector<ControllerResult> run0;
   /// CPU time of the control steps (sum of solve_time_us of every step of every run).
   double control_step_cpu_s = 0.0;
+  /// Threads that flew the runs (the calling one included), and why fewer than asked started
+  /// (the system refused a thread: its message; empty when all started).
+  int threads = 0;
+  std::string thread_problem;
 };
 
-/// Flies runs[i] for every controller of runs[0] (single `follower:` form), on `jobs` >= 1
-/// threads. `stop` (may be null) ends it early: runs not finished are dropped, the prefix kept.
-/// `progress` (may be empty) is called with (runs finished, total) from the workers, serialised.
-MonteCarloOutcome run_monte_carlo(const std::vector<Scenario>& runs, int jobs,
+/// Run i's scenario; called once per run from the worker threads, concurrently.
+using RunScenario = std::function<Scenario(int run)>;
+
+/// Flies scenario_of(i), i in [0, runs), for each of `controllers` (single `follower:` form),
+/// on up to `jobs` >= 1 threads (at most `runs`); a thread the system cannot start leaves the
+/// runs to the others (said in thread_problem). `stop` (may be null) ends it early: runs not
+/// finished are dropped, the prefix kept. `progress` (may be empty) is called with (runs
+/// finished, total) from the workers, serialised. An exception of a worker (scenario_of's too)
+/// stops the others and is rethrown.
+MonteCarloOutcome run_monte_carlo(int runs, const std::vector<std::string>& controllers,
+                                  const RunScenario& scenario_of, int jobs,
                                   const std::atomic<bool>* stop,
                                   const std::function<void(int, int)>& progress);
 

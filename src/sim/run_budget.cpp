@@ -1,6 +1,7 @@
 #include "formation/sim/run_budget.hpp"
 
 #include <cstdio>
+#include <limits>
 
 namespace formation {
 namespace {
@@ -11,10 +12,8 @@ std::string gib(std::uint64_t bytes) {
   return buf;
 }
 
-}  // namespace
-
-std::uint64_t estimated_run_bytes(const Scenario& scenario) {
-  constexpr std::uint64_t kCopies = 4;
+/// One copy of every series of every controller's run, bytes.
+std::uint64_t series_bytes(const Scenario& scenario) {
   constexpr std::uint64_t kSeries = 26;  // datasets of one sample of a follower run
   const auto samples = static_cast<std::uint64_t>(scenario.num_steps()) + 1;
   const auto followers = static_cast<std::uint64_t>(scenario.followers.size());
@@ -23,9 +22,55 @@ std::uint64_t estimated_run_bytes(const Scenario& scenario) {
   for (const std::string& controller : scenario.controllers) {
     const std::uint64_t weights =
         controller == "mmpc" ? static_cast<std::uint64_t>(scenario.mpc.max_models) : 0;
-    total += samples * kCopies * 8 * (followers * (kSeries + weights) + pairs);
+    total += samples * 8 * (followers * (kSeries + weights) + pairs);
   }
   return total;
+}
+
+std::string bytes_text(std::uint64_t bytes) {
+  if (bytes < (std::uint64_t{1} << 20)) return std::to_string(bytes) + " bytes";
+  return gib(bytes);
+}
+
+}  // namespace
+
+std::uint64_t estimated_run_bytes(const Scenario& scenario) {
+  constexpr std::uint64_t kCopies = 4;
+  return kCopies * series_bytes(scenario);
+}
+
+std::uint64_t estimated_flight_bytes(const Scenario& scenario) {
+  constexpr std::uint64_t kCopies = 2;
+  return kCopies * series_bytes(scenario);
+}
+
+std::uint64_t estimated_summary_bytes(std::size_t controllers, std::size_t summary_metrics,
+                                      std::size_t varied_values) {
+  constexpr std::uint64_t kCopies = 3;
+  const std::uint64_t words = 1 + controllers * summary_metrics + varied_values + 1;
+  return kCopies * 8 * words + 1;
+}
+
+std::uint64_t MonteCarloBudget::total() const {
+  // Saturating: a product past 2^64 is over the limit anyway.
+  constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
+  const auto mul = [](std::uint64_t a, std::uint64_t b) {
+    return (b != 0 && a > kMax / b) ? kMax : a * b;
+  };
+  const auto add = [](std::uint64_t a, std::uint64_t b) { return a > kMax - b ? kMax : a + b; };
+  return add(add(run0_bytes, mul(static_cast<std::uint64_t>(jobs), flight_bytes)),
+             mul(runs, summary_bytes));
+}
+
+std::optional<std::string> MonteCarloBudget::problem() const {
+  const std::uint64_t bytes = total();
+  if (bytes <= kMaxEstimatedBytes) return std::nullopt;
+  return "expected a Monte Carlo run of at most " + gib(kMaxEstimatedBytes) +
+         " estimated memory, found about " + gib(bytes) + ": run 0 in full " +
+         bytes_text(run0_bytes) + " + " + std::to_string(jobs) + " jobs x " +
+         bytes_text(flight_bytes) + " per flight + " + std::to_string(runs) + " runs x " +
+         bytes_text(summary_bytes) + " of summaries (fewer runs, jobs or controllers, or a "
+         "shorter duration)";
 }
 
 std::optional<BudgetProblem> run_budget_problem(const Scenario& scenario) {

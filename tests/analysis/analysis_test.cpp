@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -327,6 +328,8 @@ TEST(Tolerance, OnlySolveTimesAreExcluded) {
   EXPECT_TRUE(is_excluded_metric("qp_time_mean_us"));
   EXPECT_FALSE(is_excluded_metric("qp_iterations_mean"));
   EXPECT_FALSE(is_excluded_metric("qp_failures"));
+  EXPECT_TRUE(is_excluded_dataset("smpc/solve_time_p50_us"));  // Monte Carlo per-run timing
+  EXPECT_FALSE(is_excluded_dataset("smpc/iae_m_s"));
 }
 
 ResultFile file_of(std::vector<ControllerResult> cs) {
@@ -476,6 +479,70 @@ TEST(DiffFollowers, AFormationEntryReadFromAFileHasOnlyItsOwnDatasets) {
   ASSERT_EQ(r.controllers[4].datasets.size(), 1u);
   EXPECT_EQ(r.controllers[4].datasets[0].name, "relative/x");
   EXPECT_EQ(r.controllers[4].datasets_compared, 3u);  // solve times excluded
+}
+
+/// A /monte_carlo group as the reader gives it: seeds 2^53 + first.. exact, one metric, one
+/// timing dataset.
+ControllerResult monte_carlo_group(std::uint64_t first_seed) {
+  ControllerResult g;
+  g.controller = "monte_carlo";
+  g.completed = true;
+  g.status_text = "ok";
+  const std::uint64_t base = std::uint64_t{1} << 53;
+  g.metrics = {{"first_seed", static_cast<double>(base + first_seed)}, {"iae_p_value", 0.25}};
+  g.metric_types["first_seed"] = NumberType::kUInt64;
+  g.exact_metrics["first_seed"] = base + first_seed;
+  Dataset seed{"seed", "", {}, 1, "", NumberType::kUInt64};
+  for (std::uint64_t i = 0; i < 3; ++i) {
+    seed.integers.push_back(base + first_seed + i);
+    seed.values.push_back(static_cast<double>(base + first_seed + i));
+  }
+  g.datasets = {seed, Dataset{"smpc/iae_m_s", "m s", {10.0, 11.0, 12.0}},
+                Dataset{"smpc/solve_time_p50_us", "us", {5.0, 6.0, 7.0}}};
+  return g;
+}
+
+TEST(DiffMonteCarlo, TheGroupIsComparedItsTimingsExcludedItsSeedsExactly) {
+  ResultFile a = file_of({controller("smpc", 100, 30)});
+  a.monte_carlo = monte_carlo_group(0);
+  ResultFile b = a;
+  b.monte_carlo->datasets[2].values[1] = 60.0;  // a per-run solve-time percentile
+  DiffReport r = diff_results(a, b, {});
+  EXPECT_FALSE(r.regression());
+  ASSERT_EQ(r.controllers.size(), 2u);
+  EXPECT_EQ(r.controllers[1].controller, "monte_carlo");
+  EXPECT_EQ(r.controllers[1].datasets_compared, 2u);  // seed, smpc/iae_m_s
+
+  b.monte_carlo->datasets[1].values[2] = 12.5;  // smpc/iae_m_s[2]
+  b.monte_carlo->metrics[1].second = 0.5;       // iae_p_value
+  r = diff_results(a, b, {});
+  EXPECT_TRUE(r.regression());
+  ASSERT_EQ(r.controllers[1].datasets.size(), 1u);
+  EXPECT_EQ(r.controllers[1].datasets[0].name, "smpc/iae_m_s");
+  EXPECT_EQ(r.controllers[1].datasets[0].index, 2u);
+  ASSERT_EQ(r.controllers[1].metrics.size(), 1u);
+  EXPECT_EQ(r.controllers[1].metrics[0].name, "iae_p_value");
+
+  // 2^53 and 2^53 + 1 are one double; the seeds differ all the same, whatever the tolerance.
+  b = a;
+  b.monte_carlo = monte_carlo_group(1);
+  ASSERT_EQ(b.monte_carlo->datasets[0].values[0], a.monte_carlo->datasets[0].values[0]);
+  r = diff_results(a, b, {1.0, 1e6, false});
+  EXPECT_TRUE(r.regression());
+  ASSERT_EQ(r.controllers[1].metrics.size(), 1u);
+  EXPECT_EQ(r.controllers[1].metrics[0].baseline_text, "9007199254740992");
+  EXPECT_EQ(r.controllers[1].metrics[0].candidate_text, "9007199254740993");
+  ASSERT_EQ(r.controllers[1].datasets.size(), 1u);
+  EXPECT_EQ(r.controllers[1].datasets[0].name, "seed");
+  EXPECT_EQ(r.controllers[1].datasets[0].differing_values, 3u);
+
+  // A group on one side only: missing is a regression, added is not.
+  b = a;
+  b.monte_carlo.reset();
+  EXPECT_EQ(diff_results(a, b, {}).only_in_baseline, std::vector<std::string>{"monte_carlo"});
+  EXPECT_TRUE(diff_results(a, b, {}).regression());
+  EXPECT_EQ(diff_results(b, a, {}).only_in_candidate, std::vector<std::string>{"monte_carlo"});
+  EXPECT_FALSE(diff_results(b, a, {}).regression());
 }
 
 }  // namespace

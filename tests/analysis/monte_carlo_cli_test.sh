@@ -136,7 +136,8 @@ expect_exit 0 "list item and choice varied" -- "$exe" run good_index.yaml -o goo
 expect_exit 0 "check prints the block" -- "$exe" check good_index.yaml
 expect_grep out.txt "\"leader.path[1].turn_rate\": {normal: [0.015, 0.001]}" "resolved YAML keeps vary"
 
-# SIGINT: the runs completed so far are written, marked; exit 130.
+# SIGINT: the runs completed so far are written beside the output (int.partial.h5), marked;
+# exit 130; int.h5 itself is never written.
 "$exe" run "$sc/paper_turn.yaml" --runs 3000 --jobs 2 -o int.h5 --quiet 2>int_err.txt &
 pid=$!
 sleep 3
@@ -146,12 +147,13 @@ rc=$?
 if [ $rc -eq 130 ]; then ok "SIGINT exit 130"; else bad "SIGINT exit $rc"; cat int_err.txt; fi
 expect_exit 0 "interrupted file marked" -- $py -c "
 import h5py
-f = h5py.File('int.h5'); mc = f['monte_carlo']; n = f.attrs['monte_carlo_runs']
+f = h5py.File('int.partial.h5'); mc = f['monte_carlo']; n = f.attrs['monte_carlo_runs']
 assert 0 < n < 3000, n
 assert mc.attrs['completed'] == 0 and mc.attrs['status_text'].startswith('interrupted'), mc.attrs['status_text']
 assert len(mc['seed']) == n and len(mc['smpc']['iae_m_s']) == n
 assert (mc['smpc']['completed'][()] == 1).all()"
-expect_exit 0 "compare reads the interrupted file" -- "$exe" compare int.h5
+if [ ! -e int.h5 ]; then ok "interrupted: nothing at -o"; else bad "interrupted: int.h5 written"; fi
+expect_exit 0 "compare reads the interrupted file" -- "$exe" compare int.partial.h5
 expect_grep out.txt "interrupted" "compare says it was interrupted"
 
 echo "monte carlo cli: $passed passed, $failed failed"

@@ -949,5 +949,61 @@ TEST_F(ResultFileTest, ReadingAMissingOrForeignFileIsAnInputError) {
                                                   "'formation-sim/'...)")));
 }
 
+// ---------------------------------------------------------------------------------------------
+// Exact integers: a seed is any uint64, above 2^53 no double holds it.
+
+TEST_F(ResultFileTest, IntegersAboveTwoToThe53AreStoredAndReadExactly) {
+  const std::uint64_t max = ~std::uint64_t{0};
+  const std::uint64_t above = (std::uint64_t{1} << 53) + 1;
+  ControllerResult g;
+  g.controller = "seeds";
+  g.completed = true;
+  g.status_text = "ok";
+  g.metrics = {{"first_seed", static_cast<double>(max)}};
+  g.metric_types["first_seed"] = NumberType::kUInt64;
+  g.exact_metrics["first_seed"] = max;
+  Dataset d{"seed", "", {}, 1, "Seeds.", NumberType::kUInt64};
+  d.integers = {above, above + 1, max};
+  for (std::uint64_t v : d.integers) d.values.push_back(static_cast<double>(v));
+  g.datasets.push_back(d);
+  Dataset time{"time", "s", {0.0, 1.0, 2.0}};
+  g.datasets.push_back(time);
+  RunMetadata meta = sample_metadata();
+  meta.seed = max;
+  const std::string file = path("seeds.h5");
+  write_result_file(file, meta, {g});
+
+  const ResultFile back = read_result_file(file);
+  EXPECT_EQ(back.metadata.seed, max);
+  ASSERT_EQ(back.controllers.size(), 1u);
+  const ControllerResult& r = back.controllers[0];
+  EXPECT_EQ(r.exact_metrics.at("first_seed"), max);
+  EXPECT_EQ(r.metric_types.at("first_seed"), NumberType::kUInt64);
+  ASSERT_EQ(r.datasets[0].path, "seed");
+  EXPECT_EQ(r.datasets[0].integers, d.integers);
+  // h5dump, an independent reader, prints the stored integers in decimal.
+  if (!on_path("h5dump")) GTEST_SKIP() << "h5dump is not on PATH";
+  std::string out;
+  ASSERT_EQ(run("h5dump -d /seeds/seed -a /seeds/first_seed '" + file + "'", out, path("dump.txt")), 0)
+      << out;
+  EXPECT_THAT(out, HasSubstr("9007199254740993, 9007199254740994, 18446744073709551615"));
+  EXPECT_THAT(out, HasSubstr("(0): 18446744073709551615"));
+}
+
+TEST_F(ResultFileTest, ExactIntegersMustMatchTheValues) {
+  ControllerResult g;
+  g.controller = "seeds";
+  g.completed = true;
+  Dataset d{"seed", "", {1.0, 2.0}, 1, "", NumberType::kUInt64};
+  d.integers = {1};  // one for two values
+  g.datasets = {d, Dataset{"time", "s", {0.0, 1.0}}};
+  try {
+    write_result_file(path("bad.h5"), sample_metadata(), {g});
+    FAIL() << "written";
+  } catch (const IoError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("1 exact integers for 2 values"));
+  }
+}
+
 }  // namespace
 }  // namespace formation

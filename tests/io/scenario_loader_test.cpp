@@ -836,5 +836,28 @@ TEST(ScenarioLoaderErrors, SetMayFillRequiredKeys) {
   EXPECT_EQ(s.target_m, Eigen::Vector2d(-5, 0));
 }
 
+// What a run could not fly as drawn, and one value drawn twice, are refused where written.
+TEST(ScenarioLoaderErrors, VaryRefusesTheSeedAndAValueVariedTwice) {
+  const std::string head = std::string(kWithLists) + "monte_carlo:\n  runs: 2\n  vary:\n";
+  EXPECT_EQ(LoadError(head + "    seed: {choice: [1, 2]}\n"),
+            "test.yaml:14:11: monte_carlo.vary.seed: expected a key other than seed, found "
+            "\"seed\"");
+  const std::string twin = LoadError(head + "    follower.heading: {normal: [0, 0.1]}\n" +
+                                     "    follower.heading_deg: {normal: [0, 5]}\n");
+  EXPECT_NE(twin.find("monte_carlo.vary.follower.heading_deg: expected each value varied once "
+                      "(\"follower.heading\" varies the same value), found "
+                      "\"follower.heading_deg\""),
+            std::string::npos)
+      << twin;
+  const std::string index = LoadError(head + "    \"leader.path[1].turn_rate\": {uniform: [0, 1]}\n" +
+                                      "    \"leader.path[001].turn_rate\": {uniform: [0, 1]}\n");
+  EXPECT_NE(index.find("(\"leader.path[1].turn_rate\" varies the same value)"), std::string::npos)
+      << index;
+  // Different items of one list, and a key beside its neighbour, are two values.
+  EXPECT_NO_THROW(Load(head + "    \"leader.path[0].turn_rate\": {uniform: [0, 0.01]}\n" +
+                       "    \"leader.path[1].turn_rate\": {uniform: [0, 0.01]}\n" +
+                       "    follower.heading_deg: {normal: [0, 5]}\n"));
+}
+
 }  // namespace
 }  // namespace formation
