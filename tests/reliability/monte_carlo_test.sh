@@ -7,7 +7,8 @@
 # 2. an interrupted Monte Carlo never replaces a complete file: NAME.partial.h5 beside it;
 # 3. memory: a --runs whose summaries alone pass 4 GiB refused at once with the estimate, and
 #    long flights on several jobs refused though each passes the single-run limit;
-# 4. a huge --jobs runs on at most the cores, the file as with --jobs 1;
+# 4. a huge --jobs runs on at most the cores, the file as with --jobs 1; a thread the system
+#    refuses (RLIMIT_NPROC, root only) leaves its runs to the others;
 # 5. vary: seed refused, a key and its _deg twin refused, check as strict as run;
 # 6. hostile /monte_carlo groups (hostile_mc_h5.py): compare, compare --expect and diff exit 2
 #    naming the dataset or attribute;
@@ -124,6 +125,19 @@ expect_exit 0 "--jobs 1" -- "${mc[@]}" --runs 3 --jobs 1 -o jobs_1.h5
 expect_exit 0 "--jobs 10^6 writes what --jobs 1 writes" -- "$exe" diff --rtol 0 --atol 0 \
   jobs_1.h5 jobs_huge.h5
 expect_grep out.txt "monte_carlo: equal" "diff looked at /monte_carlo"
+
+# A thread the system refuses (root only: another user with at most 1 process): the runs go on
+# the threads that started, said on stderr, the file as with --jobs 1.
+if [[ $(id -u) -eq 0 && $(nproc) -ge 2 ]] && command -v setpriv >/dev/null && command -v prlimit >/dev/null; then
+  mkdir nobody && chmod 711 "$work" && chmod 777 nobody && cp s.yaml nobody/
+  expect_exit 0 "a thread refused" -- setpriv --reuid 65534 --regid 65534 --clear-groups \
+    timeout 60 prlimit --nproc=1 "$exe" run nobody/s.yaml --quiet --runs 3 --jobs 2 -o nobody/one.h5
+  expect_grep err.txt "formation-sim: --jobs: only 1 of 2 threads could start" "a thread refused: said"
+  expect_exit 0 "a thread refused: the file as with --jobs 1" -- "$exe" diff --rtol 0 --atol 0 \
+    jobs_1.h5 nobody/one.h5
+else
+  echo "skipped: a thread refused (needs root, 2 cores, setpriv and prlimit)"
+fi
 
 # 5. vary: what cannot vary, twins, and check as strict as run.
 vary() {  # vary NAME KEY: DIST...: a scenario with that vary block
