@@ -6,15 +6,13 @@
 #include <cstdlib>
 #include <iostream>
 #include <chrono>
-#include <thread>
 
 #include "formation/analysis/monte_carlo_compare.hpp"
 #include "formation/io/result_file.hpp"
-#include "formation/io/scenario_variation.hpp"
+#include "formation/scenario/variation.hpp"
 #include "formation/io/summary_csv.hpp"
 #include "progress.hpp"
 #include "signals.hpp"
-#include "formation/sim/convexity_check.hpp"
 #include "formation/sim/monte_carlo.hpp"
 #include "formation/sim/result_datasets.hpp"
 #include "monte_carlo_plan.hpp"
@@ -149,23 +147,26 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
                                             outcome.values[c][m]));
     }
   }
-  for (std::size_t v = 0; v < mc.vary.size(); ++v) {
-    const VaryEntry& entry = mc.vary[v];
-    Dataset d = make_dataset(ResultGroup::kMonteCarlo, "varied/" + entry.key, {},
-                             entry.dimension() == 2 ? 2 : 1);
-    for (int i = 0; i < n; ++i) {
-      // Drawn again for the runs written (cheap; nothing per run was kept while they flew).
-      const VaryDraw draw =
-          draw_variation(mc.vary, first_seed + static_cast<std::uint64_t>(i))[v];
-      if (entry.dimension() == 2) {
-        d.values.push_back(draw.values[0]);
-        d.values.push_back(draw.values[1]);
+  // The drawn values, drawn again for the runs written (cheap; nothing per run was kept while
+  // they flew).
+  std::vector<Dataset> varied;
+  for (const VaryEntry& entry : mc.vary) {
+    varied.push_back(make_dataset(ResultGroup::kMonteCarlo, "varied/" + entry.key, {},
+                                  entry.dimension() == 2 ? 2 : 1));
+  }
+  for (int i = 0; i < n && !mc.vary.empty(); ++i) {
+    const std::vector<VaryDraw> draws =
+        draw_variation(mc.vary, first_seed + static_cast<std::uint64_t>(i));
+    for (std::size_t v = 0; v < mc.vary.size(); ++v) {
+      if (mc.vary[v].dimension() == 2) {
+        varied[v].values.push_back(draws[v].values[0]);
+        varied[v].values.push_back(draws[v].values[1]);
       } else {
-        d.values.push_back(varied_value(entry, draw));
+        varied[v].values.push_back(varied_value(mc.vary[v], draws[v]));
       }
     }
-    group.datasets.push_back(std::move(d));
   }
+  for (Dataset& d : varied) group.datasets.push_back(std::move(d));
 
   const bool paired = has(outcome.controllers, "smpc") && has(outcome.controllers, "mmpc") && n > 0;
   MonteCarloComparison cmp;
