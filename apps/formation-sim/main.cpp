@@ -45,8 +45,9 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_option("--runs", run.runs, "Monte Carlo: paired runs (docs/monte-carlo.md)");
   // Taken as text and parsed here: an integer in [0, 2^64 - 1] or an input error (exit 2).
   std::string first_seed_text;
-  run_cmd->add_option("--first-seed", first_seed_text, "Monte Carlo: seed of run 0 (default seed)");
-  run_cmd->add_option("--jobs", run.jobs, "Monte Carlo: threads (default: the number of cores)")
+  run_cmd->add_option("--first-seed", first_seed_text, "Monte Carlo: seed of run 0 (default seed)")
+      ->type_name("UINT64");
+  run_cmd->add_option("--jobs", run.jobs, "Monte Carlo: threads (default and at most: the number of cores)")
       ->check(CLI::NonNegativeNumber);
 
   std::string check_path;
