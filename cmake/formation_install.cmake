@@ -34,13 +34,10 @@ foreach(layer IN LISTS formation_layers)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/formation/${layer})
 endforeach()
 
-# The libraries are static (the default): a consumer links their private dependencies too, so
-# the two wrappers of yaml-cpp and HDF5 (the archives with FORMATION_STATIC_DEPS, else the
-# packages' targets; HDF5 by its library paths) are exported beside them, and the package config
-# finds what they name.
-set_target_properties(formation_yaml_cpp PROPERTIES EXPORT_NAME deps_yaml_cpp)
-set_target_properties(formation_hdf5 PROPERTIES EXPORT_NAME deps_hdf5)
-install(TARGETS ${formation_libraries} formation_all formation_yaml_cpp formation_hdf5
+# The libraries are static (CMake's default), so a consumer links their private dependencies
+# too: the exported targets name them by their packages' targets (yaml-cpp, hdf5::hdf5,
+# NLopt::nlopt), which the package config finds with find_dependency.
+install(TARGETS ${formation_libraries} formation_all
         EXPORT formationTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -48,11 +45,6 @@ install(TARGETS ${formation_libraries} formation_all formation_yaml_cpp formatio
 install(TARGETS formation-sim EXPORT formationTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT formationTargets NAMESPACE formation:: DESTINATION ${formation_cmake_dir})
 
-# What the package config must find for those targets.
-set(FORMATION_FIND_YAML_CPP OFF)
-if(NOT formation_yaml_static)
-  set(FORMATION_FIND_YAML_CPP ON)
-endif()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/formationConfig.cmake.in
     ${PROJECT_BINARY_DIR}/formationConfig.cmake
     INSTALL_DESTINATION ${formation_cmake_dir}
@@ -77,5 +69,6 @@ install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot.py ${PROJECT_SOURCE_DIR}/scr
 # The Python reader the plot scripts import, where there is one (python/ beside scripts/).
 if(EXISTS ${PROJECT_SOURCE_DIR}/python)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/python DESTINATION ${formation_data_dir}
-          PATTERN __pycache__ EXCLUDE PATTERN "*.pyc" EXCLUDE)
+          PATTERN __pycache__ EXCLUDE PATTERN "*.pyc" EXCLUDE
+          PATTERN build EXCLUDE PATTERN "*.egg-info" EXCLUDE)  # what `pip install ./python` leaves
 endif()

@@ -1,7 +1,7 @@
 # Two programs built against an installed formation-sim (docs/library.md, examples/README.md):
 #   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=<prefix> && cmake --build build-examples
 cmake_minimum_required(VERSION 3.18)
-project(formation_examples LANGUAGES CXX)
+project(formation_examples LANGUAGES C CXX)  # C: for FindHDF5, see docs/library.md
 
 find_package(formation 0.1 CONFIG REQUIRED)
 

@@ -8,5 +8,5 @@ target_link_options(fuzz_scenario_loader PRIVATE -fsanitize=fuzzer)
 # libFuzzer target on the result reader (compare, diff): hostile but well-formed HDF5 built from
 # the fuzz bytes through the HDF5 API (fuzz_result_reader.cpp).
 add_executable(fuzz_result_reader fuzz_result_reader.cpp)
-target_link_libraries(fuzz_result_reader PRIVATE formation::results_io formation_hdf5 formation_warnings)
+target_link_libraries(fuzz_result_reader PRIVATE formation::results_io hdf5::hdf5 formation_warnings)
 target_link_options(fuzz_result_reader PRIVATE -fsanitize=fuzzer)

@@ -24,11 +24,9 @@ target_compile_features(formation-qp-count PRIVATE cxx_std_17)
 
 # formation-phases: the phases of one `formation-sim run` (parse, simulate, metrics, export,
 # write) timed in one process, for scripts/process_breakdown.sh.
-# It starts as formation-sim does (apps/formation-sim/heap_pages.cpp: the heap on huge pages).
-add_executable(formation-phases process_phases.cpp ../formation-sim/heap_pages.cpp)
+add_executable(formation-phases process_phases.cpp)
 target_link_libraries(formation-phases PRIVATE formation::sim formation::scenario_io
                       formation::results_io formation_warnings)
-target_include_directories(formation-phases PRIVATE ${PROJECT_SOURCE_DIR}/apps/formation-sim)
 target_compile_features(formation-phases PRIVATE cxx_std_17)
 
 # formation-daqp-bench: our solver against DAQP on the same instances (docs/performance.md). Only

@@ -1,12 +1,13 @@
 // formation-phases: the phases of `formation-sim run SCENARIO -o OUT` timed in one process, for
 // the process breakdown of docs/performance.md (scripts/process_breakdown.sh):
 //
-//   formation-phases SCENARIO OUT.h5 [REPEATS]
+//   formation-phases SCENARIO OUT.h5 [REPEATS [COMPRESSION_LEVEL]]
 //
 // prints, per phase (parse: load + convexity check; simulate: every controller's closed loop;
 // metrics; export: the datasets of the file; write: the HDF5 file), the wall time of the first
 // pass (what one formation-sim process pays, caches cold) and the median of REPEATS more passes
-// (default 20), in microseconds, as "phase first_us median_us" lines.
+// (default 20), in microseconds, as "phase first_us median_us" lines. COMPRESSION_LEVEL is
+// `run --compression` (default: run's default).
 
 #include <algorithm>
 #include <chrono>
@@ -21,7 +22,6 @@
 #include "formation/sim/convexity_check.hpp"
 #include "formation/sim/metrics.hpp"
 #include "formation/sim/result_export.hpp"
-#include "heap_pages.hpp"
 
 namespace {
 
@@ -35,7 +35,8 @@ constexpr int kPhases = 5;
 const char* const kNames[kPhases] = {"parse", "simulate", "metrics", "export", "write"};
 
 // One pass of run_command's work; fills the five phase times.
-void one_pass(const std::string& path, const std::string& out, double* t) {
+void one_pass(const std::string& path, const std::string& out,
+              const formation::ResultStorage& storage, double* t) {
   using namespace formation;
   auto t0 = Clock::now();
   const LoadedScenario loaded = load_scenario(path);
@@ -75,25 +76,26 @@ void one_pass(const std::string& path, const std::string& out, double* t) {
   metadata.seed = scenario.seed;
   metadata.dt_s = scenario.dt_s;
   t0 = Clock::now();
-  write_result_file(out, metadata, results);
+  write_result_file(out, metadata, results, storage);
   t[4] = us_since(t0);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  formation::prefer_huge_page_heap();  // as formation-sim's main
   if (argc < 3) {
-    std::fprintf(stderr, "usage: formation-phases SCENARIO OUT.h5 [REPEATS]\n");
+    std::fprintf(stderr, "usage: formation-phases SCENARIO OUT.h5 [REPEATS [COMPRESSION_LEVEL]]\n");
     return 2;
   }
   const int repeats = argc > 3 ? std::max(1, std::atoi(argv[3])) : 20;
+  formation::ResultStorage storage;
+  if (argc > 4) storage.compression_level = std::atoi(argv[4]);
   double first[kPhases];
-  one_pass(argv[1], argv[2], first);
+  one_pass(argv[1], argv[2], storage, first);
   std::vector<std::vector<double>> more(kPhases);
   for (int r = 0; r < repeats; ++r) {
     double t[kPhases];
-    one_pass(argv[1], argv[2], t);
+    one_pass(argv[1], argv[2], storage, t);
     for (int p = 0; p < kPhases; ++p) more[p].push_back(t[p]);
   }
   for (int p = 0; p < kPhases; ++p) {

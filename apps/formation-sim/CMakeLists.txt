@@ -3,8 +3,6 @@ add_executable(formation-sim
     # run, check and schema: the entry point, the run command (its output path checks, the stdout
     # check, terminal-safe text), the summary table, the version strings, the key table
     main.cpp
-    heap_pages.cpp
-    hdf5_exit.cpp
     run_command.cpp
     output_path.cpp
     stdout_check.cpp
@@ -29,7 +27,7 @@ target_compile_definitions(formation-sim PRIVATE
     FORMATION_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
 # NLopt, HDF5 and Eigen are here for version.cpp, which takes the libraries' versions
 # (nlopt_version, HDF5's and Eigen's macros) for --version and the result file's
-# `dependencies` attribute, and HDF5 for hdf5_exit.cpp.
+# `dependencies` attribute.
 target_link_libraries(formation-sim PRIVATE
     formation::sim formation::scenario_io formation::results_io formation::analysis
-    CLI11::CLI11 NLopt::nlopt formation_hdf5 Eigen3::Eigen formation_warnings)
+    CLI11::CLI11 NLopt::nlopt hdf5::hdf5 Eigen3::Eigen Threads::Threads formation_warnings)

@@ -2,13 +2,10 @@
 // Usage: `formation-sim --help`; scenario keys: `formation-sim schema` (docs/scenario-format.md).
 
 #include <CLI/CLI.hpp>
-#include <cstring>
 #include <iostream>
 
 #include "analysis_commands.hpp"
 #include "command_line.hpp"
-#include "hdf5_exit.hpp"
-#include "heap_pages.hpp"
 #include "help_command.hpp"
 #include "run_command.hpp"
 #include "schema_command.hpp"
@@ -44,6 +41,11 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_option("--first-seed", run.first_seed, "Monte Carlo: seed of run 0 (default seed)");
   run_cmd->add_option("--jobs", run.jobs, "Monte Carlo: threads (default: the number of cores)")
       ->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--compression", run.storage.compression_level,
+                      "deflate level 0-9 of datasets of 64 KiB or more (default " +
+                          std::to_string(formation::ResultStorage::kDefaultCompressionLevel) +
+                          "; 0: none)")
+      ->check(CLI::Range(0, 9));
 
   std::string check_path;
   std::vector<std::string> check_overrides;
@@ -103,15 +105,4 @@ int dispatch(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // `formation-sim --version` alone prints one line, before the heap is set up and the
-  // command-line parser is built: together they are most of what such a process would do
-  // (docs/performance.md, "The process"). Any other use of --version goes through the parser.
-  if (argc == 2 && std::strcmp(argv[1], "--version") == 0) {
-    std::cout << formation::version_string() << '\n';
-    return formation::finish_stdout(0);
-  }
-  formation::prefer_huge_page_heap();
-  formation::skip_hdf5_cleanup_at_exit();
-  return formation::finish_stdout(dispatch(argc, argv));
-}
+int main(int argc, char** argv) { return formation::finish_stdout(dispatch(argc, argv)); }

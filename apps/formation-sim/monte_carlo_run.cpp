@@ -160,7 +160,7 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
     group.metrics.emplace_back("iae_p_value", iae.p_value);
   }
   try {
-    write_result_file(output, metadata, results);
+    write_result_file(output, metadata, results, options.storage);
     if (!options.summary_csv_path.empty() && stop_signal == 0) {
       std::vector<std::pair<std::string, std::string>> sets;
       for (const std::string& o : options.overrides) {

@@ -186,7 +186,7 @@ int run_command(const RunOptions& options) {
   const RunMetadata metadata = run_metadata(loaded, scenario.seed, options.command_line);
   try {
     raise_injected_write_signal();
-    write_result_file(output, metadata, results);
+    write_result_file(output, metadata, results, options.storage);
     // An interrupted run adds no summary row: a sweep must not take it for a finished point.
     if (!options.summary_csv_path.empty() && stop_signal == 0) {
       const std::vector<std::pair<std::string, std::string>> sets = set_pairs(options.overrides);

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "formation/io/result_file.hpp"
+
 namespace formation {
 
 struct RunOptions {
@@ -23,6 +25,7 @@ struct RunOptions {
   std::optional<int> runs;
   std::optional<std::uint64_t> first_seed;
   int jobs = 0;  // 0: the number of cores
+  ResultStorage storage;  // --compression (docs/result-format.md, "Storage")
   std::string command_line;  // argv, shell-quoted: the result file's attribute command_line
 };
 

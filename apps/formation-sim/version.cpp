@@ -19,11 +19,8 @@ std::string version_string() {
 std::string dependency_versions() {
   int nlopt_major = 0, nlopt_minor = 0, nlopt_bugfix = 0;
   nlopt_version(&nlopt_major, &nlopt_minor, &nlopt_bugfix);
-  // HDF5's version from its headers: asking the library (H5get_libversion) would start it, a
-  // millisecond a run spends for nothing else, since a run only writes its file (without
-  // HDF5). HDF5 stops a process whose library differs from the headers it was built with.
-  const unsigned h5_major = H5_VERS_MAJOR, h5_minor = H5_VERS_MINOR,
-                 h5_release = H5_VERS_RELEASE;
+  unsigned h5_major = 0, h5_minor = 0, h5_release = 0;
+  H5get_libversion(&h5_major, &h5_minor, &h5_release);
   std::ostringstream s;
   s << "Eigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION
     << "; NLopt " << nlopt_major << "." << nlopt_minor << "." << nlopt_bugfix << "; yaml-cpp "

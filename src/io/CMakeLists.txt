@@ -12,17 +12,16 @@ formation_add_library(scenario_io
           scenario_reader.cpp scenario_loader.cpp scenario_printer.cpp safe_read.cpp
           scenario_monte_carlo.cpp scenario_variation.cpp scenario_key_path.cpp
   PUBLIC formation::scenario
-  PRIVATE formation_yaml_cpp)
+  PRIVATE yaml-cpp)
 
 # formation_results_io (formation::results_io): the HDF5 result file (docs/result-format.md;
-# result_writer on the private encoder hdf5_image, result_reader on HDF5's C API through the
-# private hdf5_handles) and the --summary-csv appender (summary_csv), both replacing their file
-# atomically (atomic_file).
-# Its headers include scenario/run_result.hpp; HDF5 appears in result_reader.cpp and the private
-# io/hdf5_handles.hpp only (not installed).
+# result_writer and result_reader on HDF5's C API through the private hdf5_handles) and the
+# --summary-csv appender (summary_csv), both replacing their file atomically (atomic_file).
+# Its headers include scenario/run_result.hpp; HDF5 appears in result_writer.cpp,
+# result_reader.cpp and the private io/hdf5_handles.hpp only (not installed).
 formation_add_library(results_io
-  SOURCES hdf5_image.cpp hdf5_handles.cpp result_writer.cpp result_reader.cpp summary_csv.cpp
+  SOURCES hdf5_handles.cpp result_writer.cpp result_reader.cpp summary_csv.cpp
           atomic_file.cpp
   PUBLIC formation::scenario
-  PRIVATE formation_hdf5
-  PRIVATE_HEADERS hdf5_handles.hpp hdf5_image.hpp result_failure.hpp)
+  PRIVATE hdf5::hdf5
+  PRIVATE_HEADERS hdf5_handles.hpp)

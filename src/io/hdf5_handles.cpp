@@ -29,6 +29,17 @@ QuietHdf5Errors::QuietHdf5Errors() {
 
 QuietHdf5Errors::~QuietHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
 
+Hid vlen_utf8_string_type() {
+  Hid type = checked(H5Tcopy(H5T_C_S1), H5Tclose, "cannot create a string type");
+  check(H5Tset_size(type.get(), H5T_VARIABLE), "cannot create a string type");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "cannot create a string type");
+  return type;
+}
+
+Hid scalar_space() {
+  return checked(H5Screate(H5S_SCALAR), H5Sclose, "cannot create a dataspace");
+}
+
 bool link_exists(hid_t loc, const std::string& name, const std::string& where) {
   return check(H5Lexists(loc, name.c_str(), H5P_DEFAULT),
                "cannot look up " + squote(where)) > 0;

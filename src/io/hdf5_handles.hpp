@@ -1,17 +1,26 @@
 #pragma once
-// Small RAII wrappers and helpers around HDF5's C API (1.10), for the result reader. Private to
-// src/io: no public header includes it.
+// Small RAII wrappers and helpers around HDF5's C API (1.10), shared by the result writer and
+// reader, and their internal failure. Private to src/io: no public header includes it.
 
 #include <hdf5.h>
 
 #include <mutex>
+#include <stdexcept>
 #include <string>
-
-#include "formation/io/result_failure.hpp"
 
 namespace formation::h5 {
 
-/// Serializes every HDF5 call of the result reader (the library may be built without
+/// Internal failure; the writer's and reader's public functions turn it into IoError or
+/// InputError with the file's path.
+class Failure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// 'name', for messages.
+inline std::string squote(const std::string& s) { return "'" + s + "'"; }
+
+/// Serializes every HDF5 call of the result writer and reader (the library may be built without
 /// thread safety).
 std::mutex& hdf5_mutex();
 
@@ -82,6 +91,12 @@ class QuietHdf5Errors {
   H5E_auto2_t func_ = nullptr;
   void* data_ = nullptr;
 };
+
+/// A variable-length UTF-8 string type.
+Hid vlen_utf8_string_type();
+
+/// A scalar dataspace.
+Hid scalar_space();
 
 /// Whether `loc` has a link `name`; `where` names it for errors.
 bool link_exists(hid_t loc, const std::string& name, const std::string& where);

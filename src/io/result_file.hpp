@@ -19,8 +19,21 @@ namespace formation {
 /// a member "f1"). Each part is non-empty and neither "." nor ".."; at most one '/'. The `solver`
 /// subgroup with the attribute `status_names` is written only when status_names is non-empty
 /// (formation entries have none).
+/// How write_result_file stores datasets (docs/result-format.md, "Storage"): a dataset of at
+/// least kMinCompressedBytes is chunked and compressed (shuffle + deflate at
+/// `compression_level`), smaller ones are contiguous; level 0 makes every dataset contiguous.
+/// The stored values are the same either way.
+struct ResultStorage {
+  static constexpr unsigned long long kMinCompressedBytes = 64 * 1024;
+  static constexpr int kDefaultCompressionLevel = 4;  // h5py's default gzip level
+  int compression_level = kDefaultCompressionLevel;
+  /// Throws InputError unless 0 <= compression_level <= 9.
+  void validate() const;
+};
+
 void write_result_file(const std::string& path, const RunMetadata& metadata,
-                       const std::vector<ControllerResult>& controllers);
+                       const std::vector<ControllerResult>& controllers,
+                       const ResultStorage& storage = {});
 
 /// Throws IoError (with the message write_result_file would give) when a result file could not
 /// be created at `path`: its folder does not exist or is not writable, or `path` is a folder.

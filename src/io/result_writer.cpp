@@ -1,47 +1,112 @@
 #include "formation/io/result_file.hpp"
 
-// The result writer: the file's bytes are encoded in memory (io/hdf5_image.hpp, without the
-// HDF5 library), then written with POSIX calls into a temporary file renamed into place
-// (io/atomic_file.hpp). The layout is described in io/result_layout.hpp.
+// The result writer, on HDF5's C API: the whole file is built in memory (HDF5's core driver),
+// then written with POSIX calls into a temporary file that is flushed and renamed into place
+// (io/atomic_file.hpp). The layout is described in io/result_layout.hpp; large datasets are
+// chunked and compressed (ResultStorage, docs/result-format.md "Storage").
+
+#include <hdf5.h>
 
 #include <fcntl.h>
-#include <sys/uio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <deque>
-#include <map>
+#include <mutex>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "formation/io/atomic_file.hpp"
-#include "formation/io/hdf5_image.hpp"
-#include "formation/io/result_failure.hpp"
+#include "formation/io/hdf5_handles.hpp"
 #include "formation/io/result_layout.hpp"
 
 namespace formation {
 namespace {
 
-using namespace h5;  // the encoder and the layout names
-using ObjectId = Hdf5Image::ObjectId;
+using namespace h5;  // the private HDF5 helpers and layout names (io/hdf5_handles.hpp)
 
-/// What the encoder refers to while the file is built: the image, and the integer datasets'
-/// values converted to 64-bit words (the float64 datasets are referred to where they are).
+/// Creation properties shared by groups (and the root, through the file creation list): track
+/// link and attribute creation order; no modification times.
+void set_group_properties(hid_t plist) {
+  const unsigned order = H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED;
+  check(H5Pset_link_creation_order(plist, order), "cannot set link creation order");
+  check(H5Pset_attr_creation_order(plist, order), "cannot set attribute creation order");
+  check(H5Pset_obj_track_times(plist, 0), "cannot disable object time tracking");
+}
+
 struct WriteContext {
-  Hdf5Image image;
-  std::deque<std::vector<std::uint64_t>> integer_values;
+  Hid gcpl;
+  Hid dcpl;  // contiguous datasets
+  Hid string_type;
+  ResultStorage storage;
 };
 
-std::uint64_t double_bits(double value) {
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &value, sizeof bits);
-  return bits;
+/// The creation properties of a dataset of `rows` x `cols` 8-byte values: ctx.dcpl, or, for a
+/// dataset of at least ResultStorage::kMinCompressedBytes when compression is on, chunks of about
+/// kChunkBytes (whole rows) with the shuffle and deflate filters, which every HDF5 reader
+/// (h5py, MATLAB's h5read, h5dump) decodes without a plugin.
+Hid dataset_properties(const WriteContext& ctx, hsize_t rows, hsize_t cols, int rank,
+                       const std::string& what) {
+  const hsize_t bytes = rows * cols * 8;
+  if (ctx.storage.compression_level == 0 || bytes < ResultStorage::kMinCompressedBytes) {
+    return Hid(check(H5Pcopy(ctx.dcpl.get()), what), H5Pclose);
+  }
+  constexpr hsize_t kChunkBytes = 64 * 1024;
+  const hsize_t chunk_rows = std::max<hsize_t>(1, std::min(rows, kChunkBytes / (8 * cols)));
+  const hsize_t chunk[2] = {chunk_rows, cols};
+  Hid dcpl = checked(H5Pcopy(ctx.dcpl.get()), H5Pclose, what);
+  check(H5Pset_chunk(dcpl.get(), rank, chunk), what);
+  check(H5Pset_shuffle(dcpl.get()), what);
+  check(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(ctx.storage.compression_level)), what);
+  return dcpl;
+}
+
+void write_string_attribute(hid_t loc, const std::string& name, const std::string& value,
+                            const WriteContext& ctx, const std::string& where) {
+  const std::string what = "cannot write attribute " + squote(name) + " of " + squote(where);
+  Hid space = scalar_space();
+  Hid attr = checked(H5Acreate2(loc, name.c_str(), ctx.string_type.get(), space.get(),
+                                H5P_DEFAULT, H5P_DEFAULT),
+                     H5Aclose, what);
+  const char* data = value.c_str();
+  check(H5Awrite(attr.get(), ctx.string_type.get(), &data), what);
+  attr.close(what);
+}
+
+void write_string_array_attribute(hid_t loc, const std::string& name,
+                                  const std::vector<std::string>& values,
+                                  const WriteContext& ctx, const std::string& where) {
+  const std::string what = "cannot write attribute " + squote(name) + " of " + squote(where);
+  const hsize_t dims[1] = {static_cast<hsize_t>(values.size())};
+  Hid space = checked(H5Screate_simple(1, dims, nullptr), H5Sclose, what);
+  Hid attr = checked(H5Acreate2(loc, name.c_str(), ctx.string_type.get(), space.get(),
+                                H5P_DEFAULT, H5P_DEFAULT),
+                     H5Aclose, what);
+  if (!values.empty()) {
+    std::vector<const char*> data;
+    data.reserve(values.size());
+    for (const std::string& v : values) data.push_back(v.c_str());
+    check(H5Awrite(attr.get(), ctx.string_type.get(), data.data()), what);
+  }
+  attr.close(what);
+}
+
+template <typename T>
+void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
+                            const T& value, const std::string& where) {
+  const std::string what = "cannot write attribute " + squote(name) + " of " + squote(where);
+  Hid space = scalar_space();
+  Hid attr = checked(H5Acreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                                H5P_DEFAULT),
+                     H5Aclose, what);
+  check(H5Awrite(attr.get(), mem_type, &value), what);
+  attr.close(what);
 }
 
 /// Whether the integer type T holds `value` exactly (not a fraction, NaN or out of range):
@@ -65,31 +130,38 @@ T exact_integer(double value, const std::string& what) {
   return static_cast<T>(value);
 }
 
-ElementType element_type(NumberType type) {
+/// The file and memory types of a NumberType.
+std::pair<hid_t, hid_t> hdf5_types(NumberType type) {
   switch (type) {
-    case NumberType::kInt64: return ElementType::kInt64;
-    case NumberType::kUInt64: return ElementType::kUInt64;
+    case NumberType::kInt64: return {H5T_STD_I64LE, H5T_NATIVE_INT64};
+    case NumberType::kUInt64: return {H5T_STD_U64LE, H5T_NATIVE_UINT64};
     case NumberType::kFloat64: break;
   }
-  return ElementType::kFloat64;
+  return {H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE};
 }
 
-/// Adds the scalar attribute `name` = value as `type`.
-void add_number_attribute(Hdf5Image& image, ObjectId object, const std::string& name,
-                          NumberType type, double value, const std::string& where) {
+/// Writes the scalar attribute `name` = value as `type`.
+void write_number_attribute(hid_t loc, const std::string& name, NumberType type, double value,
+                            const std::string& where) {
+  const auto [file_type, mem_type] = hdf5_types(type);
   const std::string what = "attribute " + squote(name) + " of " + squote(where);
-  std::uint64_t bits = double_bits(value);
-  if (type == NumberType::kInt64) {
-    bits = static_cast<std::uint64_t>(exact_integer<std::int64_t>(value, what));
-  } else if (type == NumberType::kUInt64) {
-    bits = exact_integer<std::uint64_t>(value, what);
+  switch (type) {
+    case NumberType::kInt64:
+      write_scalar_attribute(loc, name, file_type, mem_type,
+                             exact_integer<std::int64_t>(value, what), where);
+      return;
+    case NumberType::kUInt64:
+      write_scalar_attribute(loc, name, file_type, mem_type,
+                             exact_integer<std::uint64_t>(value, what), where);
+      return;
+    case NumberType::kFloat64: break;
   }
-  image.add_number_attribute(object, name, element_type(type), bits);
+  write_scalar_attribute(loc, name, file_type, mem_type, value, where);
 }
 
-/// `values` as the 64-bit words of integer type T (two's complement for int64), or a Failure
-/// naming the first value T cannot hold exactly. The message is built only for that value (a
-/// dataset holds ~1,000).
+/// `values` as the 64-bit words of integer type T (either signedness; HDF5's memory type tells
+/// which), or a Failure naming the first value T cannot hold exactly. The message is built only
+/// for that value (a dataset holds ~1,000).
 template <typename T>
 std::vector<std::uint64_t> integer_words(const std::vector<double>& values,
                                          const std::string& what) {
@@ -101,6 +173,20 @@ std::vector<std::uint64_t> integer_words(const std::vector<double>& values,
     words[i] = static_cast<std::uint64_t>(static_cast<T>(values[i]));
   }
   return words;
+}
+
+/// Writes `values` into `dset` as `type` (converted exactly, see holds_exactly).
+void write_values(hid_t dset, NumberType type, const std::vector<double>& values,
+                  const std::string& what) {
+  const hid_t mem_type = hdf5_types(type).second;
+  if (type == NumberType::kInt64 || type == NumberType::kUInt64) {
+    const std::vector<std::uint64_t> words = type == NumberType::kInt64
+                                                 ? integer_words<std::int64_t>(values, what)
+                                                 : integer_words<std::uint64_t>(values, what);
+    check(H5Dwrite(dset, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, words.data()), what);
+    return;
+  }
+  check(H5Dwrite(dset, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), what);
 }
 
 /// Splits "leader/x" into {"leader", "x"}; rejects empty, "." and ".." components.
@@ -121,20 +207,23 @@ std::vector<std::string> split_path(const std::string& path, const std::string& 
   return parts;
 }
 
-/// The subgroup `name` of `parent`, created when absent; `where` names it for errors.
-ObjectId open_or_create_group(Hdf5Image& image, ObjectId parent, const std::string& name,
-                              const std::string& where) {
-  const ObjectId found = image.find_link(parent, name);
-  if (found == Hdf5Image::kNoObject) return image.add_group(parent, name);
-  if (!image.is_group(found)) {
-    throw Failure(squote(where) + " is a dataset, so it cannot hold other datasets");
+/// Opens the subgroup `name` of `parent`, creating it when absent; `where` names it for errors.
+Hid open_or_create_group(hid_t parent, const std::string& name, const WriteContext& ctx,
+                         const std::string& where) {
+  if (link_exists(parent, name, where)) {
+    Hid obj = checked(H5Oopen(parent, name.c_str(), H5P_DEFAULT), H5Oclose,
+                      "cannot open " + squote(where));
+    if (H5Iget_type(obj.get()) != H5I_GROUP) {
+      throw Failure(squote(where) + " is a dataset, so it cannot hold other datasets");
+    }
+    return obj;
   }
-  return found;
+  return checked(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, ctx.gcpl.get(), H5P_DEFAULT),
+                 H5Gclose, "cannot create group " + squote(where));
 }
 
-void write_dataset(WriteContext& ctx, ObjectId controller_group, const std::string& controller,
-                   const Dataset& ds) {
-  Hdf5Image& image = ctx.image;
+void write_dataset(hid_t controller_group, const std::string& controller, const Dataset& ds,
+                   const WriteContext& ctx) {
   const std::string where = controller + "/" + ds.path;
   const std::vector<std::string> parts = split_path(ds.path, "dataset of controller " +
                                                                   squote(controller));
@@ -149,29 +238,35 @@ void write_dataset(WriteContext& ctx, ObjectId controller_group, const std::stri
                   " (remainder " + std::to_string(ds.values.size() % cols) + ")");
   }
 
-  ObjectId loc = controller_group;
+  // Intermediate groups, created with our creation properties.
+  std::vector<Hid> groups;
+  hid_t loc = controller_group;
   std::string prefix = controller;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     prefix += "/" + parts[i];
-    loc = open_or_create_group(image, loc, parts[i], prefix);
+    groups.push_back(open_or_create_group(loc, parts[i], ctx, prefix));
+    loc = groups.back().get();
   }
   const std::string& leaf = parts.back();
-  if (image.find_link(loc, leaf) != Hdf5Image::kNoObject) {
+  if (link_exists(loc, leaf, where)) {
     throw Failure("dataset " + squote(where) + " is given twice (or names a group)");
   }
 
   const std::string what = "cannot write dataset " + squote(where);
-  const void* values = ds.values.data();
-  if (ds.type == NumberType::kInt64 || ds.type == NumberType::kUInt64) {
-    ctx.integer_values.push_back(ds.type == NumberType::kInt64
-                                     ? integer_words<std::int64_t>(ds.values, what)
-                                     : integer_words<std::uint64_t>(ds.values, what));
-    values = ctx.integer_values.back().data();
+  const int rank = ds.cols > 1 ? 2 : 1;
+  const hsize_t dims[2] = {static_cast<hsize_t>(ds.values.size() / cols),
+                           static_cast<hsize_t>(cols)};
+  Hid space = checked(H5Screate_simple(rank, dims, nullptr), H5Sclose, what);
+  Hid dcpl = dataset_properties(ctx, dims[0], dims[1], rank, what);
+  Hid dset = checked(H5Dcreate2(loc, leaf.c_str(), hdf5_types(ds.type).first, space.get(),
+                                H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                     H5Dclose, what);
+  if (!ds.values.empty()) write_values(dset.get(), ds.type, ds.values, what);
+  write_string_attribute(dset.get(), kUnits, ds.units, ctx, where);
+  if (!ds.description.empty()) {
+    write_string_attribute(dset.get(), kDescription, ds.description, ctx, where);
   }
-  const ObjectId dset = image.add_dataset(loc, leaf, element_type(ds.type), values,
-                                          ds.values.size(), ds.cols > 1 ? cols : 0);
-  image.add_string_attribute(dset, kUnits, ds.units);
-  if (!ds.description.empty()) image.add_string_attribute(dset, kDescription, ds.description);
+  dset.close(what);
 }
 
 bool invalid_entry_part(const std::string& part) {
@@ -180,17 +275,18 @@ bool invalid_entry_part(const std::string& part) {
 
 /// Creates the group of one entry: "a" at the root, or "a/b" (a follower of a formation entry)
 /// inside the group a written before.
-ObjectId create_entry_group(Hdf5Image& image, const std::string& name) {
+Hid create_entry_group(hid_t file, const std::string& name, const WriteContext& ctx) {
   const std::size_t slash = name.find('/');
   if (slash == std::string::npos) {
     if (invalid_entry_part(name)) {
       throw Failure("invalid controller name " + squote(name) +
                     " (must be non-empty, not '.' or '..', and at most one '/')");
     }
-    if (image.find_link(Hdf5Image::kRoot, name) != Hdf5Image::kNoObject) {
+    if (link_exists(file, name, name)) {
       throw Failure("controller " + squote(name) + " is given twice");
     }
-    return image.add_group(Hdf5Image::kRoot, name);
+    return checked(H5Gcreate2(file, name.c_str(), H5P_DEFAULT, ctx.gcpl.get(), H5P_DEFAULT),
+                   H5Gclose, "cannot create group " + squote(name));
   }
   const std::string parent = name.substr(0, slash);
   const std::string child = name.substr(slash + 1);
@@ -200,25 +296,24 @@ ObjectId create_entry_group(Hdf5Image& image, const std::string& name) {
                   " (expected 'controller' or 'controller/follower', each part non-empty, "
                   "not '.' or '..')");
   }
-  const ObjectId group = image.find_link(Hdf5Image::kRoot, parent);
-  if (group == Hdf5Image::kNoObject) {
+  if (!link_exists(file, parent, parent)) {
     throw Failure("entry " + squote(name) + ": its formation entry " + squote(parent) +
                   " must be written before it");
   }
-  if (!image.is_group(group)) {
-    throw Failure("entry " + squote(name) + ": " + squote(parent) + " is not a group");
-  }
-  if (image.find_link(group, child) != Hdf5Image::kNoObject) {
+  Hid group = checked(H5Gopen2(file, parent.c_str(), H5P_DEFAULT), H5Gclose,
+                      "cannot open group " + squote(parent));
+  if (link_exists(group.get(), child, name)) {
     throw Failure("entry " + squote(name) + ": " + squote(parent) + " already has a member " +
                   squote(child) + " (a dataset group or a follower given twice)");
   }
-  return image.add_group(group, child);
+  return checked(H5Gcreate2(group.get(), child.c_str(), H5P_DEFAULT, ctx.gcpl.get(),
+                            H5P_DEFAULT),
+                 H5Gclose, "cannot create group " + squote(name));
 }
 
-void write_controller(WriteContext& ctx, const ControllerResult& result) {
-  Hdf5Image& image = ctx.image;
+void write_controller(hid_t file, const ControllerResult& result, const WriteContext& ctx) {
   const std::string& name = result.controller;
-  const ObjectId group = create_entry_group(image, name);
+  Hid group = create_entry_group(file, name, ctx);
 
   for (const Attribute& metric : result.metrics) {
     if (metric.first == kCompleted || metric.first == kStatusText) {
@@ -228,87 +323,109 @@ void write_controller(WriteContext& ctx, const ControllerResult& result) {
     if (metric.first.empty()) {
       throw Failure("controller " + squote(name) + ": empty metric name");
     }
-    if (image.has_attribute(group, metric.first)) {
+    if (check(H5Aexists(group.get(), metric.first.c_str()), "cannot look up metric") > 0) {
       throw Failure("controller " + squote(name) + ": metric " + squote(metric.first) +
                     " is given twice");
     }
     const auto type = result.metric_types.find(metric.first);
-    add_number_attribute(image, group, metric.first,
-                         type == result.metric_types.end() ? NumberType::kFloat64 : type->second,
-                         metric.second, name);
+    write_number_attribute(group.get(), metric.first,
+                           type == result.metric_types.end() ? NumberType::kFloat64 : type->second,
+                           metric.second, name);
   }
-  image.add_number_attribute(group, kCompleted, ElementType::kInt32, result.completed ? 1 : 0);
-  image.add_string_attribute(group, kStatusText, result.status_text);
+  const int completed = result.completed ? 1 : 0;
+  write_scalar_attribute(group.get(), kCompleted, H5T_STD_I32LE, H5T_NATIVE_INT, completed,
+                         name);
+  write_string_attribute(group.get(), kStatusText, result.status_text, ctx, name);
 
-  for (const Dataset& ds : result.datasets) write_dataset(ctx, group, name, ds);
+  for (const Dataset& ds : result.datasets) write_dataset(group.get(), name, ds, ctx);
 
   if (!result.status_names.empty()) {  // formation entries have none, and no solver group
-    const ObjectId solver = open_or_create_group(image, group, kSolverGroup,
-                                                 name + "/" + kSolverGroup);
-    image.add_string_array_attribute(solver, kStatusNames, result.status_names);
+    const std::string solver_where = name + "/" + kSolverGroup;
+    Hid solver = open_or_create_group(group.get(), kSolverGroup, ctx, solver_where);
+    write_string_array_attribute(solver.get(), kStatusNames, result.status_names, ctx,
+                                 solver_where);
+    solver.close("cannot close group " + squote(solver_where));
   }
+  group.close("cannot close group " + squote(name));
 }
 
-/// Adds the whole file's content to ctx.image.
-void build_image(WriteContext& ctx, const RunMetadata& meta,
-                 const std::vector<ControllerResult>& controllers) {
-  Hdf5Image& image = ctx.image;
-  const ObjectId r = Hdf5Image::kRoot;
-  image.add_string_attribute(r, "format", kFormat);
-  image.add_string_attribute(r, "scenario_name", meta.scenario_name);
-  image.add_string_attribute(r, "scenario_yaml", meta.scenario_yaml);
-  image.add_string_attribute(r, "resolved_yaml", meta.resolved_yaml);
-  image.add_string_attribute(r, "version", meta.version);
-  image.add_string_attribute(r, "dependencies", meta.dependencies);
-  image.add_string_attribute(r, "created_utc", meta.created_utc);
-  image.add_number_attribute(r, "seed", ElementType::kUInt64, meta.seed);
-  image.add_number_attribute(r, "dt", ElementType::kFloat64, double_bits(meta.dt_s));
-  image.add_string_attribute(r, kCommandLine, meta.command_line);
-  std::vector<std::string> include_paths, include_texts;
-  for (const auto& [path, text] : meta.included_files) {
-    include_paths.push_back(path);
-    include_texts.push_back(text);
+/// Builds the complete file in memory (HDF5's core driver, no backing store) and returns its
+/// image. HDF5 never touches the disk: a full disk or an I/O error is met by write_image, with
+/// errno, instead of inside HDF5 (whose 1.10 exit-time cleanup crashes on a file whose close
+/// failed half-way).
+std::vector<unsigned char> build_hdf5_image(const std::string& file_name, const RunMetadata& meta,
+                                            const std::vector<ControllerResult>& controllers,
+                                            const ResultStorage& storage) {
+  const std::string& file_path = file_name;
+  Hid fcpl = checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "cannot create property list");
+  set_group_properties(fcpl.get());
+  Hid fapl = checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot create property list");
+  // H5Fclose fails instead of silently keeping the file open should an object remain open.
+  check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI), "cannot set file close degree");
+  check(H5Pset_fapl_core(fapl.get(), std::size_t{1} << 16, /*backing_store=*/0),
+        "cannot select the in-memory file driver");
+
+  WriteContext ctx;
+  ctx.storage = storage;
+  ctx.gcpl = checked(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, "cannot create property list");
+  set_group_properties(ctx.gcpl.get());
+  ctx.dcpl = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "cannot create property list");
+  check(H5Pset_obj_track_times(ctx.dcpl.get(), 0), "cannot disable object time tracking");
+  ctx.string_type = vlen_utf8_string_type();
+
+  Hid file = checked(H5Fcreate(file_path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()),
+                     H5Fclose, "cannot create HDF5 file " + squote(file_path));
+  {
+    Hid root = checked(H5Gopen2(file.get(), "/", H5P_DEFAULT), H5Gclose,
+                       "cannot open the root group");
+    const hid_t r = root.get();
+    write_string_attribute(r, "format", kFormat, ctx, "/");
+    write_string_attribute(r, "scenario_name", meta.scenario_name, ctx, "/");
+    write_string_attribute(r, "scenario_yaml", meta.scenario_yaml, ctx, "/");
+    write_string_attribute(r, "resolved_yaml", meta.resolved_yaml, ctx, "/");
+    write_string_attribute(r, "version", meta.version, ctx, "/");
+    write_string_attribute(r, "dependencies", meta.dependencies, ctx, "/");
+    write_string_attribute(r, "created_utc", meta.created_utc, ctx, "/");
+    write_scalar_attribute(r, "seed", H5T_STD_U64LE, H5T_NATIVE_UINT64, meta.seed, "/");
+    write_scalar_attribute(r, "dt", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, meta.dt_s, "/");
+    write_string_attribute(r, kCommandLine, meta.command_line, ctx, "/");
+    std::vector<std::string> include_paths, include_texts;
+    for (const auto& [path, text] : meta.included_files) {
+      include_paths.push_back(path);
+      include_texts.push_back(text);
+    }
+    write_string_array_attribute(r, kIncludedFiles, include_paths, ctx, "/");
+    write_string_array_attribute(r, kIncludedYaml, include_texts, ctx, "/");
+    for (const auto& [name, value] : meta.root_integers) {
+      write_scalar_attribute(r, name, H5T_STD_I64LE, H5T_NATIVE_INT64, value, "/");
+    }
+    for (const ControllerResult& c : controllers) write_controller(r, c, ctx);
+    root.close("cannot close the root group");
   }
-  image.add_string_array_attribute(r, kIncludedFiles, include_paths);
-  image.add_string_array_attribute(r, kIncludedYaml, include_texts);
-  for (const auto& [name, value] : meta.root_integers) {
-    image.add_number_attribute(r, name, ElementType::kInt64, static_cast<std::uint64_t>(value));
-  }
-  for (const ControllerResult& c : controllers) write_controller(ctx, c);
+  check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "cannot flush HDF5 file " + squote(file_path));
+  const ssize_t size = check(H5Fget_file_image(file.get(), nullptr, 0),
+                             "cannot size the image of HDF5 file " + squote(file_path));
+  std::vector<unsigned char> image(static_cast<std::size_t>(size));
+  check(H5Fget_file_image(file.get(), image.data(), image.size()),
+        "cannot copy the image of HDF5 file " + squote(file_path));
+  file.close("cannot close HDF5 file " + squote(file_path));
+  return image;
 }
 
-/// Writes the pieces of an image, in order, to the (existing, empty) file at `path` with POSIX
-/// calls (writev, up to kMaxPiecesPerCall pieces a call), reporting errno.
-void write_image(const std::string& path, const std::vector<ImagePiece>& pieces) {
-  constexpr std::size_t kMaxPiecesPerCall = 256;  // below every system's IOV_MAX (>= 1024)
+/// Writes `image` to the (existing, empty) file at `path` with POSIX calls, reporting errno.
+void write_image(const std::string& path, const std::vector<unsigned char>& image) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
   if (fd < 0) throw Failure("cannot open " + squote(path) + " (" + std::strerror(errno) + ")");
-  std::size_t next = 0;     // the first piece not completely written
-  std::size_t offset = 0;   // bytes of it already written
-  while (next < pieces.size()) {
-    iovec chunks[kMaxPiecesPerCall];
-    int count = 0;
-    for (std::size_t i = next; i < pieces.size() && count < static_cast<int>(kMaxPiecesPerCall);
-         ++i, ++count) {
-      const std::size_t skip = i == next ? offset : 0;
-      chunks[count].iov_base = const_cast<unsigned char*>(pieces[i].data + skip);
-      chunks[count].iov_len = pieces[i].size - skip;
-    }
-    const ssize_t n = ::writev(fd, chunks, count);
+  std::size_t written = 0;
+  while (written < image.size()) {
+    const ssize_t n = ::write(fd, image.data() + written, image.size() - written);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       const int err = n < 0 ? errno : EIO;
       ::close(fd);
       throw Failure("cannot write " + squote(path) + " (" + std::strerror(err) + ")");
     }
-    // Advance past what was written, possibly ending inside a piece.
-    auto left = static_cast<std::size_t>(n);
-    while (next < pieces.size() && left >= pieces[next].size - offset) {
-      left -= pieces[next].size - offset;
-      offset = 0;
-      ++next;
-    }
-    offset += left;
+    written += static_cast<std::size_t>(n);
   }
   if (::close(fd) != 0) {
     throw Failure("cannot close " + squote(path) + " (" + std::strerror(errno) + ")");
@@ -321,17 +438,25 @@ void check_output_writable(const std::string& path) {
   AtomicFile probe(path, "cannot write results to " + squote(path));
 }
 
+void ResultStorage::validate() const {
+  if (compression_level < 0 || compression_level > 9) {
+    throw InputError("compression level " + std::to_string(compression_level) +
+                     ": expected an integer from 0 (no compression) to 9");
+  }
+}
+
 void write_result_file(const std::string& path, const RunMetadata& metadata,
-                       const std::vector<ControllerResult>& controllers) {
+                       const std::vector<ControllerResult>& controllers,
+                       const ResultStorage& storage) {
+  storage.validate();
   const std::string prefix = "cannot write results to " + squote(path);
+  std::lock_guard<std::mutex> lock(h5::hdf5_mutex());
+  h5::QuietHdf5Errors quiet;
   AtomicFile out(path, prefix);  // removes the temporary file unless committed
   try {
-    WriteContext ctx;
-    build_image(ctx, metadata, controllers);
-    write_image(out.temp_path(), ctx.image.encode());
+    write_image(out.temp_path(),
+                build_hdf5_image(out.temp_path(), metadata, controllers, storage));
   } catch (const Failure& e) {
-    throw IoError(prefix + ": " + e.what());
-  } catch (const ImageError& e) {
     throw IoError(prefix + ": " + e.what());
   }
   out.commit();

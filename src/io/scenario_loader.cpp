@@ -30,7 +30,7 @@ using yaml::SourceLocation;
 /// Deeper nesting than this is taken for a mistake (a cycle is caught before).
 constexpr std::size_t kMaxIncludeDepth = 32;
 // The result file keeps every included file's path and text, the paths in one attribute of at
-// most 64 KiB (16 bytes a string: docs/result-format.md, "On disk").
+// most 64 KiB (16 bytes a string: docs/result-format.md, "Storage").
 constexpr std::size_t kMaxIncludedFiles = 1000;
 
 [[noreturn]] void fail(const SourceLocation& where, const std::string& path,

@@ -8,4 +8,4 @@ formation_add_library(sim
           result_export.cpp result_datasets.cpp run_budget.cpp
           monte_carlo.cpp rank_select.cpp
   PUBLIC formation::scenario formation::mpc formation::reference formation::model Eigen3::Eigen
-  PRIVATE formation::qp)
+  PRIVATE formation::qp Threads::Threads)  # Monte Carlo's worker threads

@@ -1,8 +1,7 @@
 # The installed package (docs/library.md): install this build to a temporary prefix, check the
-# public headers (Eigen only), build examples/ against the prefix and run both, and configure
-# the project under another's add_subdirectory (the git commit of its own checkout). The sanitizer
-# build runs it with the sanitizer flags on the examples too (its libraries are built without
-# FORMATION_STATIC_DEPS, so that covers the package's shared-dependency path).
+# public headers (Eigen only), move the prefix, build examples/ against the moved prefix and run
+# both, and configure the project under another's add_subdirectory (the git commit of its own
+# checkout). The sanitizer build runs it with the sanitizer flags on the examples too.
 if(FORMATION_INSTALL AND NOT FORMATION_FUZZ)
   get_target_property(formation_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
   set(formation_example_flags "")

@@ -5,8 +5,10 @@
 #   2. the public headers: none includes yaml-cpp, HDF5, NLopt or CLI11, every formation/ header
 #      they include is installed, and all of them together compile with only the prefix and
 #      Eigen on the include path;
-#   3. examples/ configured and built against the prefix (find_package(formation)), both
-#      programs run without arguments from another folder and exit 0;
+#   3. the prefix moved to another folder (the package is relocatable: nothing in it names the
+#      folder it was installed to), examples/ configured and built against the moved prefix
+#      (find_package(formation)), both programs run without arguments from another folder and
+#      exit 0;
 #   4. the CLI and the data (scenarios/ with its include of configs/) work from the prefix;
 #   5. the project configured under another project's add_subdirectory takes the git commit of
 #      its own checkout.
@@ -59,7 +61,13 @@ ${CXX:-c++} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -I"$include" -I"$e
     $extra_flags "$all" || fail "the installed headers do not compile with only Eigen"
 echo "install_test: $num_headers public headers, Eigen only" >&2
 
-# 3. The examples against the prefix.
+# 3. The prefix moved, then the examples against it.
+if grep -rlF "$prefix" "$prefix" >"$tmp/naming.txt"; then
+  cat "$tmp/naming.txt" >&2; fail "installed files name the install prefix $prefix (above)"
+fi
+mv "$prefix" "$tmp/moved"
+prefix=$tmp/moved
+echo "install_test: the prefix moved to $prefix" >&2
 cmake -S "$source_dir/examples" -B "$tmp/examples" -DCMAKE_PREFIX_PATH="$prefix" \
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="$extra_flags" "${launcher[@]}" \
     >"$tmp/examples-configure.log" 2>&1 || { cat "$tmp/examples-configure.log" >&2; fail "configuring examples/"; }

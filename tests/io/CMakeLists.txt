@@ -13,11 +13,11 @@ add_test(NAME schema_doc_up_to_date
                  ${PROJECT_SOURCE_DIR}/scripts/update_schema_doc.sh)
 set_tests_properties(schema_doc_up_to_date PROPERTIES LABELS "cli" TIMEOUT 60)
 
-# results_io tests: the HDF5 encoder read by HDF5, the result file's round trip, independent
+# results_io tests: the result file's round trip, files written before read again, independent
 # readers (h5dump, h5py), atomicity, summary CSV. The tests also write foreign HDF5 files with
-# the C API (formation_hdf5).
+# the C API (hdf5::hdf5).
 formation_add_test(test_results_io
-    SOURCES hdf5_image_test.cpp results_file_test.cpp results_csv_test.cpp
-    LIBS formation::results_io formation_hdf5)
+    SOURCES results_file_test.cpp results_csv_test.cpp
+    LIBS formation::results_io hdf5::hdf5)
 target_compile_definitions(test_results_io PRIVATE
     FORMATION_RESULTS_CHECKER="${CMAKE_CURRENT_SOURCE_DIR}/results_check_h5.py")

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -372,7 +373,8 @@ std::string first_difference(const std::string& a, const std::string& b) {
 
 /// Result files HDF5's own library wrote (tests/io/fixtures/written_by_hdf5: one of each layout,
 /// single follower, followers, Monte Carlo; and the golden files as long as they date from
-/// then), read back and written again by our encoder, hold the same content as h5dump sees it:
+/// then), read back and written again by our writer (contiguous storage, as they were written),
+/// hold the same content as h5dump sees it:
 /// every group, dataset and attribute with its type, shape and values, listed by name (h5dump's
 /// default) and in creation order (--sort_by=creation_order), and the same storage properties
 /// (-p: layout, fill value, allocation time), file offsets aside. The folders are found beside
@@ -403,7 +405,7 @@ TEST_F(ResultFileTest, FilesHdf5WroteRewriteToTheSameContent) {
       entries.push_back(*in.monte_carlo);
     }
     const std::string copy = path(f.filename().string());
-    write_result_file(copy, in.metadata, entries);
+    write_result_file(copy, in.metadata, entries, ResultStorage{0});
     for (const std::string options : {"", "--sort_by=creation_order", "-p -H"}) {
       SCOPED_TRACE("h5dump " + options);
       std::string want, got;
@@ -415,6 +417,108 @@ TEST_F(ResultFileTest, FilesHdf5WroteRewriteToTheSameContent) {
       EXPECT_TRUE(want == got) << "first difference: " << first_difference(want, got);
     }
   }
+}
+
+/// h5dump -p's storage properties of each dataset of `file`: "CONTIGUOUS", or "CHUNKED" followed
+/// by the filters' names and levels as h5dump prints them ("SHUFFLE", "DEFLATE 4").
+std::map<std::string, std::string> storage_of(const std::string& file, const std::string& scratch) {
+  std::string dump;
+  EXPECT_EQ(run("h5dump -p -H '" + file + "'", dump, scratch), 0) << dump;
+  std::map<std::string, std::string> storage;
+  std::istringstream lines(dump);
+  std::string line, dataset;
+  bool in_filters = false;
+  while (std::getline(lines, line)) {
+    const auto at = line.find("DATASET \"");
+    if (at != std::string::npos) {
+      dataset = line.substr(at + 9, line.find('"', at + 9) - at - 9);
+      in_filters = false;
+    }
+    if (dataset.empty()) continue;
+    if (line.find("CONTIGUOUS") != std::string::npos) storage[dataset] = "CONTIGUOUS";
+    if (line.find("CHUNKED") != std::string::npos) storage[dataset] = "CHUNKED";
+    if (line.find("FILTERS {") != std::string::npos) in_filters = true;
+    if (!in_filters) continue;
+    if (line.find("SHUFFLE") != std::string::npos) storage[dataset] += " SHUFFLE";
+    if (line.find("COMPRESSION DEFLATE") != std::string::npos) {
+      storage[dataset] += " DEFLATE " + line.substr(line.find("LEVEL ") + 6, 1);
+    }
+  }
+  return storage;
+}
+
+/// A dataset of 64 KiB or more (8,192 eight-byte values) is chunked, shuffled and deflated at
+/// the storage's level; a smaller one, and every one at level 0, contiguous. The values read
+/// back are the same bits (NaN, -0.0, infinities included) at every level, and the compressible
+/// large datasets take less room.
+TEST_F(ResultFileTest, LargeDatasetsAreCompressedSmallOnesContiguous) {
+  if (!on_path("h5dump")) GTEST_SKIP() << "h5dump is not on PATH";
+  ControllerResult c;
+  c.controller = "smpc";
+  c.completed = true;
+  c.status_text = "ok";
+  std::vector<double> at_threshold(8192), below(8191), rows(3000 * 3);
+  for (std::size_t i = 0; i < at_threshold.size(); ++i) at_threshold[i] = 0.2 * i;
+  for (std::size_t i = 0; i < below.size(); ++i) below[i] = std::sin(0.01 * i);
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = std::round(std::cos(0.001 * i) * 50.0);
+  at_threshold[3] = kNaN;
+  at_threshold[4] = -0.0;
+  rows[7] = kInf;
+  std::vector<double> counts(10000);
+  for (std::size_t i = 0; i < counts.size(); ++i) counts[i] = static_cast<double>(i % 7);
+  c.datasets = {{"time", "s", at_threshold},
+                {"small", "1", below},
+                {"weights", "1", rows, 3},
+                {"solver/status", "1", counts, 1, "a code", NumberType::kInt64}};
+
+  const std::string deflated = path("deflated.h5");
+  const std::string level9 = path("level9.h5");
+  const std::string plain = path("plain.h5");
+  write_result_file(deflated, sample_metadata(), {c});
+  write_result_file(level9, sample_metadata(), {c}, ResultStorage{9});
+  write_result_file(plain, sample_metadata(), {c}, ResultStorage{0});
+
+  using Storage = std::map<std::string, std::string>;
+  EXPECT_EQ(storage_of(deflated, path("dump.txt")),
+            (Storage{{"time", "CHUNKED SHUFFLE DEFLATE 4"},
+                     {"small", "CONTIGUOUS"},
+                     {"weights", "CHUNKED SHUFFLE DEFLATE 4"},
+                     {"status", "CHUNKED SHUFFLE DEFLATE 4"}}));
+  EXPECT_EQ(storage_of(level9, path("dump.txt"))["time"], "CHUNKED SHUFFLE DEFLATE 9");
+  EXPECT_EQ(storage_of(plain, path("dump.txt")),
+            (Storage{{"time", "CONTIGUOUS"}, {"small", "CONTIGUOUS"},
+                     {"weights", "CONTIGUOUS"}, {"status", "CONTIGUOUS"}}));
+  // The three large datasets (217,536 bytes) are smooth or repetitive: deflated, they shrink to
+  // a small fraction, and the file by at least three quarters of their size.
+  const double large_bytes = 8.0 * (at_threshold.size() + rows.size() + counts.size());
+  EXPECT_GT(static_cast<double>(fs::file_size(plain)) - static_cast<double>(fs::file_size(deflated)),
+            0.75 * large_bytes);
+
+  for (const std::string& file : {deflated, level9, plain}) {
+    SCOPED_TRACE(file);
+    const ResultFile in = read_result_file(file);
+    ASSERT_EQ(in.controllers.size(), 1u);
+    ASSERT_EQ(in.controllers[0].datasets.size(), c.datasets.size());
+    for (std::size_t i = 0; i < c.datasets.size(); ++i) {
+      SCOPED_TRACE(c.datasets[i].path);
+      EXPECT_EQ(in.controllers[0].datasets[i].path, c.datasets[i].path);
+      EXPECT_EQ(in.controllers[0].datasets[i].cols, c.datasets[i].cols);
+      EXPECT_TRUE(same_doubles(c.datasets[i].values, in.controllers[0].datasets[i].values));
+    }
+  }
+  // The same input at the same level: the same bytes.
+  const std::string again = path("again.h5");
+  write_result_file(again, sample_metadata(), {c});
+  EXPECT_TRUE(read_bytes(again) == read_bytes(deflated));
+}
+
+TEST(ResultStorageTest, LevelOutsideZeroToNineIsRefused) {
+  EXPECT_NO_THROW(ResultStorage{0}.validate());
+  EXPECT_NO_THROW(ResultStorage{9}.validate());
+  EXPECT_THAT([] { ResultStorage{10}.validate(); },
+              ThrowsMessage<InputError>(HasSubstr("compression level 10: expected an integer "
+                                                  "from 0 (no compression) to 9")));
+  EXPECT_THROW(ResultStorage{-1}.validate(), InputError);
 }
 
 /// A file of the layout before descriptions, command/time, command_line, included_* and integer
