@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev libnlopt-dev libyaml-cpp-dev libhdf5-dev hdf5-tools
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-yaml python3-scipy
-  python3-pandas python3-pytest
+  python3-pandas python3-pytest python3-venv python3-wheel
   clang libclang-rt-14-dev valgrind ccache
 )
 

@@ -6,7 +6,7 @@ import h5py
 import numpy as np
 import pandas as pd
 
-from . import _h5, _scenario
+from . import _h5, _monte_carlo, _scenario
 from ._h5 import NotAResultError
 
 FORMAT = "formation-sim/1"
@@ -85,7 +85,8 @@ class Result:
             raise NotAResultError(f"{path}: not a formation-sim result: no controller group "
                                   f"(a group with a 'completed' attribute and a 'time' "
                                   f"dataset)")
-        if isinstance(f.get("monte_carlo"), h5py.Group):
+        self._monte_carlo_runs = _monte_carlo.check(path, f)   # None: not a Monte Carlo file
+        if self._monte_carlo_runs is not None:
             self.attrs["/monte_carlo"] = _h5.attributes(f["monte_carlo"])
 
     def _require_time(self, g, where):
@@ -234,30 +235,28 @@ class Result:
         """The per-run summaries of a Monte Carlo file as a DataFrame indexed by run, columns
         'seed', '<controller>/<metric>' and 'varied/<key>' (a 2-vector: 'varied/<key>[0]',
         '[1]'); df.attrs['units'], df.attrs['monte_carlo'] (the group's attributes: runs,
-        paired statistics). None for a file without a /monte_carlo group."""
+        paired statistics). None for a file without a /monte_carlo group. NotAResultError
+        naming the dataset or attribute when the group is malformed (load() checks its
+        attributes and shapes, this its values: docs/python.md)."""
         if self._monte_carlo is False:
             self._monte_carlo = self._read_monte_carlo()
         return self._monte_carlo
 
     def _read_monte_carlo(self):
-        if "/monte_carlo" not in self.attrs:
+        if self._monte_carlo_runs is None:
             return None
         with _open(self.path) as f:
             mc = f["monte_carlo"]
             columns, units = {}, {}
             for rel, ds in _h5.datasets_under(mc):
                 values = _h5.read_dataset(self.path, ds, f"/monte_carlo/{rel}")
+                _monte_carlo.check_values(self.path, rel, values)
                 names = [rel] if values.ndim == 1 else [f"{rel}[{j}]" for j in
                                                          range(values.shape[1])]
                 for name, part in zip(names, [values] if values.ndim == 1 else values.T):
                     columns[name] = part
                     units[name] = _units(ds)
-        lengths = {len(v) for v in columns.values()}
-        if len(lengths) > 1:
-            raise NotAResultError(f"{self.path}: /monte_carlo: datasets of different lengths "
-                                  f"{sorted(lengths)}")
-        runs = lengths.pop() if lengths else 0
-        df = pd.DataFrame(columns, index=pd.RangeIndex(runs, name="run"))
+        df = pd.DataFrame(columns, index=pd.RangeIndex(self._monte_carlo_runs, name="run"))
         df.attrs["units"] = units
         df.attrs["monte_carlo"] = dict(self.attrs["/monte_carlo"])
         return df

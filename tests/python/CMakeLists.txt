@@ -9,3 +9,9 @@ add_test(NAME python_example
 set_tests_properties(python_reader python_example PROPERTIES
     LABELS python TIMEOUT 120
     ENVIRONMENT "FORMATION_SIM=$<TARGET_FILE:formation-sim>;PYTHONDONTWRITEBYTECODE=1")
+# The package installed with pip into a venv in a temporary folder, offline, and used from
+# another folder (import, metadata, python -m formation_sim.plot, formation-sim-plot).
+add_test(NAME python_pip_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip_install_test.sh
+                 $<TARGET_FILE:formation-sim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(python_pip_install PROPERTIES LABELS python TIMEOUT 300)

@@ -196,11 +196,3 @@ def test_not_a_result(tmp_path, files):
     with pytest.raises(FileNotFoundError):
         fs.load(tmp_path / "missing.h5")
 
-
-def test_scenario_without_pyyaml(files, monkeypatch):
-    """The built-in reader (no python3-yaml) gives the same scenario dict as PyYAML."""
-    import sys
-    expected = {kind: fs.load(path).scenario for kind, path in files.items()}
-    monkeypatch.setitem(sys.modules, "yaml", None)   # `import yaml` raises ImportError
-    for kind, path in files.items():
-        assert fs.load(path).scenario == expected[kind], kind

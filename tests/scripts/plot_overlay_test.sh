@@ -33,8 +33,10 @@ import importlib.util, sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-spec = importlib.util.spec_from_file_location("plot", sys.argv[1])
-plot = importlib.util.module_from_spec(spec); spec.loader.exec_module(plot)
+spec = importlib.util.spec_from_file_location("launcher", sys.argv[1])
+launcher = importlib.util.module_from_spec(spec); spec.loader.exec_module(launcher)
+plot = sys.modules["formation_sim.plot"]   # the module scripts/plot.py launches
+assert launcher.make_figures is plot.make_figures
 results = [plot.read_result(p) for p in sys.argv[2:]]
 plot.select_controllers(results, sys.argv[2:], ["mmpc", "smpc"])
 assert [list(r["controllers"]) for r in results] == [["mmpc", "smpc"]] * 2

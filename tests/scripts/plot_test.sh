@@ -80,7 +80,7 @@ done
 # shellcheck disable=SC2046
 "$py" "$src/tests/scripts/check_png.py" $(cat printed_formation.txt) || fail "followers: invalid PNG"
 
-# What plot.py reads from it, with python3-yaml and without (block and flow style YAML).
+# What plot.py reads from it (block and flow style YAML).
 "$py" "$src/tests/scripts/followers_fixture.py" turn.h5 formation_flow.h5 --flow
 "$py" - "$src/scripts/plot.py" formation.h5 formation_flow.h5 <<'PY' || fail "followers: what was read"
 import importlib.util, sys
@@ -107,17 +107,7 @@ def check(path):
     return r
 
 for path in sys.argv[2:]:
-    with_yaml = check(path)
-    saved = sys.modules.get("yaml")
-    sys.modules["yaml"] = None   # `import yaml` now raises ImportError: the fallback reader
-    try:
-        without = check(path)
-    finally:
-        if saved is None:
-            del sys.modules["yaml"]
-        else:
-            sys.modules["yaml"] = saved
-    assert with_yaml["follower_settings"] == without["follower_settings"]
+    check(path)
 PY
 
 # A follower without any target (no entry target, no formation.target, no target datasets) and

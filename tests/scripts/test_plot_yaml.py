@@ -1,8 +1,7 @@
 #!/usr/bin/python3
-"""The YAML reading behind scripts/plot.py: formation_sim's fallback reader (used when
-python3-yaml is missing) against hand-written expected values and against PyYAML on the same
-documents, and plot.scenario_settings on the parsed scenario with PyYAML hidden giving the same
-settings as with it.
+"""The YAML reading behind scripts/plot.py: formation_sim's reader of the resolved scenario
+(PyYAML, with YAML 1.2 floats) against hand-written expected values, and plot.scenario_settings
+and plot.follower_settings on the parsed scenarios.
 Usage: test_plot_yaml.py PATH/TO/plot.py"""
 import importlib.util
 import sys
@@ -12,8 +11,8 @@ PLOT_PATH = sys.argv.pop(1)
 spec = importlib.util.spec_from_file_location("plot", PLOT_PATH)
 plot = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(plot)
-plot.reader()   # puts formation_sim (../python beside the script) on sys.path
-from formation_sim import _scenario, _yaml_fallback  # noqa: E402
+plot.reader()   # formation_sim: ../python beside the script, put on sys.path by the launcher
+from formation_sim import _scenario  # noqa: E402
 
 # As formation-sim's resolved-YAML printer writes it (flow lists), plus distractors: the same
 # key names in other sections, comments, quoted strings with '#' and ':'.
@@ -65,9 +64,9 @@ events:
 """
 
 
-class FallbackReader(unittest.TestCase):
+class ScenarioReader(unittest.TestCase):
     def test_flow_lists_and_scalars(self):
-        doc = _yaml_fallback.parse_document(RESOLVED)
+        doc = _scenario.parse(RESOLVED, "t")
         self.assertEqual(doc["limits"]["speed"], [35, 45])
         self.assertEqual(doc["limits"]["turn_rate"], [-0.1, 0.1])
         self.assertEqual(doc["formation"]["target"], [-50, -50])
@@ -79,32 +78,38 @@ class FallbackReader(unittest.TestCase):
         self.assertNotIn("speed", doc["metrics"])
 
     def test_block_lists(self):
-        doc = _yaml_fallback.parse_document(BLOCK)
+        doc = _scenario.parse(BLOCK, "t")
         self.assertEqual(doc["limits"]["speed"], [30, 50])
         self.assertEqual(doc["limits"]["turn_rate"], [-0.25, 0.2])
         self.assertEqual(doc["formation"]["target"], [10.5, -3.0])
 
-    def test_agrees_with_pyyaml(self):
-        try:
-            import yaml  # noqa: F401
-        except ImportError:
-            self.skipTest("python3-yaml not installed")
-        for text in (RESOLVED, BLOCK, FOLLOWERS):
-            self.assertEqual(_yaml_fallback.parse_document(text), _scenario.parse(text, "t"))
+    def test_yaml_12_floats(self):
+        # PyYAML's YAML 1.1 rules read 1e-10 as a string; formation-sim writes YAML 1.2.
+        doc = _scenario.parse("mpc: {nmpc_tolerance: 1e-10, x: 2E+3, y: .5}\n", "t")
+        self.assertEqual(doc["mpc"], {"nmpc_tolerance": 1e-10, "x": 2000.0, "y": 0.5})
 
-    def test_settings_without_pyyaml(self):
+    def test_not_a_map(self):
+        with self.assertRaisesRegex(ValueError, r"^t: root attribute resolved_yaml is not a "
+                                                r"YAML map \(found list\)"):
+            _scenario.parse("- a\n- b\n", "t")
+        with self.assertRaisesRegex(ValueError, r"^t: root attribute resolved_yaml is not "
+                                                r"readable YAML"):
+            _scenario.parse("a: [1, 2\n", "t")
+
+    def test_settings(self):
         expected = {"speed_limits_mps": (35.0, 45.0), "turn_rate_limits_radps": (-0.1, 0.1),
                     "target_m": (-50.0, -50.0), "settle_tolerance_m": 2.5}
-        saved = sys.modules.get("yaml")
-        sys.modules["yaml"] = None   # makes `import yaml` raise ImportError
-        try:
-            self.assertEqual(plot.scenario_settings(_scenario.parse(RESOLVED, "t")), expected)
-        finally:
-            if saved is None:
-                del sys.modules["yaml"]
-            else:
-                sys.modules["yaml"] = saved
         self.assertEqual(plot.scenario_settings(_scenario.parse(RESOLVED, "t")), expected)
+
+    def test_follower_settings(self):
+        doc = _scenario.parse(FOLLOWERS, "t")
+        settings = {"speed_limits_mps": (35.0, 45.0), "turn_rate_limits_radps": (-0.1, 0.1),
+                    "target_m": None}
+        got = plot.follower_settings(doc, ["f1", "wing_2"], settings)
+        self.assertEqual(got["f1"], {"target_m": (-50.0, -50.0), "speed_limits_mps": (35.0, 45.0),
+                                     "turn_rate_limits_radps": (-0.1, 0.1)})
+        self.assertEqual(got["wing_2"], {"target_m": None, "speed_limits_mps": (30.0, 50.0),
+                                         "turn_rate_limits_radps": (-0.1, 0.1)})
 
     def test_bad_limits_are_input_errors(self):
         doc = _scenario.parse(RESOLVED.replace("speed: [35, 45]", "speed: [35]"), "t")
