@@ -38,9 +38,11 @@ where = os.path.realpath(formation_sim.__file__)
 assert where.startswith(site + os.sep), f"formation_sim from {where}, not the venv's {site}"
 assert formation_sim.__version__ == md.version("formation-sim"), md.version("formation-sim")
 requires = md.requires("formation-sim")
-plain = sorted(r for r in requires if "extra" not in r)
-assert plain == ["PyYAML", "h5py", "numpy", "pandas"], requires
-assert [r for r in requires if "extra" in r] == ['matplotlib; extra == "plot"'], requires
+# Requirement strings as written in METADATA ("matplotlib ; extra == 'plot'"), spaces and
+# quotes normalised.
+norm = sorted(r.replace(" ", "").replace("'", '"') for r in requires)
+assert norm == ["PyYAML", "h5py", 'matplotlib;extra=="plot"', "numpy", "pandas"], requires
+assert md.metadata("formation-sim").get_all("Provides-Extra") == ["plot"]
 scripts = [e for e in md.entry_points(group="console_scripts") if e.name == "formation-sim-plot"]
 assert len(scripts) == 1 and scripts[0].value == "formation_sim.plot:main", scripts
 print("import and metadata: ok")
