@@ -184,7 +184,7 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
   RunMetadata metadata = run_metadata(loaded, first_seed, options.command_line);
   metadata.root_integers = {{"monte_carlo_runs", n}};
   try {
-    write_result_file(output, metadata, results);
+    write_result_file(output, metadata, results, options.storage);
     if (!options.summary_csv_path.empty() && !outcome.interrupted) {
       std::vector<std::pair<std::string, std::string>> sets;
       for (const std::string& o : options.overrides) {

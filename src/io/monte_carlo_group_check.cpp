@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "formation/io/result_failure.hpp"
+#include "formation/io/hdf5_handles.hpp"
 
 namespace formation::h5 {
 namespace {

@@ -19,7 +19,6 @@
 
 #include "formation/io/hdf5_handles.hpp"
 #include "formation/io/monte_carlo_group_check.hpp"
-#include "formation/io/result_failure.hpp"
 #include "formation/io/result_layout.hpp"
 
 namespace formation {
