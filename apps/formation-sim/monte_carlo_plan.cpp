@@ -80,10 +80,22 @@ MonteCarloPlan plan_monte_carlo(const LoadedScenario& loaded, std::optional<int>
   }
 
   // Every run's scenario drawn and validated, none kept: the runs are drawn again as they fly.
-  // Without vary: the runs differ by their seed only, so run 0 stands for all.
+  // Without vary: the runs differ by their seed only, so run 0 stands for all. The estimate is
+  // checked with run 0 first (the summaries do not depend on the draws), so a run count far
+  // over the limit is refused before the draws, and again with the largest flight drawn.
   MonteCarloBudget budget;
   budget.jobs = plan.jobs;
   budget.runs = static_cast<std::uint64_t>(plan.runs);
+  std::size_t varied_values = 0;
+  for (const VaryEntry& v : mc.vary) varied_values += static_cast<std::size_t>(v.dimension());
+  budget.summary_bytes = estimated_summary_bytes(base.controllers.size(),
+                                                 monte_carlo_metrics().size(), varied_values);
+  const auto check_budget = [&] {
+    plan.estimated_bytes = budget.total();
+    if (auto problem = budget.problem()) {
+      throw InputError(runs_origin(loaded, runs_flag.has_value()) + ": " + *problem);
+    }
+  };
   const int validated = mc.vary.empty() ? 1 : plan.runs;
   for (int i = 0; i < validated; ++i) {
     if (stop != nullptr && stop->load()) {
@@ -99,17 +111,13 @@ MonteCarloPlan plan_monte_carlo(const LoadedScenario& loaded, std::optional<int>
       throw InputError("monte_carlo run " + std::to_string(i) + ": " + problem->key + ": " +
                        problem->message);
     }
-    if (i == 0) budget.run0_bytes = estimated_run_bytes(s);
     budget.flight_bytes = std::max(budget.flight_bytes, estimated_flight_bytes(s));
+    if (i == 0) {
+      budget.run0_bytes = estimated_run_bytes(s);
+      check_budget();
+    }
   }
-  std::size_t varied_values = 0;
-  for (const VaryEntry& v : mc.vary) varied_values += static_cast<std::size_t>(v.dimension());
-  budget.summary_bytes = estimated_summary_bytes(base.controllers.size(),
-                                                 monte_carlo_metrics().size(), varied_values);
-  plan.estimated_bytes = budget.total();
-  if (auto problem = budget.problem()) {
-    throw InputError(runs_origin(loaded, runs_flag.has_value()) + ": " + *problem);
-  }
+  check_budget();
   return plan;
 }
 

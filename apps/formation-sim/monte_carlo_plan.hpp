@@ -18,7 +18,7 @@ struct MonteCarloPlan {
   int jobs = 1;                  // threads to start: min(--jobs or the cores, runs, cores)
   std::string jobs_note;         // non-empty: why fewer threads than --jobs asked
   std::uint64_t estimated_bytes = 0;
-  bool stopped = false;          // `stop` came while the runs were drawn: nothing validated
+  bool stopped = false;          // `stop` came while the runs were drawn: not all validated
 };
 
 /// The plan of `loaded` with the command line's --runs, --first-seed and --jobs (0: the cores).

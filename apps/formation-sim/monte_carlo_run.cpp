@@ -79,12 +79,8 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
     std::cerr << "formation-sim: " << e.what() << "\n";
     return 2;
   }
-  if (plan.stopped) {
-    const int sig = received_stop_signal();
-    std::cerr << "formation-sim: interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
-              << " before any run flew; nothing written\n";
-    return 128 + sig;
-  }
+  // plan.stopped (a signal while the runs were drawn): nothing flies below (the workers see the
+  // signal first) and the file says 0 of R runs completed, beside the output as any interrupt.
   if (!plan.jobs_note.empty()) std::cerr << "formation-sim: " << plan.jobs_note << "\n";
   const int runs = plan.runs;
   const std::uint64_t first_seed = plan.first_seed;

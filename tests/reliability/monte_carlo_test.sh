@@ -97,6 +97,22 @@ interrupt INT new.h5; rc=$?
 no_file new.h5 "SIGINT, new output"
 [[ -f new.partial.h5 ]] && ok "SIGINT, new output: new.partial.h5" || bad "no new.partial.h5"
 expect_exit 0 "compare reads the partial file" -- "$exe" compare new.partial.h5
+# A signal while a million runs are still drawn (about 50 us each): nothing flies, the file
+# says 0 runs completed, beside the output.
+printf 'include: s.yaml\nmonte_carlo:\n  vary:\n    follower.relative: {uniform: [[-110, -110], [-90, -90]]}\n' >drawn.yaml
+timeout 120 "$exe" run drawn.yaml --quiet --runs 1000000 -o drawn.h5 2>int_drawn.txt &
+pid=$!
+sleep 1
+kill -TERM "$pid"
+wait "$pid"; rc=$?
+[[ $rc -eq 143 ]] && ok "SIGTERM while drawing: exit 143" || bad "SIGTERM while drawing: exit $rc"
+no_file drawn.h5 "SIGTERM while drawing"
+expect_exit 0 "SIGTERM while drawing: 0 runs, marked" -- "$py" -c "
+import h5py
+with h5py.File('drawn.partial.h5', 'r') as f:
+    mc = f['monte_carlo']
+    assert mc.attrs['completed'] == 0 and mc.attrs['runs_completed'] == 0
+    assert mc.attrs['runs_requested'] == 1000000 and len(mc['seed']) == 0"
 
 # 3. Memory bounded for the run as a whole.
 SECONDS=0
@@ -106,6 +122,12 @@ expect_grep err.txt "--runs: expected a Monte Carlo run of at most 4 GiB estimat
 expect_grep err.txt "10000000 runs x 1393 bytes of summaries" "--runs 10^7: the estimate's parts"
 ((SECONDS < 20)) && ok "--runs 10^7: refused in ${SECONDS} s" || bad "--runs 10^7: took ${SECONDS} s"
 no_file mem.h5 "--runs 10^7"
+# With vary: refused before the ten million draws, not after them.
+SECONDS=0
+expect_exit 2 "--runs 10^7 with vary" -- timeout 60 "$exe" run drawn.yaml --quiet \
+  --runs 10000000 --controllers smpc,mmpc,ampc,nmpc -o mem.h5
+expect_grep err.txt "10000000 runs x 1441 bytes of summaries" "--runs 10^7 with vary: the drawn values counted"
+((SECONDS < 20)) && ok "--runs 10^7 with vary: refused in ${SECONDS} s" || bad "--runs 10^7 with vary: took ${SECONDS} s"
 printf 'include: s.yaml\ncontrollers: [smpc, mmpc, ampc, nmpc]\nmonte_carlo: {runs: 10000000}\n' >mem.yaml
 expect_exit 2 "monte_carlo.runs 10^7 (check)" -- timeout 60 "$exe" check mem.yaml
 expect_grep err.txt "mem.yaml:3:15: monte_carlo.runs: expected a Monte Carlo run of at most 4 GiB" "check: located"
