@@ -48,6 +48,12 @@ assert len(scripts) == 1 and scripts[0].value == "formation_sim.plot:main", scri
 print("import and metadata: ok")
 PY
 
+# One version: the package's (formation_sim.__version__) is the project's (CMakeLists.txt).
+version_cli=$("$exe" --version | cut -d' ' -f1)
+version_py=$(../V/bin/python -c 'import formation_sim; print(formation_sim.__version__)')
+[[ $version_py == "$version_cli" ]] ||
+  fail "formation_sim.__version__ $version_py is not formation-sim's $version_cli"
+
 ../V/bin/python -m formation_sim.plot --help >help.txt || fail "-m formation_sim.plot --help"
 grep -q "RESULT.h5" help.txt || fail "help: $(cat help.txt)"
 ../V/bin/formation-sim-plot --help >help2.txt || fail "formation-sim-plot --help"
