@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake git pkg-config
   libeigen3-dev libnlopt-dev libyaml-cpp-dev libhdf5-dev hdf5-tools
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-yaml python3-scipy
   python3-pandas python3-pytest
   clang libclang-rt-14-dev valgrind ccache

@@ -1,4 +1,6 @@
 # The formation-sim command line.
+# compare --json: nlohmann-json (Debian nlohmann-json3-dev, header only).
+find_package(nlohmann_json 3 REQUIRED)
 add_executable(formation-sim
     # run, check and schema: the entry point, the run command (its output path checks, the stdout
     # check, terminal-safe text), the summary table, the version strings, the key table
@@ -32,4 +34,4 @@ target_compile_definitions(formation-sim PRIVATE
 # `dependencies` attribute, and HDF5 for hdf5_exit.cpp.
 target_link_libraries(formation-sim PRIVATE
     formation::sim formation::scenario_io formation::results_io formation::analysis
-    CLI11::CLI11 NLopt::nlopt formation_hdf5 Eigen3::Eigen formation_warnings)
+    CLI11::CLI11 nlohmann_json::nlohmann_json NLopt::nlopt formation_hdf5 Eigen3::Eigen formation_warnings)

@@ -14,31 +14,46 @@ std::function<int()> add_analysis_commands(CLI::App& app) {
 
   CLI::App* compare_cmd = app.add_subcommand(
       "compare",
-      "the controllers of one result file side by side, and the SMPC-vs-MMPC verdict");
+      "the controllers of one result file side by side, and the verdict of each tested pair");
   compare_cmd->footer(
-      "Rows: every metric of the controller groups (docs/result-format.md) and 'completed';\n"
-      "columns: each controller and the ratio mmpc/smpc. Verdict: 'MMPC better' when\n"
-      "MMPC's IAE is below (1 - tolerance) x SMPC's and it settles no later (never settled =\n"
-      "later than any time); 'SMPC better' the mirror case; else 'no significant difference'.\n"
-      "Exit codes: 0 success; 1 --expect not met; 2 not a formation-sim result file, or\n"
-      "--expect given and no verdict possible (no smpc or mmpc group, a run incomplete).\n"
-      "Monte Carlo files: paired statistics of mmpc - smpc per metric, and the verdict on IAE\n"
-      "from the Wilcoxon p-value (--alpha) and the median relative difference (--tolerance).");
+      "Pairs: mmpc against smpc by default; --pair A,B (repeatable) tests A against B,\n"
+      "--baseline B every other controller against B.\n"
+      "Single-run files: rows are every metric of the controller groups and 'completed';\n"
+      "columns each controller and the ratio mmpc/smpc. One run is one draw of the noise, not a\n"
+      "test: 'A better in this run' when A's IAE is below (1 - tolerance) x B's and A settles\n"
+      "no later (never settled = later than any time); 'B better in this run' the mirror case;\n"
+      "else 'no winner in this run'. Fly paired runs (run --runs R) for a test.\n"
+      "Monte Carlo files: paired statistics of A - B per metric; the verdict on IAE from the\n"
+      "relative differences r = (A - B) / B: 'A better' (B better) when a one-sided Wilcoxon test\n"
+      "finds r beyond -tolerance (+tolerance), 'equivalent within +-tolerance' when two one-\n"
+      "sided tests (TOST) find it inside, else 'inconclusive' with roughly the runs that would\n"
+      "decide it; the two-sided Wilcoxon p of the direction is always stated. Settling: the runs\n"
+      "where only one of the two settles, McNemar's exact test. With several pairs every\n"
+      "p-value is Holm-adjusted across them (docs/monte-carlo.md).\n"
+      "Exit codes: 0 success; 1 --expect not met (on the first pair); 2 not a formation-sim\n"
+      "result file, an unknown controller in --pair or --baseline, or --expect given and no\n"
+      "verdict possible (no such group, a run incomplete).");
   compare_cmd->add_option("result", compare->result_path, "formation-sim result file (HDF5)")
       ->required();
   compare_cmd->add_option("--tolerance", compare->tolerance,
-                          "relative IAE difference below which there is no winner")
+                          "relative IAE difference that matters (practical tolerance)")
       ->default_val(0.02);
   compare_cmd->add_option("--expect", compare->expect,
-                          "exit 1 unless the verdict is 'MMPC better' (mmpc-better) or anything "
-                          "but 'SMPC better' (no-worse)")
+                          "first pair: exit 1 unless the verdict is 'A better' (mmpc-better) or "
+                          "anything but 'B better' (no-worse)")
       ->check(CLI::IsMember({"mmpc-better", "no-worse"}));
   compare_cmd->add_option("--alpha", compare->alpha,
-                          "Monte Carlo files: significance level of the Wilcoxon test")
+                          "Monte Carlo files: significance level of every test")
       ->default_val(0.01)
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(CLI::Range(0.0, 0.5));
+  compare_cmd->add_option("--pair", compare->pairs,
+                          "A,B: test controller A against B (repeatable; default mmpc,smpc)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  compare_cmd->add_option("--baseline", compare->baseline,
+                          "test every other controller of the file against this one");
   compare_cmd->add_flag("--json", compare->json,
-                        "print controllers, metrics, ratios, verdict and tolerance as JSON "
+                        "print controllers, metrics, every pair's verdict and tolerance as JSON "
                         "(NaN and infinity as null)");
 
   CLI::App* diff_cmd = app.add_subcommand(

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <sstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
 #include "formation/analysis/compare.hpp"
@@ -22,31 +23,6 @@ std::string format_value(double v, const char* fmt = "%.6g") {
   return buf;
 }
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";  // JSON has no NaN or infinity
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
-
 std::string pad_left(const std::string& s, std::size_t width) {
   return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
 }
@@ -58,26 +34,30 @@ std::string settle_text(double s) {
   return std::isnan(s) ? std::string("never") : format_value(s) + " s";
 }
 
-/// "(IAE mmpc/smpc 0.9700, tolerance 0.02; settle smpc 30 s, mmpc 30 s)" without the
-/// tolerance when `tolerance` is negative.
-std::string verdict_figures(const VerdictInputs& smpc, const VerdictInputs& mmpc,
-                            double tolerance) {
-  std::string out = "IAE mmpc/smpc " + format_value(mmpc.iae_m_s / smpc.iae_m_s, "%.4f");
+/// "IAE mmpc/smpc 0.9700, tolerance 0.02; settle smpc 30 s, mmpc 30 s", without the tolerance
+/// when `tolerance` is negative.
+std::string verdict_figures(const std::string& a, const std::string& b, const VerdictInputs& in_a,
+                            const VerdictInputs& in_b, double tolerance) {
+  std::string out = "IAE " + a + "/" + b + " " + format_value(in_a.iae_m_s / in_b.iae_m_s, "%.4f");
   if (tolerance >= 0) out += ", tolerance " + format_value(tolerance);
-  return out + "; settle smpc " + settle_text(smpc.settle_time_s) + ", mmpc " +
-         settle_text(mmpc.settle_time_s);
+  return out + "; settle " + b + " " + settle_text(in_b.settle_time_s) + ", " + a + " " +
+         settle_text(in_a.settle_time_s);
 }
 
+/// The verdict of one run says what it compared and that it is no test (docs/results.md).
 std::string verdict_line(const Comparison& c) {
-  if (!c.verdict) return "verdict: none (" + c.no_verdict_reason + ")";
+  const std::string label = "verdict (" + c.pair_a + " vs " + c.pair_b + ", one run): ";
+  if (!c.verdict) return label + "none (" + c.no_verdict_reason + ")";
   std::string basis;
   if (c.from_formation_totals) {
     basis = "from the formation totals of " + std::to_string(c.followers.size()) +
             " followers: IAE = the sum of the followers' iae_m_s, settle = the latest "
             "follower's settle time; ";
   }
-  return std::string("verdict: ") + to_string(*c.verdict) + " (" + basis +
-         verdict_figures(c.verdict_smpc, c.verdict_mmpc, c.tolerance) + ")";
+  return label + verdict_text(*c.verdict, c.pair_a, c.pair_b) + " (" + basis +
+         verdict_figures(c.pair_a, c.pair_b, c.verdict_a, c.verdict_b, c.tolerance) +
+         "; one draw of the noise against the tolerance, not a significance test: "
+         "fly paired runs with run --runs 200 and compare that file)";
 }
 
 std::size_t metric_width(const Comparison& c) {
@@ -116,7 +96,6 @@ void print_table(const Comparison& c, const ResultFile& file, const std::string&
   if (!c.from_formation_totals) {
     print_header(c, name_width);
     for (const ComparisonRow& r : c.rows) print_row(c, r, name_width);
-    std::cout << verdict_line(c) << '\n';
     return;
   }
   // Followers: a table per follower, then the formation's own rows and the totals the verdict
@@ -138,121 +117,180 @@ void print_table(const Comparison& c, const ResultFile& file, const std::string&
   for (const FollowerComparison& f : c.followers) {
     const VerdictResult& v = f.verdict;
     std::cout << "  " << f.follower << ": "
-              << (v.verdict ? std::string(to_string(*v.verdict)) + " (" +
-                                  verdict_figures(v.smpc, v.mmpc, -1.0) + ")"
+              << (v.verdict ? verdict_text(*v.verdict, c.pair_a, c.pair_b) + " (" +
+                                  verdict_figures(c.pair_a, c.pair_b, v.a, v.b, -1.0) + ")"
                             : "none (" + v.no_verdict_reason + ")")
               << '\n';
   }
-  std::cout << verdict_line(c) << '\n';
 }
 
-/// `"smpc": {"iae_m_s": 1, ...}, ...` for each controller with its values of `rows`.
-void json_metrics(std::ostringstream& j, const Comparison& c,
-                  const std::vector<const std::vector<ComparisonRow>*>& tables,
-                  const std::string& indent) {
+using Json = nlohmann::ordered_json;
+
+/// A number, or null where JSON has none (NaN, infinity).
+Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+/// {"smpc": {"iae_m_s": 1, ...}, ...}: each controller's values of `rows`.
+Json json_metrics(const Comparison& c, const std::vector<ComparisonRow>& rows) {
+  Json out = Json::object();
   for (std::size_t i = 0; i < c.controllers.size(); ++i) {
-    j << (i ? "," : "") << "\n" << indent << json_string(c.controllers[i]) << ": {";
-    bool first = true;
-    for (const auto* rows : tables) {
-      for (const ComparisonRow& r : *rows) {
-        if (!r.values[i]) continue;
-        j << (first ? "" : ", ") << json_string(r.metric) << ": " << json_number(*r.values[i]);
-        first = false;
-      }
+    Json m = Json::object();
+    for (const ComparisonRow& r : rows) {
+      if (r.values[i]) m[r.metric] = number(*r.values[i]);
     }
-    j << "}";
+    out[c.controllers[i]] = m;
   }
+  return out;
 }
 
-void json_ratios(std::ostringstream& j, const std::vector<ComparisonRow>& rows) {
-  bool first = true;
+Json json_ratios(const std::vector<ComparisonRow>& rows) {
+  Json out = Json::object();
   for (const ComparisonRow& r : rows) {
-    if (!r.ratio_mmpc_smpc) continue;
-    j << (first ? "" : ", ") << json_string(r.metric) << ": " << json_number(*r.ratio_mmpc_smpc);
-    first = false;
+    if (r.ratio_mmpc_smpc) out[r.metric] = number(*r.ratio_mmpc_smpc);
   }
+  return out;
 }
 
-std::string json_verdict(const std::optional<Verdict>& v) {
-  return v ? json_string(to_string(*v)) : "null";
+const char* outcome_name(Verdict v) {
+  switch (v) {
+    case Verdict::a_better: return "a_better";
+    case Verdict::b_better: return "b_better";
+    case Verdict::no_winner: return "no_winner";
+  }
+  return "?";
 }
 
-void print_json(const Comparison& c, const ResultFile& file, const std::string& path,
-                const CompareOptions& o, int expect_met) {
-  std::ostringstream j;
-  j << "{\n  \"file\": " << json_string(path) << ",\n  \"scenario_name\": "
-    << json_string(file.metadata.scenario_name) << ",\n  \"controllers\": [";
-  for (std::size_t i = 0; i < c.controllers.size(); ++i) {
-    j << (i ? ", " : "") << json_string(c.controllers[i]);
-  }
-  j << "],\n  \"metrics\": {";
-  json_metrics(j, c, {&c.rows}, "    ");
-  j << "\n  },\n  \"ratios\": {";
-  json_ratios(j, c.rows);
-  j << "},\n  \"verdict\": " << json_verdict(c.verdict) << ",\n  \"no_verdict_reason\": "
-    << (c.verdict ? "null" : json_string(c.no_verdict_reason));
+Json inputs_json(const VerdictInputs& in) {
+  return Json{{"iae_m_s", number(in.iae_m_s)}, {"settle_time_s", number(in.settle_time_s)}};
+}
+
+/// One tested pair of a single-run file.
+Json pair_json(const Comparison& c) {
+  Json p{{"a", c.pair_a}, {"b", c.pair_b}};
+  p["verdict"] = c.verdict ? Json(verdict_text(*c.verdict, c.pair_a, c.pair_b)) : Json(nullptr);
+  p["outcome"] = c.verdict ? Json(outcome_name(*c.verdict)) : Json(nullptr);
+  p["no_verdict_reason"] = c.verdict ? Json(nullptr) : Json(c.no_verdict_reason);
+  p["verdict_inputs"] = c.verdict ? Json{{c.pair_b, inputs_json(c.verdict_b)},
+                                         {c.pair_a, inputs_json(c.verdict_a)}}
+                                  : Json(nullptr);
+  return p;
+}
+
+void print_json(const std::vector<Comparison>& pairs, const ResultFile& file,
+                const std::string& path, const CompareOptions& o, int expect_met) {
+  const Comparison& c = pairs.front();
+  Json j;
+  j["file"] = path;
+  j["scenario_name"] = file.metadata.scenario_name;
+  j["controllers"] = c.controllers;
+  j["metrics"] = json_metrics(c, c.rows);
+  j["ratios"] = json_ratios(c.rows);
+  // The first pair's verdict (default mmpc against smpc); every pair under "pairs".
+  j["verdict"] = c.verdict ? Json(verdict_text(*c.verdict, c.pair_a, c.pair_b)) : Json(nullptr);
+  j["no_verdict_reason"] = c.verdict ? Json(nullptr) : Json(c.no_verdict_reason);
+  j["verdict_kind"] = "one run against the tolerance, not a significance test (run --runs R)";
+  Json list = Json::array();
+  for (const Comparison& p : pairs) list.push_back(pair_json(p));
+  j["pairs"] = list;
   if (c.from_formation_totals) {
     // Followers: per-follower tables and verdicts (information), the formation totals, and
     // the inputs of the overall verdict.
-    j << ",\n  \"verdict_basis\": \"formation totals: IAE = sum of the followers' iae_m_s, "
-         "settle = the latest follower's settle_time_s\",\n  \"followers\": [";
-    for (std::size_t f = 0; f < c.followers.size(); ++f) {
-      const FollowerComparison& fc = c.followers[f];
-      j << (f ? "," : "") << "\n    {\"name\": " << json_string(fc.follower)
-        << ", \"metrics\": {";
-      json_metrics(j, c, {&fc.rows}, "      ");
-      j << "\n    }, \"ratios\": {";
-      json_ratios(j, fc.rows);
-      j << "}, \"verdict\": " << json_verdict(fc.verdict.verdict) << ", \"no_verdict_reason\": "
-        << (fc.verdict.verdict ? "null" : json_string(fc.verdict.no_verdict_reason)) << "}";
+    j["verdict_basis"] =
+        "formation totals: IAE = sum of the followers' iae_m_s, settle = the latest follower's "
+        "settle_time_s";
+    Json followers = Json::array();
+    for (const FollowerComparison& fc : c.followers) {
+      const VerdictResult& v = fc.verdict;
+      followers.push_back(Json{
+          {"name", fc.follower},
+          {"metrics", json_metrics(c, fc.rows)},
+          {"ratios", json_ratios(fc.rows)},
+          {"verdict", v.verdict ? Json(verdict_text(*v.verdict, c.pair_a, c.pair_b)) : Json(nullptr)},
+          {"no_verdict_reason", v.verdict ? Json(nullptr) : Json(v.no_verdict_reason)}});
     }
-    j << "\n  ],\n  \"totals\": {";
-    json_metrics(j, c, {&c.totals}, "    ");
-    j << "\n  },\n  \"verdict_inputs\": ";
-    if (c.verdict) {
-      j << "{\"smpc\": {\"iae_m_s\": " << json_number(c.verdict_smpc.iae_m_s)
-        << ", \"settle_time_s\": " << json_number(c.verdict_smpc.settle_time_s)
-        << "}, \"mmpc\": {\"iae_m_s\": " << json_number(c.verdict_mmpc.iae_m_s)
-        << ", \"settle_time_s\": " << json_number(c.verdict_mmpc.settle_time_s) << "}}";
-    } else {
-      j << "null";
-    }
+    j["followers"] = followers;
+    j["totals"] = json_metrics(c, c.totals);
+    j["verdict_inputs"] = pair_json(c)["verdict_inputs"];
   }
-  j << ",\n  \"tolerance\": " << json_number(c.tolerance) << ",\n  \"expect\": "
-    << (o.expect.empty() ? "null" : json_string(o.expect)) << ",\n  \"expect_met\": "
-    << (expect_met < 0 ? "null" : expect_met ? "true" : "false") << "\n}\n";
-  std::cout << j.str();
+  j["tolerance"] = number(c.tolerance);
+  j["expect"] = o.expect.empty() ? Json(nullptr) : Json(o.expect);
+  j["expect_met"] = expect_met < 0 ? Json(nullptr) : Json(expect_met == 1);
+  std::cout << j.dump(2) << '\n';
 }
 
 }  // namespace
 
+std::vector<ControllerPair> pairs_to_test(const CompareOptions& o,
+                                          const std::vector<std::string>& controllers) {
+  const auto known = [&](const std::string& name, const std::string& option) {
+    if (std::find(controllers.begin(), controllers.end(), name) != controllers.end()) return;
+    std::string list;
+    for (const std::string& c : controllers) list += (list.empty() ? "" : ", ") + c;
+    throw std::invalid_argument(option + ": the file has no controller '" + name + "' (it has " +
+                                list + ")");
+  };
+  if (!o.pairs.empty() && !o.baseline.empty()) {
+    throw std::invalid_argument("--pair and --baseline: give one of them");
+  }
+  std::vector<ControllerPair> out;
+  if (!o.baseline.empty()) {
+    known(o.baseline, "--baseline");
+    for (const std::string& c : controllers) {
+      if (c != o.baseline) out.emplace_back(c, o.baseline);
+    }
+    if (out.empty()) {
+      throw std::invalid_argument("--baseline " + o.baseline + ": no other controller to test");
+    }
+    return out;
+  }
+  for (const std::string& p : o.pairs) {
+    const std::size_t comma = p.find(',');
+    const std::string a = p.substr(0, comma);
+    const std::string b = comma == std::string::npos ? "" : p.substr(comma + 1);
+    if (a.empty() || b.empty() || b.find(',') != std::string::npos) {
+      throw std::invalid_argument("--pair " + p + ": expected two controllers as A,B");
+    }
+    if (a == b) throw std::invalid_argument("--pair " + p + ": a controller against itself");
+    known(a, "--pair " + p);
+    known(b, "--pair " + p);
+    if (std::find(out.begin(), out.end(), ControllerPair(a, b)) == out.end()) out.emplace_back(a, b);
+  }
+  if (out.empty()) out.emplace_back("mmpc", "smpc");
+  return out;
+}
+
 int compare_command(const CompareOptions& o) {
   ResultFile file;
-  Comparison c;
+  std::vector<Comparison> pairs;
   try {
     file = read_result_file(o.result_path);
     if (file.monte_carlo) return monte_carlo_compare(file, o);
-    c = compare_controllers(file.controllers, o.tolerance);
+    const Comparison all = compare_controllers(file.controllers, o.tolerance);
+    for (const ControllerPair& p : pairs_to_test(o, all.controllers)) {
+      pairs.push_back(compare_controllers(file.controllers, o.tolerance, p.first, p.second));
+    }
   } catch (const InputError& e) {
     std::cerr << "compare: " << terminal_safe(e.what()) << '\n';
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "compare: " << terminal_safe(e.what()) << '\n';
+    std::cerr << "compare: " << terminal_safe(o.result_path) << ": " << terminal_safe(e.what())
+              << '\n';
     return 2;
   }
+  const Comparison& c = pairs.front();
   if (c.controllers.empty()) {
     std::cerr << "compare: " << o.result_path << ": the result file has no controller groups\n";
     return 2;
   }
-  int expect_met = -1;  // -1: no --expect
+  int expect_met = -1;  // -1: no --expect; on the first pair
   if (!o.expect.empty() && c.verdict) {
-    expect_met = o.expect == "mmpc-better" ? *c.verdict == Verdict::mmpc_better
-                                           : *c.verdict != Verdict::smpc_better;
+    expect_met = o.expect == "mmpc-better" ? *c.verdict == Verdict::a_better
+                                           : *c.verdict != Verdict::b_better;
   }
   if (o.json) {
-    print_json(c, file, o.result_path, o, expect_met);
+    print_json(pairs, file, o.result_path, o, expect_met);
   } else {
     print_table(c, file, o.result_path);
+    for (const Comparison& p : pairs) std::cout << verdict_line(p) << '\n';
   }
   if (!o.expect.empty() && !c.verdict) {
     std::cerr << "compare: " << o.result_path << ": cannot check --expect " << o.expect << ": "
@@ -261,7 +299,7 @@ int compare_command(const CompareOptions& o) {
   }
   if (expect_met == 0) {
     std::cerr << "compare: expected " << o.expect << ", but the verdict is '"
-              << to_string(*c.verdict) << "'\n";
+              << verdict_text(*c.verdict, c.pair_a, c.pair_b) << "'\n";
     return 1;
   }
   return 0;

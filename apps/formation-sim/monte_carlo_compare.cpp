@@ -1,26 +1,25 @@
-// `compare` on a Monte Carlo file (docs/monte-carlo.md): the paired statistics of mmpc - smpc per
-// metric, and the verdict on IAE.
+// `compare` on a Monte Carlo file (docs/monte-carlo.md): per tested pair the paired statistics of
+// a - b per metric, the verdict on IAE (direction and equivalence, kept apart), and settling as a
+// paired event; Holm's correction across the pairs of one call.
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <sstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "formation/analysis/monte_carlo_compare.hpp"
 #include "compare_command.hpp"
+#include "formation/analysis/monte_carlo_compare.hpp"
 #include "formation/io/result_file.hpp"
 #include "formation/sim/monte_carlo.hpp"
+#include "terminal_text.hpp"
 
 namespace formation {
 namespace {
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using Json = nlohmann::ordered_json;
+
+Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 std::string text(double v, const char* f = "%.4g") {
   if (std::isnan(v)) return "NaN";
@@ -29,13 +28,67 @@ std::string text(double v, const char* f = "%.4g") {
   return buf;
 }
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
+Json pair_json(const PairComparison& p) {
+  Json metrics = Json::object();
+  for (const PairedMetric& m : p.metrics) {
+    metrics[m.metric] = Json{{"mean_diff", number(m.mean_diff)},
+                             {"median_diff", number(m.median_diff)},
+                             {"ci95", Json::array({number(m.ci95.lo), number(m.ci95.hi)})},
+                             {"p_value", number(m.p_value)},
+                             {"wins", m.wins},
+                             {"losses", m.losses},
+                             {"ties", m.ties},
+                             {"pairs", m.pairs},
+                             {"left_out_a", m.left_out_a},
+                             {"left_out_b", m.left_out_b}};
   }
-  return out + "\"";
+  const IaeTests& t = p.iae;
+  Json iae{{"pairs", t.pairs},
+           {"median_relative_diff", number(t.median_relative)},
+           {"sd_relative_diff", number(t.sd_relative)},
+           {"p_direction", number(t.p_direction)},
+           {"p_a_lower_beyond_tolerance", number(t.p_a_lower)},
+           {"p_a_higher_beyond_tolerance", number(t.p_a_higher)},
+           {"p_tost", number(t.p_tost)},
+           {"p_tost_lower", number(t.p_tost_lower)},
+           {"p_tost_upper", number(t.p_tost_upper)},
+           {"holm", Json{{"p_direction", number(t.p_direction_holm)},
+                         {"p_a_lower_beyond_tolerance", number(t.p_a_lower_holm)},
+                         {"p_a_higher_beyond_tolerance", number(t.p_a_higher_holm)},
+                         {"p_tost", number(t.p_tost_holm)}}},
+           {"runs_to_decide", t.runs_to_decide && p.outcome == PairOutcome::inconclusive
+                                  ? number(*t.runs_to_decide)
+                                  : Json(nullptr)}};
+  const SettleEvents& s = p.settle;
+  Json settling{{"both", s.both},     {"a_only", s.a_only},
+                {"b_only", s.b_only}, {"neither", s.neither},
+                {"p_mcnemar", number(s.p_mcnemar)}, {"p_mcnemar_holm", number(s.p_mcnemar_holm)}};
+  return Json{{"a", p.a},
+              {"b", p.b},
+              {"metrics", metrics},
+              {"iae", iae},
+              {"settling", settling},
+              {"outcome", to_string(p.outcome)},
+              {"verdict", p.verdict},
+              {"verdict_reason", p.reason},
+              {"settling_reason", p.settle_line}};
+}
+
+void print_pair(const PairComparison& p) {
+  std::printf("%-18s %11s %11s %25s %10s %6s %6s %6s %s\n", "metric", "mean", "median",
+              "95% CI of the mean", "p", "wins", "losses", "ties",
+              ("left out (" + p.a + ", " + p.b + ")").c_str());
+  for (const PairedMetric& m : p.metrics) {
+    const std::string ci = "[" + text(m.ci95.lo) + ", " + text(m.ci95.hi) + "]";
+    std::printf("%-18s %11s %11s %25s %10s %6d %6d %6d %d, %d\n", m.metric.c_str(),
+                text(m.mean_diff).c_str(), text(m.median_diff).c_str(), ci.c_str(),
+                text(m.p_value, "%.3g").c_str(), m.wins, m.losses, m.ties, m.left_out_a,
+                m.left_out_b);
+  }
+  std::fflush(stdout);
+  std::cout << "verdict (" << p.a << " vs " << p.b << "): " << p.verdict << " " << p.reason
+            << '\n'
+            << p.settle_line << '\n';
 }
 
 }  // namespace
@@ -47,59 +100,55 @@ int monte_carlo_compare(const ResultFile& file, const CompareOptions& o) {
   }
   MonteCarloComparison c;
   try {
-    c = compare_monte_carlo(*file.monte_carlo, metrics, o.alpha, o.tolerance);
+    const std::vector<ControllerPair> pairs =
+        pairs_to_test(o, monte_carlo_controllers(*file.monte_carlo));
+    c = compare_monte_carlo(*file.monte_carlo, metrics, pairs, o.alpha, o.tolerance);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "compare: " << o.result_path << ": " << e.what()
-              << " (a paired comparison needs smpc and mmpc)\n";
+    std::cerr << "compare: " << terminal_safe(o.result_path) << ": " << terminal_safe(e.what())
+              << '\n';
     return 2;
   }
-  int expect_met = -1;
+  const PairComparison& first = c.pairs.front();
+  int expect_met = -1;  // on the first pair
   if (!o.expect.empty()) {
-    expect_met = o.expect == "mmpc-better" ? *c.verdict == "MMPC better"
-                                           : *c.verdict != "SMPC better";
+    expect_met = o.expect == "mmpc-better" ? first.outcome == PairOutcome::a_better
+                                           : first.outcome != PairOutcome::b_better;
   }
   if (o.json) {
-    std::ostringstream j;
-    j << "{\n  \"file\": " << quoted(o.result_path) << ",\n  \"scenario_name\": "
-      << quoted(file.metadata.scenario_name) << ",\n  \"monte_carlo\": {\n    \"runs\": " << c.runs
-      << ",\n    \"runs_requested\": " << c.runs_requested << ",\n    \"interrupted\": "
-      << (c.interrupted ? "true" : "false") << ",\n    \"metrics\": {";
-    for (std::size_t i = 0; i < c.metrics.size(); ++i) {
-      const PairedMetric& p = c.metrics[i];
-      j << (i ? "," : "") << "\n      " << quoted(p.metric) << ": {\"mean_diff\": "
-        << num(p.mean_diff) << ", \"median_diff\": " << num(p.median_diff) << ", \"ci95\": ["
-        << num(p.ci95.lo) << ", " << num(p.ci95.hi) << "], \"p_value\": " << num(p.p_value)
-        << ", \"wins\": " << p.wins << ", \"losses\": " << p.losses << ", \"ties\": " << p.ties
-        << ", \"pairs\": " << p.pairs << ", \"left_out_smpc\": " << p.left_out_smpc
-        << ", \"left_out_mmpc\": " << p.left_out_mmpc << "}";
-    }
-    j << "\n    },\n    \"median_relative_iae_diff\": " << num(c.median_relative_iae)
-      << ",\n    \"alpha\": " << num(c.alpha) << ",\n    \"tolerance\": " << num(c.tolerance)
-      << ",\n    \"verdict\": " << quoted(*c.verdict) << ",\n    \"verdict_reason\": "
-      << quoted(c.reason) << "\n  },\n  \"expect\": "
-      << (o.expect.empty() ? "null" : quoted(o.expect)) << ",\n  \"expect_met\": "
-      << (expect_met < 0 ? "null" : expect_met ? "true" : "false") << "\n}\n";
-    std::cout << j.str();
+    Json pairs = Json::array();
+    for (const PairComparison& p : c.pairs) pairs.push_back(pair_json(p));
+    Json mc{{"runs", c.runs},
+            {"runs_requested", c.runs_requested},
+            {"interrupted", c.interrupted},
+            {"controllers", c.controllers},
+            {"alpha", number(c.alpha)},
+            {"tolerance", number(c.tolerance)},
+            {"holm_pairs", c.pairs.size()},
+            {"pairs", pairs}};
+    Json j{{"file", o.result_path},
+           {"scenario_name", file.metadata.scenario_name},
+           {"monte_carlo", mc},
+           {"expect", o.expect.empty() ? Json(nullptr) : Json(o.expect)},
+           {"expect_met", expect_met < 0 ? Json(nullptr) : Json(expect_met == 1)}};
+    std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << o.result_path << ": Monte Carlo, " << c.runs << " paired runs"
+    std::cout << terminal_safe(file.metadata.scenario_name) << " (" << terminal_safe(o.result_path)
+              << "): Monte Carlo, " << c.runs << " paired runs"
               << (c.interrupted ? " (interrupted: " + std::to_string(c.runs) + " of " +
                                       std::to_string(c.runs_requested) + ")"
                                 : "")
-              << "; paired difference mmpc - smpc\n";
-    std::printf("%-18s %11s %11s %25s %10s %6s %6s %6s %s\n", "metric", "mean", "median",
-                "95% CI of the mean", "p", "wins", "losses", "ties", "left out (smpc, mmpc)");
-    for (const PairedMetric& p : c.metrics) {
-      const std::string ci = "[" + text(p.ci95.lo) + ", " + text(p.ci95.hi) + "]";
-      std::printf("%-18s %11s %11s %25s %10s %6d %6d %6d %d, %d\n", p.metric.c_str(),
-                  text(p.mean_diff).c_str(), text(p.median_diff).c_str(), ci.c_str(),
-                  text(p.p_value, "%.3g").c_str(), p.wins, p.losses, p.ties, p.left_out_smpc,
-                  p.left_out_mmpc);
+              << "; alpha " << text(c.alpha, "%g") << ", tolerance ±" << text(100 * c.tolerance, "%g")
+              << "% on IAE" << (c.pairs.size() > 1 ? ", Holm over " + std::to_string(c.pairs.size()) +
+                                                         " pairs"
+                                                   : "")
+              << '\n';
+    for (const PairComparison& p : c.pairs) {
+      std::cout << "paired difference " << p.a << " - " << p.b << '\n';
+      print_pair(p);
     }
-    std::fflush(stdout);
-    std::cout << "verdict: " << *c.verdict << " (" << c.reason << ")\n";
   }
   if (expect_met == 0) {
-    std::cerr << "compare: expected " << o.expect << ", but the verdict is '" << *c.verdict
+    std::cerr << "compare: expected " << o.expect << ", but the verdict is '" << first.verdict
               << "'\n";
     return 1;
   }

@@ -151,9 +151,9 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
   const bool paired = has(outcome.controllers, "smpc") && has(outcome.controllers, "mmpc") && n > 0;
   MonteCarloComparison cmp;
   if (paired) {
-    cmp = compare_monte_carlo(group, {"iae_m_s"}, 0.01, 0.02);
+    cmp = compare_monte_carlo(group, {"iae_m_s"}, {{"mmpc", "smpc"}}, 0.01, 0.02);
     // The IAE test as `compare` gives it with the default alpha and tolerance (for plot.py).
-    const PairedMetric& iae = cmp.metrics.front();
+    const PairedMetric& iae = cmp.pairs.front().metrics.front();
     group.metrics.emplace_back("iae_diff_mean_m_s", iae.mean_diff);
     group.metrics.emplace_back("iae_diff_ci95_lo_m_s", iae.ci95.lo);
     group.metrics.emplace_back("iae_diff_ci95_hi_m_s", iae.ci95.hi);
@@ -181,7 +181,7 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
           row.metrics.emplace_back(metric_list[m].name + "_median", median_of(finite));
         }
         row.metrics.emplace_back("iae_p_value",
-                                 paired ? cmp.metrics.front().p_value : std::nan(""));
+                                 paired ? cmp.pairs.front().metrics.front().p_value : std::nan(""));
         rows.push_back(row);
       }
       append_summary_csv(options.summary_csv_path, base.name, sets, rows);
@@ -218,7 +218,11 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
       std::printf("\n");
     }
     std::fflush(stdout);
-    if (paired) std::cout << "verdict: " << *cmp.verdict << " (" << cmp.reason << ")\n";
+    if (paired) {
+      const PairComparison& pair = cmp.pairs.front();
+      std::cout << "verdict (mmpc vs smpc): " << pair.verdict << " " << pair.reason << '\n'
+                << pair.settle_line << '\n';
+    }
     // Throughput (docs/performance.md): the control steps' own time against the wall time.
     const double per_run_ms = 1e3 * wall_s * jobs / n;
     const double step_ms = 1e3 * outcome.control_step_cpu_s / n;

@@ -1,6 +1,7 @@
 #include "formation/analysis/compare.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -91,7 +92,7 @@ std::optional<std::string> run_inputs(const ControllerResult* c, const std::stri
 
 VerdictResult verdict_of(const ControllerResult* smpc, const std::string& smpc_label,
                          const ControllerResult* mmpc, const std::string& mmpc_label,
-                         double tol) {
+                         double tol) {  // smpc = b, mmpc = a of the pair
   VerdictResult r;
   VerdictInputs in[2];
   const ControllerResult* cs[2] = {smpc, mmpc};
@@ -108,8 +109,8 @@ VerdictResult verdict_of(const ControllerResult* smpc, const std::string& smpc_l
       return r;
     }
   }
-  r.smpc = in[0];
-  r.mmpc = in[1];
+  r.b = in[0];
+  r.a = in[1];
   r.verdict = decide_verdict(in[0], in[1], tol);
   return r;
 }
@@ -181,14 +182,15 @@ void add_totals(const FormationEntries& e, std::size_t columns, int smpc, int mm
   }
 }
 
-/// The overall verdict of a followers-layout file, from the formation totals.
-VerdictResult formation_verdict(const FormationEntries& e, int smpc, int mmpc, double tol) {
+/// The overall verdict of a followers-layout file, from the formation totals (columns b, a).
+VerdictResult formation_verdict(const FormationEntries& e, int smpc, int mmpc, double tol,
+                                const std::string& b, const std::string& a) {
   VerdictResult r;
-  const char* names[2] = {"smpc", "mmpc"};
+  const std::string names[2] = {b, a};
   const int cols[2] = {smpc, mmpc};
   for (int i = 0; i < 2; ++i) {
     if (cols[i] < 0 || e.roots[static_cast<std::size_t>(cols[i])] == nullptr) {
-      r.no_verdict_reason = std::string("the file has no ") + names[i] + " group";
+      r.no_verdict_reason = "the file has no " + names[i] + " group";
       return r;
     }
   }
@@ -231,8 +233,8 @@ VerdictResult formation_verdict(const FormationEntries& e, int smpc, int mmpc, d
     }
     totals[i] = {iae_sum, latest};
   }
-  r.smpc = totals[0];
-  r.mmpc = totals[1];
+  r.b = totals[0];
+  r.a = totals[1];
   r.verdict = decide_verdict(totals[0], totals[1], tol);
   return r;
 }
@@ -244,30 +246,36 @@ int index_of(const std::vector<std::string>& names, const std::string& name) {
 
 }  // namespace
 
-const char* to_string(Verdict verdict) {
+std::string verdict_text(Verdict verdict, const std::string& a, const std::string& b) {
+  const auto upper = [](std::string s) {
+    for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    return s;
+  };
   switch (verdict) {
-    case Verdict::mmpc_better: return "MMPC better";
-    case Verdict::smpc_better: return "SMPC better";
-    case Verdict::no_significant_difference: return "no significant difference";
+    case Verdict::a_better: return upper(a) + " better in this run";
+    case Verdict::b_better: return upper(b) + " better in this run";
+    case Verdict::no_winner: return "no winner in this run";
   }
   return "?";
 }
 
-Verdict decide_verdict(const VerdictInputs& smpc, const VerdictInputs& mmpc,
-                       double relative_tolerance) {
-  if (wins(mmpc, smpc, relative_tolerance)) return Verdict::mmpc_better;
-  if (wins(smpc, mmpc, relative_tolerance)) return Verdict::smpc_better;
-  return Verdict::no_significant_difference;
+Verdict decide_verdict(const VerdictInputs& b, const VerdictInputs& a, double relative_tolerance) {
+  if (wins(a, b, relative_tolerance)) return Verdict::a_better;
+  if (wins(b, a, relative_tolerance)) return Verdict::b_better;
+  return Verdict::no_winner;
 }
 
 Comparison compare_controllers(const std::vector<ControllerResult>& controllers,
-                               double relative_tolerance) {
+                               double relative_tolerance, const std::string& pair_a,
+                               const std::string& pair_b) {
   if (!(relative_tolerance >= 0.0 && relative_tolerance < 1.0)) {
     throw std::invalid_argument("--tolerance: expected a relative tolerance in [0, 1), found " +
                                 std::to_string(relative_tolerance));
   }
   Comparison out;
   out.tolerance = relative_tolerance;
+  out.pair_a = pair_a;
+  out.pair_b = pair_b;
   bool followers_layout = false;
   for (const ControllerResult& c : controllers) {
     const auto [controller, follower] = split_entry(c.controller);
@@ -283,18 +291,20 @@ Comparison compare_controllers(const std::vector<ControllerResult>& controllers,
   const int smpc = index_of(out.controllers, "smpc");
   const int mmpc = index_of(out.controllers, "mmpc");
   out.has_ratio = smpc >= 0 && mmpc >= 0;
+  const int va = index_of(out.controllers, pair_a);  // the verdict's columns
+  const int vb = index_of(out.controllers, pair_b);
 
   if (!followers_layout) {
     std::vector<const ControllerResult*> columns;
     for (const ControllerResult& c : controllers) columns.push_back(&c);
     out.rows = table_rows(columns, smpc, mmpc);
     const VerdictResult v =
-        verdict_of(find_controller(controllers, "smpc"), "smpc",
-                   find_controller(controllers, "mmpc"), "mmpc", relative_tolerance);
+        verdict_of(find_controller(controllers, pair_b), pair_b,
+                   find_controller(controllers, pair_a), pair_a, relative_tolerance);
     out.verdict = v.verdict;
     out.no_verdict_reason = v.no_verdict_reason;
-    out.verdict_smpc = v.smpc;
-    out.verdict_mmpc = v.mmpc;
+    out.verdict_b = v.b;
+    out.verdict_a = v.a;
     return out;
   }
 
@@ -307,16 +317,16 @@ Comparison compare_controllers(const std::vector<ControllerResult>& controllers,
     const auto entry = [&](int col) {
       return col < 0 ? nullptr : e.by_follower[f][static_cast<std::size_t>(col)];
     };
-    fc.verdict = verdict_of(entry(smpc), "smpc/" + fc.follower, entry(mmpc),
-                            "mmpc/" + fc.follower, relative_tolerance);
+    fc.verdict = verdict_of(entry(vb), pair_b + "/" + fc.follower, entry(va),
+                            pair_a + "/" + fc.follower, relative_tolerance);
     out.followers.push_back(std::move(fc));
   }
   add_totals(e, out.controllers.size(), smpc, mmpc, out.totals);
-  const VerdictResult v = formation_verdict(e, smpc, mmpc, relative_tolerance);
+  const VerdictResult v = formation_verdict(e, vb, va, relative_tolerance, pair_b, pair_a);
   out.verdict = v.verdict;
   out.no_verdict_reason = v.no_verdict_reason;
-  out.verdict_smpc = v.smpc;
-  out.verdict_mmpc = v.mmpc;
+  out.verdict_b = v.b;
+  out.verdict_a = v.a;
   out.from_formation_totals = true;
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include "formation/analysis/mt19937_64_block.hpp"
 
@@ -47,7 +48,8 @@ std::vector<double> signed_rank_pmf(int n) {
 
 }  // namespace
 
-WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences) {
+WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences,
+                                    Alternative alternative) {
   WilcoxonResult out;
   std::vector<double> d;
   for (double x : differences) if (x != 0.0) d.push_back(x);
@@ -61,18 +63,23 @@ WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences) {
   const std::vector<double> r = average_ranks(magnitude, &ties);
   double r_plus = 0.0, r_minus = 0.0;
   for (std::size_t i = 0; i < d.size(); ++i) (d[i] > 0 ? r_plus : r_minus) += r[i];
-  out.statistic = std::min(r_plus, r_minus);
+  const bool two_sided = alternative == Alternative::two_sided;
+  out.statistic = two_sided ? std::min(r_plus, r_minus) : r_plus;
   const double n = static_cast<double>(d.size());
 
   if (out.exact) {
     const std::vector<double> pmf = signed_rank_pmf(static_cast<int>(d.size()));
     const auto rp = static_cast<std::size_t>(r_plus);  // truncation, as scipy's int()
-    if (rp == (pmf.size() - 1) / 2) {
+    double less = 0.0, greater = 0.0;
+    for (std::size_t s = 0; s <= rp; ++s) less += pmf[s];
+    for (std::size_t s = rp; s < pmf.size(); ++s) greater += pmf[s];
+    if (alternative == Alternative::greater) {
+      out.p_value = std::clamp(greater, 0.0, 1.0);
+    } else if (alternative == Alternative::less) {
+      out.p_value = std::clamp(less, 0.0, 1.0);
+    } else if (rp == (pmf.size() - 1) / 2) {
       out.p_value = 1.0;
     } else {
-      double less = 0.0, greater = 0.0;
-      for (std::size_t s = 0; s <= rp; ++s) less += pmf[s];
-      for (std::size_t s = rp; s < pmf.size(); ++s) greater += pmf[s];
       out.p_value = std::clamp(2.0 * std::min(less, greater), 0.0, 1.0);
     }
     return out;
@@ -82,8 +89,61 @@ WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences) {
   for (int t : ties) var -= 0.5 * t * (static_cast<double>(t) * t - 1.0);
   const double se = std::sqrt(var / 24.0);
   const double z = (out.statistic - mean) / se;
-  out.p_value = std::erfc(std::fabs(z) / std::sqrt(2.0));  // 2 * normal sf(|z|)
+  const double sqrt2 = std::sqrt(2.0);
+  switch (alternative) {
+    case Alternative::two_sided: out.p_value = std::erfc(std::fabs(z) / sqrt2); break;  // 2 sf(|z|)
+    case Alternative::greater: out.p_value = 0.5 * std::erfc(z / sqrt2); break;         // sf(z)
+    case Alternative::less: out.p_value = 0.5 * std::erfc(-z / sqrt2); break;           // cdf(z)
+  }
   return out;
+}
+
+double mcnemar_exact_p(int first, int second) {
+  if (first < 0 || second < 0) throw std::invalid_argument("mcnemar_exact_p: negative count");
+  const int n = first + second;
+  const int k = std::min(first, second);
+  if (n == 0 || 2 * k == n) return 1.0;
+  // P(X <= k) for X ~ Binomial(n, 1/2): the terms C(n, j) / C(n, k) for j = k, k - 1, ..., 0
+  // (each the one before times j / (n - j + 1)), then times C(n, k) 2^-n in logarithms.
+  double sum = 0.0, term = 1.0;
+  for (int j = k; j >= 0; --j) {
+    sum += term;
+    term *= static_cast<double>(j) / static_cast<double>(n - j + 1);
+    if (term < 1e-18 * sum) break;
+  }
+  const double log_choose = std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0);
+  const double cdf = std::exp(log_choose - n * std::log(2.0)) * sum;
+  return std::min(1.0, 2.0 * cdf);
+}
+
+std::vector<double> holm_adjust(const std::vector<double>& p_values) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < p_values.size(); ++i) {
+    if (!std::isnan(p_values[i])) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return p_values[a] < p_values[b]; });
+  std::vector<double> out = p_values;
+  const double m = static_cast<double>(order.size());
+  double running = 0.0;
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    const double scaled = std::min(1.0, (m - static_cast<double>(j)) * p_values[order[j]]);
+    running = std::max(running, scaled);
+    out[order[j]] = running;
+  }
+  return out;
+}
+
+double normal_upper_quantile(double upper_tail) {
+  if (!(upper_tail > 0.0 && upper_tail < 1.0)) {
+    throw std::invalid_argument("normal_upper_quantile: expected a probability in (0, 1)");
+  }
+  double lo = -40.0, hi = 40.0;  // sf(z) = erfc(z / sqrt 2) / 2 falls from 1 to 0
+  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (0.5 * std::erfc(mid / std::sqrt(2.0)) > upper_tail ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 double mean_of(const std::vector<double>& values) {

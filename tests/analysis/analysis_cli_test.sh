@@ -15,7 +15,7 @@ verdict_case() {  # verdict_case FILE VERDICT EXIT_MMPC_BETTER EXIT_NO_WORSE [co
   local file=$1 verdict=$2 e_better=$3 e_noworse=$4
   shift 4
   expect_exit 0 "compare $file $*" -- "$exe" compare "$file" "$@"
-  expect_grep out.txt "verdict: $verdict (" "$file $*: verdict '$verdict'"
+  expect_grep out.txt "verdict (mmpc vs smpc, one run): $verdict (" "$file $*: verdict '$verdict'"
   expect_exit "$e_better" "$file $*: --expect mmpc-better" -- "$exe" compare "$file" "$@" --expect mmpc-better
   expect_exit "$e_noworse" "$file $*: --expect no-worse" -- "$exe" compare "$file" "$@" --expect no-worse
 }
@@ -35,37 +35,37 @@ tail -2 out.txt | head -1 | grep -q "^completed" && ok "completed is the last ro
 cp base.h5 smpc_wins.h5
 $fixture set-metrics smpc_wins.h5 smpc iae_m_s=600 settle_time_s=30
 $fixture set-metrics smpc_wins.h5 mmpc iae_m_s=700 settle_time_s=30
-verdict_case smpc_wins.h5 "SMPC better" 1 1
+verdict_case smpc_wins.h5 "SMPC better in this run" 1 1
 
 cp base.h5 mmpc_wins.h5
 $fixture set-metrics mmpc_wins.h5 smpc iae_m_s=700 settle_time_s=31.6
 $fixture set-metrics mmpc_wins.h5 mmpc iae_m_s=600 settle_time_s=31.4
-verdict_case mmpc_wins.h5 "MMPC better" 0 0
+verdict_case mmpc_wins.h5 "MMPC better in this run" 0 0
 
 # 690 is 1.43% below 700: a tie at the default 2%, an MMPC win at 1%.
 cp base.h5 tie.h5
 $fixture set-metrics tie.h5 smpc iae_m_s=700 settle_time_s=30
 $fixture set-metrics tie.h5 mmpc iae_m_s=690 settle_time_s=30
-verdict_case tie.h5 "no significant difference" 1 0
-verdict_case tie.h5 "MMPC better" 0 0 --tolerance 0.01
+verdict_case tie.h5 "no winner in this run" 1 0
+verdict_case tie.h5 "MMPC better in this run" 0 0 --tolerance 0.01
 
 # A lower IAE does not win when that controller never settles (NaN).
 cp base.h5 never.h5
 $fixture set-metrics never.h5 smpc iae_m_s=700 settle_time_s=30
 $fixture set-metrics never.h5 mmpc iae_m_s=600 settle_time_s=nan
-verdict_case never.h5 "no significant difference" 1 0
+verdict_case never.h5 "no winner in this run" 1 0
 expect_grep out.txt "mmpc never" "never-settled shown as 'never'"
 
 # --json: parsed back and checked against h5py's reading of the same file.
 for f in base smpc_wins mmpc_wins tie never; do
   case $f in
-    smpc_wins) v="SMPC better" ;; mmpc_wins) v="MMPC better" ;; *) v="no significant difference" ;;
+    smpc_wins) v="SMPC better in this run" ;; mmpc_wins) v="MMPC better in this run" ;; *) v="no winner in this run" ;;
   esac
   "$exe" compare $f.h5 --json >$f.json
   if $fixture check-json $f.json $f.h5 "$v" 0.02; then ok "--json of $f"; else bad "--json of $f"; fi
 done
 "$exe" compare tie.h5 --json --tolerance 0.01 >tie01.json
-$fixture check-json tie01.json tie.h5 "MMPC better" 0.01 && ok "--json tolerance 0.01" || bad "--json tolerance 0.01"
+$fixture check-json tie01.json tie.h5 "MMPC better in this run" 0.01 && ok "--json tolerance 0.01" || bad "--json tolerance 0.01"
 expect_exit 1 "--json --expect not met" -- "$exe" compare smpc_wins.h5 --json --expect no-worse
 /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["expect_met"] is False and d["expect"]=="no-worse" else 1)' out.txt \
   && ok "--json records expect_met false" || bad "--json expect_met"
@@ -73,11 +73,41 @@ expect_exit 1 "--json --expect not met" -- "$exe" compare smpc_wins.h5 --json --
 # Only one controller: a table, no verdict; --expect then cannot be checked (exit 2).
 "$exe" run "$src/scenarios/paper_turn.yaml" -o only_mmpc.h5 --quiet --controllers mmpc --set sensors.leader_position_noise=0
 expect_exit 0 "compare a file with mmpc only" -- "$exe" compare only_mmpc.h5
-expect_grep out.txt "verdict: none (the file has no smpc group)" "says there is no verdict"
+expect_grep out.txt "verdict (mmpc vs smpc, one run): none (the file has no smpc group)" "says there is no verdict"
 expect_exit 2 "--expect without smpc" -- "$exe" compare only_mmpc.h5 --expect no-worse
 expect_grep err.txt "the file has no smpc group" "--expect without smpc: message"
 "$exe" compare only_mmpc.h5 --json >only.json
 $fixture check-json only.json only_mmpc.h5 null 0.02 && ok "--json with no verdict" || bad "--json with no verdict"
+
+# One run is not a test: the verdict says so and points to --runs, and never claims significance.
+expect_exit 0 "compare one run" -- "$exe" compare tie.h5
+expect_grep out.txt "one draw of the noise against the tolerance, not a significance test: fly paired runs with run --runs 200" "single-run verdict says it is no test"
+grep -i "significant difference" out.txt && bad "single run claims (no) significance" || ok "single run claims no significance"
+
+# Any pair: --pair A,B (repeatable) and --baseline B; unknown controllers are input errors.
+"$exe" run "$src/scenarios/paper_turn.yaml" -o four.h5 --quiet --controllers smpc,mmpc,ampc,nmpc \
+  --set sensors.leader_position_noise=0 --set duration=40
+$fixture set-metrics four.h5 ampc iae_m_s=600 settle_time_s=30
+$fixture set-metrics four.h5 nmpc iae_m_s=700 settle_time_s=30
+$fixture set-metrics four.h5 smpc iae_m_s=700 settle_time_s=30
+$fixture set-metrics four.h5 mmpc iae_m_s=690 settle_time_s=30
+expect_exit 0 "--pair ampc,nmpc --pair mmpc,smpc" -- "$exe" compare four.h5 --pair ampc,nmpc --pair mmpc,smpc
+expect_grep out.txt "verdict (ampc vs nmpc, one run): AMPC better in this run (IAE ampc/nmpc 0.8571" "--pair: first pair"
+expect_grep out.txt "verdict (mmpc vs smpc, one run): no winner in this run (IAE mmpc/smpc 0.9857" "--pair: second pair"
+expect_exit 0 "--baseline nmpc --json" -- "$exe" compare four.h5 --baseline nmpc --json
+/usr/bin/python3 - out.txt <<'PY' && ok "--baseline: every other controller against it, in file order" || bad "--baseline --json"
+import json, sys
+d = json.load(open(sys.argv[1]))
+got = [(p["a"], p["b"], p["outcome"]) for p in d["pairs"]]
+want = [("smpc", "nmpc", "no_winner"), ("mmpc", "nmpc", "no_winner"), ("ampc", "nmpc", "a_better")]
+assert got == want, got
+assert d["verdict"] == "no winner in this run" and "not a significance test" in d["verdict_kind"]
+PY
+expect_exit 2 "--pair with an unknown controller" -- "$exe" compare four.h5 --pair mmpc,xmpc
+expect_grep err.txt "four.h5: --pair mmpc,xmpc: the file has no controller 'xmpc' (it has smpc, mmpc, ampc, nmpc)" "unknown controller named"
+expect_exit 2 "--pair malformed" -- "$exe" compare four.h5 --pair mmpc
+expect_grep err.txt "--pair mmpc: expected two controllers as A,B" "malformed --pair named"
+expect_exit 2 "--pair and --baseline together" -- "$exe" compare four.h5 --pair mmpc,smpc --baseline smpc
 
 # Unusable input: exit 2 and the file named.
 $fixture non-result other.h5

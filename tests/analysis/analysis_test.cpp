@@ -27,38 +27,42 @@ Verdict verdict(double smpc_iae, double smpc_settle, double mmpc_iae, double mmp
 
 TEST(Verdict, IaeLowerByMoreThanToleranceAndSettlingNoLaterWins) {
   // 2% of 100 is 2: 97 is lower by 3 (> 2), 98.5 by 1.5 (< 2).
-  EXPECT_EQ(verdict(100, 30, 97, 30, 0.02), Verdict::mmpc_better);
-  EXPECT_EQ(verdict(100, 30, 97, 29.8, 0.02), Verdict::mmpc_better);
-  EXPECT_EQ(verdict(100, 30, 98.5, 30, 0.02), Verdict::no_significant_difference);
-  EXPECT_EQ(verdict(97, 30, 100, 30, 0.02), Verdict::smpc_better);
-  EXPECT_EQ(verdict(98.5, 30, 100, 30, 0.02), Verdict::no_significant_difference);
-  EXPECT_EQ(verdict(100, 30, 100, 30, 0.0), Verdict::no_significant_difference);
+  EXPECT_EQ(verdict(100, 30, 97, 30, 0.02), Verdict::a_better);
+  EXPECT_EQ(verdict(100, 30, 97, 29.8, 0.02), Verdict::a_better);
+  EXPECT_EQ(verdict(100, 30, 98.5, 30, 0.02), Verdict::no_winner);
+  EXPECT_EQ(verdict(97, 30, 100, 30, 0.02), Verdict::b_better);
+  EXPECT_EQ(verdict(98.5, 30, 100, 30, 0.02), Verdict::no_winner);
+  EXPECT_EQ(verdict(100, 30, 100, 30, 0.0), Verdict::no_winner);
 }
 
 TEST(Verdict, LowerByExactlyTheToleranceIsNotAWin) {
   // tol 0.5 of 100 is exactly 50 in binary: "more than" is strict.
-  EXPECT_EQ(verdict(100, 30, 50, 30, 0.5), Verdict::no_significant_difference);
-  EXPECT_EQ(verdict(100, 30, 49.9, 30, 0.5), Verdict::mmpc_better);
-  EXPECT_EQ(verdict(50, 30, 100, 30, 0.5), Verdict::no_significant_difference);
+  EXPECT_EQ(verdict(100, 30, 50, 30, 0.5), Verdict::no_winner);
+  EXPECT_EQ(verdict(100, 30, 49.9, 30, 0.5), Verdict::a_better);
+  EXPECT_EQ(verdict(50, 30, 100, 30, 0.5), Verdict::no_winner);
 }
 
 TEST(Verdict, SettlingLaterCancelsAnIaeWin) {
-  EXPECT_EQ(verdict(100, 30, 90, 30.2, 0.02), Verdict::no_significant_difference);
-  EXPECT_EQ(verdict(90, 30.2, 100, 30, 0.02), Verdict::no_significant_difference);
+  EXPECT_EQ(verdict(100, 30, 90, 30.2, 0.02), Verdict::no_winner);
+  EXPECT_EQ(verdict(90, 30.2, 100, 30, 0.02), Verdict::no_winner);
 }
 
 TEST(Verdict, NeverSettledIsLaterThanAnyTimeAndEqualToItself) {
-  EXPECT_EQ(verdict(100, 30, 90, kNaN, 0.02), Verdict::no_significant_difference);
-  EXPECT_EQ(verdict(100, kNaN, 90, 30, 0.02), Verdict::mmpc_better);
-  EXPECT_EQ(verdict(100, kNaN, 90, kNaN, 0.02), Verdict::mmpc_better);
-  EXPECT_EQ(verdict(90, kNaN, 100, kNaN, 0.02), Verdict::smpc_better);
-  EXPECT_EQ(verdict(90, 1e9, 100, kNaN, 0.02), Verdict::smpc_better);
+  EXPECT_EQ(verdict(100, 30, 90, kNaN, 0.02), Verdict::no_winner);
+  EXPECT_EQ(verdict(100, kNaN, 90, 30, 0.02), Verdict::a_better);
+  EXPECT_EQ(verdict(100, kNaN, 90, kNaN, 0.02), Verdict::a_better);
+  EXPECT_EQ(verdict(90, kNaN, 100, kNaN, 0.02), Verdict::b_better);
+  EXPECT_EQ(verdict(90, 1e9, 100, kNaN, 0.02), Verdict::b_better);
 }
 
-TEST(Verdict, Names) {
-  EXPECT_STREQ(to_string(Verdict::mmpc_better), "MMPC better");
-  EXPECT_STREQ(to_string(Verdict::smpc_better), "SMPC better");
-  EXPECT_STREQ(to_string(Verdict::no_significant_difference), "no significant difference");
+TEST(Verdict, NamesSayOneRunAndClaimNoSignificance) {
+  EXPECT_EQ(verdict_text(Verdict::a_better, "mmpc", "smpc"), "MMPC better in this run");
+  EXPECT_EQ(verdict_text(Verdict::b_better, "mmpc", "smpc"), "SMPC better in this run");
+  EXPECT_EQ(verdict_text(Verdict::no_winner, "mmpc", "smpc"), "no winner in this run");
+  EXPECT_EQ(verdict_text(Verdict::a_better, "nmpc", "ampc"), "NMPC better in this run");
+  for (Verdict v : {Verdict::a_better, Verdict::b_better, Verdict::no_winner}) {
+    EXPECT_EQ(verdict_text(v, "mmpc", "smpc").find("significan"), std::string::npos);
+  }
 }
 
 ControllerResult controller(const std::string& name, double iae, double settle) {
@@ -92,7 +96,7 @@ TEST(Compare, TableRowsRatiosAndVerdict) {
   EXPECT_TRUE(std::isnan(*c.rows[2].ratio_mmpc_smpc));  // qp_failures 0/0
   EXPECT_EQ(*c.rows[4].values[1], 1.0);
   ASSERT_TRUE(c.verdict.has_value());
-  EXPECT_EQ(*c.verdict, Verdict::mmpc_better);
+  EXPECT_EQ(*c.verdict, Verdict::a_better);
 }
 
 TEST(Compare, NoVerdictWithoutBothControllersOrWithAnIncompleteRun) {
@@ -137,9 +141,20 @@ TEST(Compare, FourControllersAreColumnsInFileOrderAndTheVerdictStaysMmpcVsSmpc) 
   EXPECT_FALSE(c.rows[3].values[0].has_value());
   EXPECT_EQ(*c.rows[3].values[3], 6.0);
   ASSERT_TRUE(c.verdict.has_value());
-  EXPECT_EQ(*c.verdict, Verdict::no_significant_difference);  // 99 vs 100: within 2%
-  EXPECT_EQ(c.verdict_smpc.iae_m_s, 100.0);
-  EXPECT_EQ(c.verdict_mmpc.iae_m_s, 99.0);
+  EXPECT_EQ(*c.verdict, Verdict::no_winner);  // 99 vs 100: within 2%
+  EXPECT_EQ(c.verdict_b.iae_m_s, 100.0);
+  EXPECT_EQ(c.verdict_a.iae_m_s, 99.0);
+
+  // Any pair: nmpc (40, settles at 10 s) against ampc (50, 20 s) wins; ampc against smpc too.
+  const Comparison na = compare_controllers({a, s, n, m}, 0.02, "nmpc", "ampc");
+  ASSERT_TRUE(na.verdict.has_value());
+  EXPECT_EQ(*na.verdict, Verdict::a_better);
+  EXPECT_EQ(na.verdict_a.iae_m_s, 40.0);
+  EXPECT_EQ(na.verdict_b.iae_m_s, 50.0);
+  const Comparison sa = compare_controllers({a, s, n, m}, 0.02, "smpc", "ampc");
+  EXPECT_EQ(*sa.verdict, Verdict::b_better);
+  EXPECT_EQ(compare_controllers({a, s, n}, 0.02, "nmpc", "mmpc").no_verdict_reason,
+            "the file has no mmpc group");
 
   // Without mmpc: every column still shown, no ratio, no verdict.
   const Comparison no_mmpc = compare_controllers({a, s, n}, 0.02);
@@ -188,18 +203,18 @@ TEST(CompareFollowers, VerdictFromTheFormationTotals) {
   // 280 < (1 - 0.02) 300 = 294 and 35 <= 40: MMPC better, although f1 alone is an SMPC win
   // (100 < 0.98 * 110 = 107.8, 30 <= 31) and f2 alone an MMPC win (170 < 196, 35 <= 40).
   ASSERT_TRUE(c.verdict.has_value());
-  EXPECT_EQ(*c.verdict, Verdict::mmpc_better);
-  EXPECT_EQ(c.verdict_smpc.iae_m_s, 300.0);
-  EXPECT_EQ(c.verdict_smpc.settle_time_s, 40.0);
-  EXPECT_EQ(c.verdict_mmpc.iae_m_s, 280.0);
-  EXPECT_EQ(c.verdict_mmpc.settle_time_s, 35.0);
+  EXPECT_EQ(*c.verdict, Verdict::a_better);
+  EXPECT_EQ(c.verdict_b.iae_m_s, 300.0);
+  EXPECT_EQ(c.verdict_b.settle_time_s, 40.0);
+  EXPECT_EQ(c.verdict_a.iae_m_s, 280.0);
+  EXPECT_EQ(c.verdict_a.settle_time_s, 35.0);
   ASSERT_EQ(c.followers.size(), 2u);
   EXPECT_EQ(c.followers[0].follower, "f1");
   EXPECT_EQ(c.followers[1].follower, "f2");
   ASSERT_TRUE(c.followers[0].verdict.verdict.has_value());
-  EXPECT_EQ(*c.followers[0].verdict.verdict, Verdict::smpc_better);
+  EXPECT_EQ(*c.followers[0].verdict.verdict, Verdict::b_better);
   ASSERT_TRUE(c.followers[1].verdict.verdict.has_value());
-  EXPECT_EQ(*c.followers[1].verdict.verdict, Verdict::mmpc_better);
+  EXPECT_EQ(*c.followers[1].verdict.verdict, Verdict::a_better);
 
   // Per-follower tables: that follower's metrics, columns = controllers.
   const std::vector<ComparisonRow>& f2 = c.followers[1].rows;
@@ -232,8 +247,8 @@ TEST(CompareFollowers, AFollowerThatNeverSettlesMakesTheFormationNeverSettle) {
   const Comparison c = compare_controllers(cs, 0.02);
   // mmpc: 280 < 294 but settles never (after 40 s); smpc: 300 is not < 0.98 * 280 = 274.4.
   ASSERT_TRUE(c.verdict.has_value());
-  EXPECT_EQ(*c.verdict, Verdict::no_significant_difference);
-  EXPECT_TRUE(std::isnan(c.verdict_mmpc.settle_time_s));
+  EXPECT_EQ(*c.verdict, Verdict::no_winner);
+  EXPECT_TRUE(std::isnan(c.verdict_a.settle_time_s));
   EXPECT_TRUE(std::isnan(*c.totals[1].values[1]));
   EXPECT_EQ(*c.totals[1].values[0], 40.0);
 
@@ -241,9 +256,9 @@ TEST(CompareFollowers, AFollowerThatNeverSettlesMakesTheFormationNeverSettle) {
   cs = two_followers();
   cs[5].metrics[0].second = kNaN;
   cs[1].metrics[0].second = kNaN;
-  EXPECT_EQ(*compare_controllers(cs, 0.02).verdict, Verdict::mmpc_better);
+  EXPECT_EQ(*compare_controllers(cs, 0.02).verdict, Verdict::a_better);
   // A 10% tolerance: 280 is not below 270: no significant difference.
-  EXPECT_EQ(*compare_controllers(cs, 0.10).verdict, Verdict::no_significant_difference);
+  EXPECT_EQ(*compare_controllers(cs, 0.10).verdict, Verdict::no_winner);
 }
 
 TEST(CompareFollowers, NoVerdictWhenAFollowerRunIsMissingOrIncomplete) {
@@ -294,7 +309,7 @@ TEST(CompareFollowers, FourControllersWithFollowers) {
   }
   EXPECT_EQ(*c.totals[0].values[2], 130.0);  // ampc 60 + 70
   EXPECT_EQ(*c.totals[1].values[3], 21.0);   // nmpc latest
-  EXPECT_EQ(*c.verdict, Verdict::mmpc_better);  // still mmpc vs smpc only
+  EXPECT_EQ(*c.verdict, Verdict::a_better);  // still mmpc vs smpc only
 }
 
 TEST(Compare, RejectsToleranceOutsideZeroToOne) {

@@ -75,14 +75,95 @@ import sys, json, warnings, h5py, numpy as np
 from scipy import stats
 warnings.simplefilter("ignore")
 f = h5py.File(sys.argv[1]); mc = f["monte_carlo"]; j = json.load(open(sys.argv[2]))["monte_carlo"]
+pair = j["pairs"][0]
+assert (pair["a"], pair["b"]) == ("mmpc", "smpc")
 for m in ("iae_m_s", "final_error_m", "overshoot_x_m"):
     s, q = mc["smpc"][m][()], mc["mmpc"][m][()]
     p = stats.wilcoxon(q, s).pvalue
-    assert abs(j["metrics"][m]["p_value"] - p) <= 1e-9 * p, (m, j["metrics"][m]["p_value"], p)
+    assert abs(pair["metrics"][m]["p_value"] - p) <= 1e-9 * p, (m, pair["metrics"][m]["p_value"], p)
     d = q - s
-    assert abs(j["metrics"][m]["mean_diff"] - d.mean()) <= 1e-9 * abs(d.mean())
-assert j["verdict"] in ("MMPC better", "SMPC better", "no significant difference")
+    assert abs(pair["metrics"][m]["mean_diff"] - d.mean()) <= 1e-9 * abs(d.mean())
+assert pair["outcome"] in ("a_better", "b_better", "equivalent", "inconclusive")
 PY
+
+# The four verdicts, each from a Monte Carlo file constructed from a real one: 40 runs of the
+# paper turn, mmpc's IAE column replaced (h5py) by smpc's times a factor per run. The p-values
+# of the file's verdict equal scipy's (wilcoxon on the shifted relative differences, binomtest).
+expect_exit 0 "40 runs of the paper turn, four controllers" -- "$exe" run "$sc/paper_turn_mc.yaml" \
+  --runs 40 --controllers smpc,mmpc,ampc,nmpc -o four.h5 --quiet
+for outcome in a_better b_better equivalent inconclusive; do
+  cp four.h5 "$outcome.h5"
+  $py - "$outcome.h5" "$outcome" <<'PY'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r+"); mc = f["monte_carlo"]; s = mc["smpc"]["iae_m_s"][()]
+i = np.arange(len(s))
+factor = {"a_better": 0.95 + 0.001 * np.sin(i), "b_better": 1.05 + 0.001 * np.sin(i),
+          "equivalent": 1.004 + 0.001 * np.sin(i), "inconclusive": 1.0 + 0.2 * np.sin(7.3 * i)}
+mc["mmpc"]["iae_m_s"][...] = s * factor[sys.argv[2]]
+settle = mc["mmpc"]["settle_time_s"][()]
+settle[:3] = np.nan  # mmpc never settles in three runs: discordant pairs for McNemar
+mc["mmpc"]["settle_time_s"][...] = settle
+PY
+  expect_exit 0 "compare the constructed $outcome file" -- "$exe" compare "$outcome.h5"
+  case $outcome in
+    a_better) want="MMPC better" ;; b_better) want="SMPC better" ;;
+    equivalent) want="equivalent within ±2%" ;; inconclusive) want="inconclusive" ;;
+  esac
+  expect_grep out.txt "verdict (mmpc vs smpc): $want (" "$outcome: verdict '$want'"
+  expect_grep out.txt "settling: MMPC settles where SMPC never does in 0 runs, SMPC where MMPC never does in 3" "$outcome: settling counted"
+  "$exe" compare "$outcome.h5" --json >"$outcome.json"
+  expect_exit 0 "$outcome: TOST and McNemar p-values equal scipy's" -- $py - "$outcome.h5" "$outcome.json" "$outcome" <<'PY'
+import sys, json, warnings, h5py, numpy as np
+from scipy import stats
+warnings.simplefilter("ignore")
+f = h5py.File(sys.argv[1]); mc = f["monte_carlo"]; p = json.load(open(sys.argv[2]))["monte_carlo"]["pairs"][0]
+assert p["outcome"] == sys.argv[3], p["outcome"]
+s, m = mc["smpc"]["iae_m_s"][()], mc["mmpc"]["iae_m_s"][()]
+r = (m - s) / s
+tol = 0.02
+want = {"p_a_lower_beyond_tolerance": stats.wilcoxon(r + tol, alternative="less").pvalue,
+        "p_a_higher_beyond_tolerance": stats.wilcoxon(r - tol, alternative="greater").pvalue,
+        "p_tost": max(stats.wilcoxon(r + tol, alternative="greater").pvalue,
+                      stats.wilcoxon(r - tol, alternative="less").pvalue),
+        "p_direction": stats.wilcoxon(m, s).pvalue}
+for k, v in want.items():
+    assert abs(p["iae"][k] - v) <= 1e-9 * v, (k, p["iae"][k], v)
+ss, sm = mc["smpc"]["settle_time_s"][()], mc["mmpc"]["settle_time_s"][()]
+b_only = int(np.sum(np.isfinite(ss) & np.isnan(sm))); a_only = int(np.sum(np.isfinite(sm) & np.isnan(ss)))
+assert (p["settling"]["a_only"], p["settling"]["b_only"]) == (a_only, b_only) == (0, 3)
+v = stats.binomtest(a_only, a_only + b_only).pvalue
+assert abs(p["settling"]["p_mcnemar"] - v) <= 1e-9 * v, (p["settling"], v)
+if sys.argv[3] == "inconclusive":
+    assert p["iae"]["runs_to_decide"] > 40, p["iae"]
+PY
+done
+expect_grep inconclusive.json "runs would decide" "inconclusive: says how many runs would decide it"
+expect_grep equivalent.json "MMPC worse than SMPC by 0.4" "equivalent: the small difference and its direction"
+
+# Any pair and Holm: --baseline smpc tests the three others; each p-value family Holm-adjusted.
+expect_exit 0 "--baseline smpc" -- "$exe" compare four.h5 --baseline smpc --json
+cp out.txt baseline.json
+expect_exit 0 "three pairs, Holm-adjusted" -- $py - baseline.json <<'PY'
+import sys, json
+j = json.load(open(sys.argv[1]))["monte_carlo"]
+pairs = j["pairs"]
+assert [(p["a"], p["b"]) for p in pairs] == [("mmpc", "smpc"), ("ampc", "smpc"), ("nmpc", "smpc")]
+assert j["holm_pairs"] == 3
+for key in ("p_direction", "p_tost"):
+    raw = [p["iae"][key] for p in pairs]
+    order = sorted(range(3), key=lambda i: raw[i])
+    adj, run = [0.0] * 3, 0.0
+    for rank, i in enumerate(order):
+        run = max(run, min(1.0, (3 - rank) * raw[i])); adj[i] = run
+    for p, a in zip(pairs, adj):
+        assert abs(p["iae"]["holm"][key] - a) <= 1e-12 * max(a, 1e-300), (key, p["iae"]["holm"][key], a)
+PY
+expect_exit 0 "--pair nmpc,ampc" -- "$exe" compare four.h5 --pair nmpc,ampc
+expect_grep out.txt "verdict (nmpc vs ampc): " "--pair: the pair's verdict"
+expect_exit 2 "--pair with a controller not flown" -- "$exe" compare j2.h5 --pair ampc,smpc
+expect_grep err.txt "the file has no controller 'ampc' (it has smpc, mmpc)" "names the missing controller"
+expect_exit 1 "--expect mmpc-better on the equivalent file" -- "$exe" compare equivalent.h5 --expect mmpc-better
+expect_exit 0 "--expect no-worse on the equivalent file" -- "$exe" compare equivalent.h5 --expect no-worse
 
 # plot.py adds the Monte Carlo figures, the map over the varied start among them.
 expect_exit 0 "plot.py on a Monte Carlo file" -- $py "$src/scripts/plot.py" j2.h5 -o figs
