@@ -106,5 +106,5 @@ echo "== peak RSS, --runs 10000 --jobs 2 (target < 300 MB)"
 echo "== verdicts of the Monte Carlo scenarios"
 for s in paper_straight_mc paper_turn_mc lateral_map_mc; do
   "$exe" run "scenarios/$s.yaml" --jobs 2 -o "$out/$s.h5" --quiet
-  echo "$s: $("$exe" compare "$out/$s.h5" | grep '^verdict:')"
+  echo "$s: $("$exe" compare "$out/$s.h5" | grep '^verdict (')"
 done

@@ -143,11 +143,6 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
     group.datasets.push_back(std::move(d));
   }
 
-  std::vector<ControllerResult> results = outcome.run0;
-  results.push_back(group);
-  RunMetadata metadata = run_metadata(loaded, first_seed, options.command_line);
-  metadata.root_integers = {{"monte_carlo_runs", n}};
-
   const bool paired = has(outcome.controllers, "smpc") && has(outcome.controllers, "mmpc") && n > 0;
   MonteCarloComparison cmp;
   if (paired) {
@@ -159,6 +154,11 @@ int monte_carlo_run(const RunOptions& options, const LoadedScenario& loaded,
     group.metrics.emplace_back("iae_diff_ci95_hi_m_s", iae.ci95.hi);
     group.metrics.emplace_back("iae_p_value", iae.p_value);
   }
+  // The group with those attributes (docs/monte-carlo.md, "The result file") goes into the file.
+  std::vector<ControllerResult> results = outcome.run0;
+  results.push_back(group);
+  RunMetadata metadata = run_metadata(loaded, first_seed, options.command_line);
+  metadata.root_integers = {{"monte_carlo_runs", n}};
   try {
     write_result_file(output, metadata, results);
     if (!options.summary_csv_path.empty() && stop_signal == 0) {

@@ -167,7 +167,7 @@ expect_exit 0 "--expect no-worse on the equivalent file" -- "$exe" compare equiv
 
 # plot.py adds the Monte Carlo figures, the map over the varied start among them.
 expect_exit 0 "plot.py on a Monte Carlo file" -- $py "$src/scripts/plot.py" j2.h5 -o figs
-for f in mc_iae_difference mc_metrics mc_map_follower_relative; do
+for f in mc_iae_difference mc_paired_iae mc_metrics mc_map_follower_relative; do
   expect_exit 0 "figure $f" -- test -s "figs/$f.png"
 done
 
