@@ -4,8 +4,8 @@
 # of the run, and the characteristic points (on the x reference) are spread along the whole
 # approach.
 #
-# `compare` (seed 1): no significant difference (IAE ratio 0.9999, both settle at 393.4 s); with
-# `--set mpc.smpc_point=initial` still no significant difference (0.996), though SMPC never gets
+# `compare` (seed 1): no winner in this run (IAE ratio 0.9999, both settle at 393.4 s); with
+# `--set mpc.smpc_point=initial` still no winner in this run (0.996), though SMPC never gets
 # within 2 m (final error 7.8 m).
 name: long_chase
 description: Straight leader; follower from 2000 m behind to 50 m behind.

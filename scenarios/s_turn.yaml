@@ -3,8 +3,8 @@
 # predict with the leader flying straight (14); the turns are disturbances the feedback
 # correction (37)-(38) must absorb.
 #
-# `compare` (seed 1): no significant difference (IAE ratio 0.995, both settle at 29 s); with
-# `--set mpc.smpc_point=initial` also no significant difference (1.001).
+# `compare` (seed 1): no winner in this run (IAE ratio 0.995, both settle at 29 s); with
+# `--set mpc.smpc_point=initial` also no winner in this run (1.001).
 name: s_turn
 description: Leader S-turn at 0.05 rad/s; follower from (-100, -60) to (-40, -40).
 include: [../configs/paper.yaml]

@@ -257,7 +257,7 @@ TEST(CompareFollowers, AFollowerThatNeverSettlesMakesTheFormationNeverSettle) {
   cs[5].metrics[0].second = kNaN;
   cs[1].metrics[0].second = kNaN;
   EXPECT_EQ(*compare_controllers(cs, 0.02).verdict, Verdict::a_better);
-  // A 10% tolerance: 280 is not below 270: no significant difference.
+  // A 10% tolerance: 280 is not below 270: no winner.
   EXPECT_EQ(*compare_controllers(cs, 0.10).verdict, Verdict::no_winner);
 }
 
