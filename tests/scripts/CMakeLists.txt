@@ -25,7 +25,8 @@ add_test(NAME scripts_sweep_interrupt
 set_tests_properties(scripts_plot scripts_plot_overlay scripts_plot_yaml scripts_sweep scripts_sweep_slurm
                      scripts_sweep_interrupt PROPERTIES LABELS scripts TIMEOUT 300)
 # (each needs 10-20 s of CPU; 300 s of wall leaves room for a loaded 2-core machine)
-# scripts/demo's Monte Carlo part: 3 x 200 paired runs and their figures (~25 s on 2 cores).
+# scripts/demo's Monte Carlo part: 3 x 200 paired runs and their figures (~26 s of CPU: ~15-25 s on 2
+# idle cores, ~40 s when other work shares them).
 add_test(NAME scripts_demo_monte_carlo
          COMMAND bash ${scripts_test_dir}/demo_test.sh $<TARGET_FILE:formation-sim>
                  ${PROJECT_SOURCE_DIR})
