@@ -29,12 +29,14 @@ if(FORMATION_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 # Dependencies, Debian's packages through their CMake targets (shared libraries):
-# Eigen3::Eigen, NLopt::nlopt, yaml-cpp, hdf5::hdf5 (CMake's FindHDF5), CLI11::CLI11.
+# Eigen3::Eigen, NLopt::nlopt, yaml-cpp, hdf5::hdf5 (CMake's FindHDF5), CLI11::CLI11 and
+# nlohmann_json::nlohmann_json (the CLI's --json output).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 # The version string gets the git commit of this project's own checkout (`formation-sim

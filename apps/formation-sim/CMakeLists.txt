@@ -30,4 +30,5 @@ target_compile_definitions(formation-sim PRIVATE
 # `dependencies` attribute.
 target_link_libraries(formation-sim PRIVATE
     formation::sim formation::scenario_io formation::results_io formation::analysis
-    CLI11::CLI11 NLopt::nlopt hdf5::hdf5 Eigen3::Eigen Threads::Threads formation_warnings)
+    CLI11::CLI11 nlohmann_json::nlohmann_json NLopt::nlopt hdf5::hdf5 Eigen3::Eigen Threads::Threads
+    formation_warnings)
