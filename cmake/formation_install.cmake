@@ -62,7 +62,6 @@ install(FILES ${PROJECT_BINARY_DIR}/formationConfig.cmake
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/configs
         DESTINATION ${formation_data_dir})
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot.py ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py
-                 ${PROJECT_SOURCE_DIR}/scripts/plot_monte_carlo.py
                  ${PROJECT_SOURCE_DIR}/scripts/plot_horizon.py
                  ${PROJECT_SOURCE_DIR}/scripts/sweep.sh ${PROJECT_SOURCE_DIR}/scripts/sweep.slurm
         DESTINATION ${formation_data_dir}/scripts)

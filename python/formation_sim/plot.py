@@ -54,9 +54,9 @@ figure written atomically (temporary file, then rename):
   solve_time.png, solve_time_hist.png
                          every (run, follower): colour = controller, style = follower
   weights_<ctrl>_<f>.png MMPC's weights, per follower (several files: weights_<ctrl>_<label>_<f>)
-Monte Carlo files add mc_iae_difference, mc_metrics and mc_map_<key> (plot_monte_carlo.py in
-the scripts folder beside the python folder, docs/monte-carlo.md); several files: with the
-suffix _<label>. A malformed /monte_carlo group (docs/python.md) is refused like any other bad
+Monte Carlo files add mc_iae_difference, mc_paired_iae, mc_metrics and mc_map_<key>
+(formation_sim/plot_monte_carlo.py, docs/monte-carlo.md); several files: with the suffix
+_<label>. A malformed /monte_carlo group (docs/python.md) is refused like any other bad
 file.
 
 Prints the paths it wrote. Exit 2 (with a one-line message) on a file that is not a
@@ -122,21 +122,8 @@ def reader():
 
 
 def monte_carlo_figures():
-    """The Monte Carlo figures' module, plot_monte_carlo (docs/monte-carlo.md): importable
-    as it is (scripts/plot.py puts its own folder first), else from the scripts folder beside
-    the python folder holding this package (the repository and share/formation/ alike); None
-    when neither has it (a package installed on its own)."""
-    try:
-        import plot_monte_carlo
-        return plot_monte_carlo
-    except ImportError:
-        pass
-    package = os.path.dirname(os.path.abspath(__file__))
-    scripts = os.path.join(os.path.dirname(os.path.dirname(package)), "scripts")
-    if not os.path.isfile(os.path.join(scripts, "plot_monte_carlo.py")):
-        return None
-    sys.path.insert(0, scripts)
-    import plot_monte_carlo
+    """The Monte Carlo figures' module (formation_sim.plot_monte_carlo, docs/monte-carlo.md)."""
+    from formation_sim import plot_monte_carlo
     return plot_monte_carlo
 
 
@@ -840,9 +827,6 @@ def main(argv=None):
         return EXIT_INPUT
     monte_carlo = [res for res in results if res["result"].monte_carlo is not None]
     figures_mc = monte_carlo_figures() if monte_carlo else None
-    if monte_carlo and figures_mc is None:
-        print(f"{PROG}: no plot_monte_carlo.py (the scripts folder beside the python folder): "
-              f"the Monte Carlo figures are left out", file=sys.stderr)
     try:
         os.makedirs(folder, exist_ok=True)
         written = make_figures(results, labels, folder, args.format, args.dpi)

@@ -70,14 +70,14 @@ names() { sed 's|.*/||' "$1" | sort; }
 # shellcheck disable=SC2046
 /usr/bin/python3 "$src/tests/scripts/check_png.py" $(cat module.txt) || fail "invalid PNG"
 
-# A Monte Carlo file: the package installed on its own has no scripts/plot_monte_carlo.py beside
-# it, so it draws the run-0 figures and says in one line that the Monte Carlo ones are left out
-# (docs/python.md); a valid file is not refused.
+# A Monte Carlo file: the installed package alone draws its Monte Carlo figures too
+# (formation_sim.plot_monte_carlo), as scripts/plot.py does from the repository.
 "$exe" run "$src/scenarios/lateral_map_mc.yaml" --set duration=8 --runs 3 -o mc.h5 --quiet
 ../V/bin/python -m formation_sim.plot mc.h5 -o figs_mc --dpi 40 >mc.txt 2>mc.err ||
   fail "Monte Carlo file: $(cat mc.err)"
-[[ $(wc -l <mc.txt) -eq 9 && $(wc -l <mc.err) -eq 1 ]] || fail "Monte Carlo: $(cat mc.txt mc.err)"
-grep -q "the Monte Carlo figures are left out" mc.err || fail "Monte Carlo: $(cat mc.err)"
+/usr/bin/python3 "$src/scripts/plot.py" mc.h5 -o figs_mc_script --dpi 40 >mc_script.txt
+[[ $(names mc.txt) == "$(names mc_script.txt)" ]] || fail "Monte Carlo figures: $(cat mc.txt)"
+grep -q "/mc_iae_difference.png" mc.txt || fail "no Monte Carlo figure: $(cat mc.txt mc.err)"
 
 # Bad input through the installed module: exit 2, one line, no traceback.
 printf 'not hdf5\n' >bad.h5

@@ -1,4 +1,4 @@
-"""The Monte Carlo figures of scripts/plot.py (docs/monte-carlo.md), for a file with a
+"""The Monte Carlo figures of formation_sim.plot (docs/monte-carlo.md), for a file with a
 /monte_carlo group, each titled with the scenario and the number of runs:
 
   mc_iae_difference  histogram of the paired IAE difference mmpc - smpc [m s], with zero, the 95%
