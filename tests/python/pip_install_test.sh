@@ -48,6 +48,12 @@ assert len(scripts) == 1 and scripts[0].value == "formation_sim.plot:main", scri
 print("import and metadata: ok")
 PY
 
+# One version: the package's (formation_sim.__version__) is the project's (CMakeLists.txt).
+version_cli=$("$exe" --version | cut -d' ' -f1)
+version_py=$(../V/bin/python -c 'import formation_sim; print(formation_sim.__version__)')
+[[ $version_py == "$version_cli" ]] ||
+  fail "formation_sim.__version__ $version_py is not formation-sim's $version_cli"
+
 ../V/bin/python -m formation_sim.plot --help >help.txt || fail "-m formation_sim.plot --help"
 grep -q "RESULT.h5" help.txt || fail "help: $(cat help.txt)"
 ../V/bin/formation-sim-plot --help >help2.txt || fail "formation-sim-plot --help"
@@ -64,14 +70,14 @@ names() { sed 's|.*/||' "$1" | sort; }
 # shellcheck disable=SC2046
 /usr/bin/python3 "$src/tests/scripts/check_png.py" $(cat module.txt) || fail "invalid PNG"
 
-# A Monte Carlo file: the package installed on its own has no scripts/plot_monte_carlo.py beside
-# it, so it draws the run-0 figures and says in one line that the Monte Carlo ones are left out
-# (docs/python.md); a valid file is not refused.
+# A Monte Carlo file: the installed package alone draws its Monte Carlo figures too
+# (formation_sim.plot_monte_carlo), as scripts/plot.py does from the repository.
 "$exe" run "$src/scenarios/lateral_map_mc.yaml" --set duration=8 --runs 3 -o mc.h5 --quiet
 ../V/bin/python -m formation_sim.plot mc.h5 -o figs_mc --dpi 40 >mc.txt 2>mc.err ||
   fail "Monte Carlo file: $(cat mc.err)"
-[[ $(wc -l <mc.txt) -eq 9 && $(wc -l <mc.err) -eq 1 ]] || fail "Monte Carlo: $(cat mc.txt mc.err)"
-grep -q "the Monte Carlo figures are left out" mc.err || fail "Monte Carlo: $(cat mc.err)"
+/usr/bin/python3 "$src/scripts/plot.py" mc.h5 -o figs_mc_script --dpi 40 >mc_script.txt
+[[ $(names mc.txt) == "$(names mc_script.txt)" ]] || fail "Monte Carlo figures: $(cat mc.txt)"
+grep -q "/mc_iae_difference.png" mc.txt || fail "no Monte Carlo figure: $(cat mc.txt mc.err)"
 
 # Bad input through the installed module: exit 2, one line, no traceback.
 printf 'not hdf5\n' >bad.h5
