@@ -115,9 +115,9 @@ def check_values(path, rel, values):
     (settle time excepted: NaN when a controller never settles)."""
     where = f"{GROUP}/{rel}"
     metric = rel.rsplit("/", 1)[-1]
-    column = values.reshape(len(values), -1)
-    if len(values) == 0:
+    if len(values) == 0:   # an interrupted Monte Carlo with no completed run
         return
+    column = values.reshape(len(values), -1)
     if rel == "seed" or (not rel.startswith("varied/") and metric in _COUNT_SUMMARIES):
         as_float = column.astype(float) if column.dtype.kind == "f" else None
         if as_float is not None:

@@ -262,6 +262,9 @@ def read_result(path):
         r = fs.load(path)
         scenario = r.scenario
         r.monte_carlo   # a /monte_carlo group is checked in full here (NotAResultError)
+        if not r.controllers:
+            raise InputError(f"{path}: no run to draw: a Monte Carlo interrupted before its "
+                             f"first run completed (runs_completed = 0)")
         return _read(path, r, scenario)
     except FileNotFoundError as err:
         raise InputError(f"{path}: no such file") from err

@@ -81,11 +81,17 @@ class Result:
             self.controllers.append(name)
             self._formation[name] = bool(runs)
             self.followers[name] = runs if runs else [SINGLE_FOLLOWER]
-        if not self.controllers:
+        if not self.controllers and "monte_carlo" not in f:
             raise NotAResultError(f"{path}: not a formation-sim result: no controller group "
                                   f"(a group with a 'completed' attribute and a 'time' "
                                   f"dataset)")
         self._monte_carlo_runs = _monte_carlo.check(path, f)   # None: not a Monte Carlo file
+        # A Monte Carlo interrupted before its first run completed holds /monte_carlo alone,
+        # with empty arrays (docs/monte-carlo.md); any other file has a controller group.
+        if not self.controllers and self._monte_carlo_runs != 0:
+            raise NotAResultError(f"{path}: not a formation-sim result: no controller group "
+                                  f"(a group with a 'completed' attribute and a 'time' "
+                                  f"dataset)")
         if self._monte_carlo_runs is not None:
             self.attrs["/monte_carlo"] = _h5.attributes(f["monte_carlo"])
 

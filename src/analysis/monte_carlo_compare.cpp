@@ -59,6 +59,14 @@ void decide(PairComparison& pc, const PairedMetric& iae, double alpha, double to
   const IaeTests& t = pc.iae;
   const std::string A = upper(pc.a), B = upper(pc.b);
   const std::string band = "±" + percent(tol);
+  if (t.pairs == 0) {  // an interrupted file with no completed run: nothing to test
+    pc.outcome = PairOutcome::inconclusive;
+    pc.verdict = "inconclusive";
+    pc.reason = "(no run with both " + A + "'s and " + B + "'s IAE finite, e.g. none completed: "
+                "nothing to test)";
+    pc.settle_line = "settling: no paired run";
+    return;
+  }
   // (1) The direction and its significance, (2) the tolerance: kept apart in the words.
   std::string direction;
   const std::string size = percent(std::fabs(t.median_relative));

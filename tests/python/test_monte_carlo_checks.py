@@ -184,6 +184,40 @@ def test_never_settled_is_not_malformed(files, tmp_path):
     assert fs.load(path).monte_carlo["smpc/settle_time_s"].isna().all()
 
 
+def _no_completed_run(files, tmp_path):
+    """What a Monte Carlo interrupted before its first run completed writes (as formation-sim
+    does, tests/reliability/monte_carlo_test.sh): /monte_carlo alone, its arrays empty."""
+    path = tmp_path / "no_run.h5"
+    shutil.copyfile(files["monte_carlo"], path)
+    with h5py.File(path, "a") as f:
+        for name in [n for n in f if n != "monte_carlo"]:
+            del f[name]
+        arrays = []
+        f["monte_carlo"].visititems(lambda rel, obj: arrays.append(rel)
+                                    if isinstance(obj, h5py.Dataset) else None)
+        for rel in arrays:
+            _replace(f, f"monte_carlo/{rel}", f[f"monte_carlo/{rel}"][:0])
+        _set_attr(f["monte_carlo"], "runs_completed", np.int64(0))
+        _set_attr(f["monte_carlo"], "completed", np.int32(0))
+        _set_attr(f, "monte_carlo_runs", np.int64(0))
+    return path
+
+
+def test_no_completed_run_is_read_and_not_drawn(files, tmp_path):
+    """The file of a Monte Carlo with no completed run is well formed (no controller, 0 runs);
+    the figures' command line says there is nothing to draw (exit 2, one line)."""
+    path = _no_completed_run(files, tmp_path)
+    r = fs.load(path)
+    assert r.controllers == [] and len(r.monte_carlo) == 0
+    done = subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "scripts", "plot.py"),
+                           str(path), "-o", str(tmp_path / "figs")],
+                          capture_output=True, text=True, cwd=tmp_path, timeout=120)
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.splitlines() == [f"plot.py: {path}: no run to draw: a Monte Carlo "
+                                        f"interrupted before its first run completed "
+                                        f"(runs_completed = 0)"], done.stderr
+
+
 @pytest.mark.parametrize("launch", ["script", "module"])
 @pytest.mark.parametrize("name", ["iae_cut_short", "runs_completed_nan", "runs_completed_1e300",
                                   "no_runs_completed", "iae_all_nan", "varied_three_columns",
@@ -207,27 +241,36 @@ def test_plot_refuses(files, tmp_path, name, launch):
     assert done.stdout == ""
 
 
-def test_interrupted_file_is_read(exe, tmp_path):
-    """A Monte Carlo stopped by SIGTERM (completed = 0, runs_completed < runs_requested) is a
-    well-formed file: read, its summaries as long as runs_completed."""
-    target = tmp_path / "stopped.h5"
+def _interrupted_monte_carlo(exe, target, wait_s):
+    """Starts a long Monte Carlo, sends SIGTERM after wait_s, returns the file it left."""
     proc = subprocess.Popen([exe, "run", os.path.join(SOURCE, "scenarios", "lateral_map_mc.yaml"),
                              "--set", "duration=8", "--runs", "20000", "--jobs", "1",
                              "-o", str(target), "--quiet"],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    time.sleep(3.0)
+    time.sleep(wait_s)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 128 + signal.SIGTERM, err
-    partial = tmp_path / "stopped.partial.h5"   # where an interrupted result may go instead
-    path = partial if partial.exists() else target
-    r = fs.load(path)
-    mc = r.monte_carlo
-    attrs = mc.attrs["monte_carlo"]
-    assert attrs["completed"] == 0
-    assert attrs["runs_requested"] == 20000
+    partial = target.with_name(target.stem + ".partial.h5")   # an interrupted result goes there
+    return partial if partial.exists() else target
+
+
+def test_interrupted_file_is_read(exe, tmp_path):
+    """A Monte Carlo stopped by SIGTERM (completed = 0, runs_completed < runs_requested) is a
+    well-formed file: read, its summaries as long as runs_completed. A signal that comes while
+    the runs are still being drawn (a loaded machine) leaves 0 completed runs: then the wait is
+    doubled and the run repeated, so that the check is made on a file with completed runs."""
+    for attempt, wait_s in enumerate((3.0, 6.0, 12.0, 24.0)):
+        path = _interrupted_monte_carlo(exe, tmp_path / f"stopped{attempt}.h5", wait_s)
+        r = fs.load(path)
+        mc = r.monte_carlo
+        attrs = mc.attrs["monte_carlo"]
+        assert attrs["completed"] == 0
+        assert attrs["runs_requested"] == 20000
+        assert len(mc) == attrs["runs_completed"] == r.attrs["/"]["monte_carlo_runs"]
+        if attrs["runs_completed"] > 0:
+            break
     assert 0 < attrs["runs_completed"] < 20000
-    assert len(mc) == attrs["runs_completed"] == r.attrs["/"]["monte_carlo_runs"]
 
 
 if __name__ == "__main__":

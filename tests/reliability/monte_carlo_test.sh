@@ -113,6 +113,10 @@ with h5py.File('drawn.partial.h5', 'r') as f:
     mc = f['monte_carlo']
     assert mc.attrs['completed'] == 0 and mc.attrs['runs_completed'] == 0
     assert mc.attrs['runs_requested'] == 1000000 and len(mc['seed']) == 0"
+# compare on it: no verdict drawn from nothing.
+expect_exit 0 "compare, 0 runs" -- "$exe" compare drawn.partial.h5
+expect_grep out.txt "verdict (mmpc vs smpc): inconclusive (no run with both MMPC's and SMPC's IAE finite" \
+  "compare, 0 runs: nothing to test"
 
 # 3. Memory bounded for the run as a whole.
 SECONDS=0
