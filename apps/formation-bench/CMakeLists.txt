@@ -52,3 +52,12 @@ add_executable(formation-step-tails step_tails.cpp)
 target_link_libraries(formation-step-tails PRIVATE formation::sim formation::scenario_io
                       formation_warnings)
 target_compile_features(formation-step-tails PRIVATE cxx_std_17)
+
+# formation-structured-warm: the stage-structured QP cold and warm on the same instances.
+add_executable(formation-structured-warm structured_warm.cpp)
+target_link_libraries(formation-structured-warm PRIVATE formation::sim formation::scenario_io
+                      formation::mpc formation_warnings)
+target_include_directories(formation-structured-warm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(formation-structured-warm PRIVATE
+                           FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_features(formation-structured-warm PRIVATE cxx_std_17)

@@ -41,6 +41,8 @@ class ModelSetController final : public ControllerBase {
   int num_models() const { return config_.kind == ControllerKind::kMmpc ? model_set_.size() : 1; }
   /// Normalized weights of the first transition of the last step (size num_models()).
   const Eigen::VectorXd& first_transition_weights() const override { return first_weights_; }
+  /// The last step's stage problem on the structured path (for the benchmarks; empty otherwise).
+  const StageProblem& stage_problem() const { return structured_step_.problem(); }
 
  private:
   /// The reference (16) of the leg (ControllerBase), and MMPC's characteristic points or SMPC's

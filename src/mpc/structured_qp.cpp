@@ -9,10 +9,11 @@ namespace formation {
 
 namespace {
 
-constexpr double kTightTol = 1e-9;     // a constraint this close to its side is active
 constexpr double kFeasibleTol = 1e-9;  // a subproblem optimum this far outside is infeasible
 constexpr double kDualTol = 1e-10;     // relative tolerance of a multiplier's sign
 constexpr double kStepTol = 1e-13;     // relative size of a null step
+constexpr int kGuessRounds = 8;        // primal-dual subproblems from the guess
+constexpr int kColdRounds = 8;         // then from the empty working set
 
 }  // namespace
 
@@ -66,6 +67,21 @@ int StructuredQp::chain_speed_bound(int m, int k) const {
     if (w_bounds_(2 * i) != 0) return i;
   }
   return -1;
+}
+
+void StructuredQp::break_chains() {
+  // A chain of speeds joined by working rows holding a second bound: the row before it leaves.
+  int m = 0;
+  while (m < n_) {
+    const int k = chain_end(m);
+    bool has_bound = false;
+    for (int i = m; i <= k; ++i) {
+      if (w_bounds_(2 * i) == 0) continue;
+      if (has_bound) w_rows_(i - 1) = 0;
+      has_bound = true;
+    }
+    m = k + 1;
+  }
 }
 
 void StructuredQp::make_independent() {
@@ -308,22 +324,6 @@ qp::QpStatus StructuredQp::solve(const StageProblem& p, const MpcSettings& mpc,
       u(2 * m + 1) = std::min(std::max(u(2 * m + 1), lb_(2 * m + 1)), ub_(2 * m + 1));
     }
   };
-  const auto tight_working_set = [&](const Eigen::VectorXd& u, bool keep_guess_only) {
-    for (int i = 0; i < nv; ++i) {
-      int side = 0;
-      if (std::abs(u(i) - lb_(i)) <= kTightTol) side = -1;
-      else if (std::abs(u(i) - ub_(i)) <= kTightTol) side = 1;
-      w_bounds_(i) = (keep_guess_only && guess_.bounds(i) != side) ? 0 : side;
-    }
-    for (int r = 0; r < n - 1; ++r) {
-      const double d = u(2 * r + 2) - u(2 * r);
-      int side = 0;
-      if (std::abs(d - row_lo_) <= kTightTol) side = -1;
-      else if (std::abs(d - row_hi_) <= kTightTol) side = 1;
-      w_rows_(r) = (keep_guess_only && guess_.rows(r) != side) ? 0 : side;
-    }
-    make_independent();
-  };
   const auto violation = [&](const Eigen::VectorXd& u) {
     double worst = 0.0;
     for (int i = 0; i < nv; ++i) {
@@ -336,33 +336,118 @@ qp::QpStatus StructuredQp::solve(const StageProblem& p, const MpcSettings& mpc,
     return worst;
   };
 
+  // The start (docs/performance.md, Long horizons), primal-dual active-set rounds: the guess's
+  // subproblem is solved (no guess: the empty working set); its working constraints whose
+  // multipliers have the wrong sign leave, the constraints of (40) its optimum violates join on
+  // their violated side, and the new working set is solved: up to kGuessRounds subproblems, then
+  // up to kColdRounds from the empty set. A feasible optimum with right-signed multipliers is the
+  // QP's optimum (KKT). Otherwise the primal method below starts from the last feasible
+  // subproblem optimum with its working set (which holds there with equality), or, if none was
+  // feasible, from the cold point (the previous speed, no turn, projected onto (40)).
+  // The constraints that decide the projection of u onto (40), speed after speed (as project()):
+  // each input the projection moves gets the constraint that stopped it (its bound, or the
+  // speed-step row to the projected previous speed) into the working set, on that side. A jump
+  // beyond the speed step becomes a ramp of rows up to the speed bound, as at the optimum.
+  const auto add_violated = [&](const Eigen::VectorXd& u) {
+    double previous = 0.0;
+    for (int m = 0; m < n; ++m) {
+      double lo = lb_(2 * m), hi = ub_(2 * m);
+      bool lo_row = false, hi_row = false;
+      if (m > 0) {
+        if (previous + row_lo_ > lo) { lo = previous + row_lo_; lo_row = true; }
+        if (previous + row_hi_ < hi) { hi = previous + row_hi_; hi_row = true; }
+      }
+      double v = u(2 * m);
+      if (v < lo - kFeasibleTol) {
+        v = lo;
+        if (lo_row) w_rows_(m - 1) = -1;
+        else w_bounds_(2 * m) = -1;
+      } else if (v > hi + kFeasibleTol) {
+        v = hi;
+        if (hi_row) w_rows_(m - 1) = 1;
+        else w_bounds_(2 * m) = 1;
+      }
+      v = std::min(std::max(v, lo), hi);
+      previous = v;
+      const double w = u(2 * m + 1);
+      if (w < lb_(2 * m + 1) - kFeasibleTol) w_bounds_(2 * m + 1) = -1;
+      else if (w > ub_(2 * m + 1) + kFeasibleTol) w_bounds_(2 * m + 1) = 1;
+    }
+  };
+  // Drops the working constraints of wrong-signed multipliers (solution_ from grad_); how many.
+  const auto drop_wrong = [&]() {
+    const double tol = kDualTol * (1.0 + grad_.cwiseAbs().maxCoeff());
+    int dropped = 0;
+    for (int i = 0; i < nv; ++i) {
+      if (w_bounds_(i) != 0 && lb_(i) < ub_(i) && -w_bounds_(i) * solution_.y_bounds(i) > tol) {
+        w_bounds_(i) = 0;
+        ++dropped;
+      }
+    }
+    for (int r = 0; r < n - 1; ++r) {
+      if (w_rows_(r) != 0 && -w_rows_(r) * solution_.y_rows(r) > tol) {
+        w_rows_(r) = 0;
+        ++dropped;
+      }
+    }
+    return dropped;
+  };
   int iterations = 0;
   bool have_eqp = false;  // u_eqp_ already solves the current working set
-  if (has_guess_) {
-    w_bounds_ = guess_.bounds;
-    w_rows_ = guess_.rows;
-    make_independent();
-    ++iterations;
-    if (!solve_working_set(p, mpc)) return fail(qp::QpStatus::kNumericalError);
-    u_ = u_eqp_;
-    if (violation(u_) <= kFeasibleTol) {
+  bool have_feasible = false;  // u_ and guess_ hold a feasible subproblem optimum, its set
+  bool optimal = false;
+  // First from the guess; should its rounds not end at the optimum, once more from the empty set.
+  const bool from_guess = has_guess_;
+  has_guess_ = false;
+  for (int start = from_guess ? 0 : 1; start < 2 && !optimal; ++start) {
+    if (start == 0) {
+      w_bounds_ = guess_.bounds;
+      w_rows_ = guess_.rows;
+      make_independent();
+    } else {
+      w_bounds_.setZero();
+      w_rows_.setZero();
+    }
+    for (int round = 0; round < (start == 0 ? kGuessRounds : kColdRounds); ++round) {
+      if (iterations >= max_iterations) return fail(qp::QpStatus::kIterationLimit);
+      ++iterations;
+      if (!solve_working_set(p, mpc)) return fail(qp::QpStatus::kNumericalError);
+      gradient(p, mpc, u_eqp_);
+      working_set_multipliers();
+      const bool feasible = violation(u_eqp_) <= kFeasibleTol;
+      if (feasible) {
+        u_ = u_eqp_;
+        guess_.bounds = w_bounds_;
+        guess_.rows = w_rows_;
+        have_feasible = true;
+      }
+      const int dropped = drop_wrong();
+      if (feasible && dropped == 0) {
+        optimal = true;
+        break;
+      }
+      add_violated(u_eqp_);
+      break_chains();
+    }
+  }
+  if (!optimal) {
+    if (have_feasible) {
+      w_bounds_ = guess_.bounds;
+      w_rows_ = guess_.rows;
+      u_eqp_ = u_;
       have_eqp = true;
     } else {
+      for (int m = 0; m < n; ++m) {
+        u_(2 * m) = p.previous_speed_mps;
+        u_(2 * m + 1) = 0.0;
+      }
       project(u_);
-      tight_working_set(u_, true);
+      w_bounds_.setZero();
+      w_rows_.setZero();
     }
-  } else {
-    for (int m = 0; m < n; ++m) {
-      u_(2 * m) = p.previous_speed_mps;
-      u_(2 * m + 1) = 0.0;
-    }
-    project(u_);
-    w_bounds_.setZero();
-    w_rows_.setZero();
   }
-  has_guess_ = false;
 
-  while (true) {
+  while (!optimal) {
     if (!have_eqp) {
       if (iterations >= max_iterations) return fail(qp::QpStatus::kIterationLimit);
       ++iterations;

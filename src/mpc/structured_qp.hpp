@@ -7,10 +7,13 @@
 //   bounds on v_m, omega_m (v_0 within v_prev +- dv), rows v_m - v_{m-1} in [-dv, dv]       (40)
 // Method: a primal active-set method whose every equality-constrained subproblem is solved by a
 // Riccati recursion on the augmented state z_m = (x, y, psi, v_{m-1}) (the speed-step row becomes
-// the stage constraint v_m - z_m(3) = +-dv); the multipliers come from an adjoint pass. Working
-// sets and multipliers use the condensed QP's convention (qp/qp_problem.hpp), so the warm start
-// (the last optimum's active set shifted one sample, shift_active_set) and the result are the
-// condensed path's. Allocation-free after setup.
+// the stage constraint v_m - z_m(3) = +-dv); the multipliers come from an adjoint pass. It starts
+// with primal-dual rounds from the guess (or the empty set): wrong-signed multipliers leave, the
+// constraints that decide the projection of the subproblem's optimum onto (40) join; a bounded
+// number of rounds, then the primal method from the last feasible point (docs/performance.md,
+// Long horizons). Working sets and multipliers use the condensed QP's convention
+// (qp/qp_problem.hpp), so a warm start from the condensed path's active sets is understood and the
+// result is the condensed path's. Allocation-free after setup.
 
 #include <Eigen/Core>
 #include <vector>
@@ -85,6 +88,8 @@ class StructuredQp {
   double cost(const StageProblem& p, const MpcSettings& mpc, const Eigen::VectorXd& u) const;
   /// Drops the bounds of a chain of active rows beyond its first one (independence).
   void make_independent();
+  /// Drops the row before each bound of a chain beyond its first one (the repair's independence).
+  void break_chains();
 
   int n_ = 0;
   // Constraint data of this solve (condensed convention).

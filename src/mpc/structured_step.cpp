@@ -17,6 +17,11 @@ bool uses_structured_qp(const MpcSettings& mpc) {
   return mpc.horizon >= kStructuredCrossoverHorizon;
 }
 
+void structured_warm_guess(const qp::QpActiveSet& optimum, qp::QpActiveSet& guess) {
+  shift_active_set(optimum, guess);
+  guess.bounds(0) = 0;
+}
+
 void StructuredStep::setup(int horizon, int num_models) {
   qp_.setup(horizon);
   problem_.resize(horizon, num_models);
@@ -37,7 +42,7 @@ void StructuredStep::solve(const MpcSettings& mpc, const LimitsSettings& limits,
     result.objective = solution.objective;
     if (mpc.warm_start) {
       qp_.active_set(active_set_);
-      shift_active_set(active_set_, warm_guess_);
+      structured_warm_guess(active_set_, warm_guess_);
       qp_.set_warm_start(warm_guess_);
     } else {
       qp_.clear_warm_start();

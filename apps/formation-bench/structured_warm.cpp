@@ -1,0 +1,184 @@
+// formation-structured-warm: the stage-structured QP (mpc/structured_qp.hpp) cold and warm on the
+// same instances, in one process (docs/performance.md, Long horizons):
+//
+//   formation-structured-warm [ROUNDS] [N...]     (default 7 rounds, N = 20 40 100 200)
+//
+// The instances: MMPC's stage problems along the paper turn flown on the structured path (seed 1,
+// noise 0.5 m, 900 steps). Cold: no guess. Warm: the controller's warm start, in trajectory order,
+// the previous instance's optimal active set through structured_warm_guess. Each instance
+// is timed alone on the thread's CPU clock; per round the cold and the warm pass run one after
+// the other in alternating order. Printed per N: the iterations per instance (mean, p50, p90, p99,
+// max) of both, the median over instances of each instance's median time, the ratio warm / cold of
+// those medians and of the summed times, and the largest |u_warm - u_cold| (the same optimum).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <time.h>  // clock_gettime(CLOCK_THREAD_CPUTIME_ID): POSIX
+#include <vector>
+
+#include "formation/io/scenario_loader.hpp"
+#include "formation/mpc/model_set_controller.hpp"
+#include "formation/mpc/structured_qp.hpp"
+#include "formation/mpc/structured_step.hpp"
+#include "formation/sim/metrics.hpp"
+#include "qp_instances.hpp"
+
+namespace {
+
+using namespace formation;
+
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
+}
+
+/// A recording controller: MMPC on the structured path, its stage problem copied every step.
+struct Instances {
+  std::vector<StageProblem> problems;
+  ControllerConfig config;
+};
+
+Instances record(int horizon) {
+  const Scenario base =
+      load_scenario(std::string(FORMATION_SOURCE_DIR) + "/scenarios/paper_turn.yaml").scenario;
+  const Scenario s = bench::with(base, horizon, 0.5, 1);
+  Instances out;
+  out.config = controller_config(s, ControllerKind::kMmpc);
+  out.config.mpc.qp_formulation = QpFormulation::kStructured;
+  const auto controller = make_controller(out.config);
+  const auto* msc = dynamic_cast<const ModelSetController*>(controller.get());
+  if (msc == nullptr) {
+    std::fprintf(stderr, "formation-structured-warm: MMPC is not a ModelSetController\n");
+    std::exit(3);
+  }
+  // The loop of bench::fly_recorded, one stage problem per step.
+  const LeaderProgram program(s.leader);
+  LeaderPositionSensor sensor(s.seed, s.sensors.leader_position_noise_m);
+  const InitialConditions ic = initial_conditions(s);
+  Pose leader = ic.leader, follower = ic.follower;
+  for (int k = 0; k < s.num_steps(); ++k) {
+    const double t = k * s.dt_s;
+    const RelativeState truth = relative_state(leader, follower);
+    const Eigen::Vector2d xy = relative_position(sensor.measure(leader.position_m), follower);
+    if (k == 0) controller->start(xy, ic.follower_speed_mps, 0.0);
+    const StepResult step =
+        controller->step(k, RelativeState(xy.x(), xy.y(), truth(2)), program.speed_at(t));
+    out.problems.push_back(msc->stage_problem());
+    follower = propagate_exact(follower, step.speed_mps, step.turn_rate_rps, s.dt_s);
+    leader = program.advance(leader, t, (k + 1) * s.dt_s);
+  }
+  return out;
+}
+
+struct Pass {
+  std::vector<double> iterations;              // per instance
+  std::vector<std::vector<double>> times_us;   // per instance, one per round
+  std::vector<Eigen::VectorXd> u;              // per instance, the optimum
+  int failures = 0;
+};
+
+void run_pass(const Instances& in, bool warm, StructuredQp& qp, qp::QpActiveSet& active,
+              qp::QpActiveSet& guess, Pass& pass, bool first_round) {
+  const int n = in.config.mpc.horizon;
+  qp.clear_warm_start();
+  for (std::size_t i = 0; i < in.problems.size(); ++i) {
+    const double t0 = thread_cpu_us();
+    const qp::QpStatus status =
+        qp.solve(in.problems[i], in.config.mpc, in.config.limits, in.config.mpc.qp_max_iterations);
+    const bool ok = qp::is_optimal(status);
+    if (warm && ok) {
+      qp.active_set(active);
+      structured_warm_guess(active, guess);  // the controller's warm start
+      qp.set_warm_start(guess);
+    }
+    const double t1 = thread_cpu_us();
+    pass.times_us[i].push_back(t1 - t0);
+    if (first_round) {
+      pass.iterations[i] = qp.solution().iterations;
+      pass.u[i] = ok ? qp.solution().x : Eigen::VectorXd::Constant(2 * n, NAN);
+      if (!ok) ++pass.failures;
+    }
+  }
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return nearest_rank(v, 50);
+}
+
+void report(int horizon, int rounds) {
+  const Instances in = record(horizon);
+  const std::size_t count = in.problems.size();
+  StructuredQp qp;
+  qp.setup(horizon);
+  qp::QpActiveSet active, guess;
+  active.resize(2 * horizon, horizon - 1);
+  guess.resize(2 * horizon, horizon - 1);
+  Pass cold, warm;
+  for (Pass* p : {&cold, &warm}) {
+    p->iterations.assign(count, 0.0);
+    p->times_us.assign(count, {});
+    p->u.assign(count, Eigen::VectorXd());
+  }
+  for (int r = 0; r < rounds; ++r) {
+    const bool cold_first = r % 2 == 0;
+    run_pass(in, !cold_first, qp, active, guess, cold_first ? cold : warm, r == 0);
+    run_pass(in, cold_first, qp, active, guess, cold_first ? warm : cold, r == 0);
+  }
+  std::vector<double> cold_med(count), warm_med(count), ratio(count);
+  double cold_sum = 0.0, warm_sum = 0.0, max_diff = 0.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    cold_med[i] = median(cold.times_us[i]);
+    warm_med[i] = median(warm.times_us[i]);
+    ratio[i] = warm_med[i] / cold_med[i];
+    cold_sum += cold_med[i];
+    warm_sum += warm_med[i];
+    if (cold.u[i].allFinite() && warm.u[i].allFinite()) {
+      max_diff = std::max(max_diff, (cold.u[i] - warm.u[i]).cwiseAbs().maxCoeff());
+    }
+  }
+  const auto iters = [](const Pass& p, const char* name) {
+    std::vector<double> v = p.iterations;
+    std::sort(v.begin(), v.end());
+    double mean = 0.0;
+    for (double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+    std::printf("|   %s iterations | mean %.2f | p50 %.0f | p90 %.0f | p99 %.0f | max %.0f |\n",
+                name, mean, nearest_rank(v, 50), nearest_rank(v, 90), nearest_rank(v, 99),
+                v.back());
+  };
+  std::printf("N = %d, %zu instances, %d rounds, failures cold %d warm %d\n", horizon, count,
+              rounds, cold.failures, warm.failures);
+  iters(cold, "cold");
+  iters(warm, "warm");
+  std::printf("|   time (us, median over instances) | cold %.3f | warm %.3f | warm / cold %.3f |"
+              " median of per-instance ratios %.3f | sum ratio %.3f | max |du| %.1e |\n",
+              median(cold_med), median(warm_med), median(warm_med) / median(cold_med),
+              median(ratio), warm_sum / cold_sum, max_diff);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int rounds = 7;
+  std::vector<int> horizons;
+  if (argc > 1) rounds = std::atoi(argv[1]);
+  for (int a = 2; a < argc; ++a) horizons.push_back(std::atoi(argv[a]));
+  if (horizons.empty()) horizons = {20, 40, 100, 200};
+  if (rounds < 1) {
+    std::fprintf(stderr, "usage: formation-structured-warm [ROUNDS >= 1] [N...]\n");
+    return 2;
+  }
+  for (const int n : horizons) {
+    if (n < 2) {
+      std::fprintf(stderr, "formation-structured-warm: N must be >= 2, got %d\n", n);
+      return 2;
+    }
+    report(n, rounds);
+  }
+  return 0;
+}
