@@ -412,8 +412,15 @@ qp::QpStatus StructuredQp::solve(const StageProblem& p, const MpcSettings& mpc,
       if (iterations >= max_iterations) return fail(qp::QpStatus::kIterationLimit);
       ++iterations;
       if (!solve_working_set(p, mpc)) return fail(qp::QpStatus::kNumericalError);
-      gradient(p, mpc, u_eqp_);
-      working_set_multipliers();
+      const bool empty = w_bounds_.cwiseAbs().maxCoeff() == 0 &&
+                         (n == 1 || w_rows_.cwiseAbs().maxCoeff() == 0);
+      if (empty) {  // no multipliers: no adjoint pass
+        solution_.y_bounds.setZero();
+        solution_.y_rows.setZero();
+      } else {
+        gradient(p, mpc, u_eqp_);
+        working_set_multipliers();
+      }
       const bool feasible = violation(u_eqp_) <= kFeasibleTol;
       if (feasible) {
         u_ = u_eqp_;
@@ -421,7 +428,7 @@ qp::QpStatus StructuredQp::solve(const StageProblem& p, const MpcSettings& mpc,
         guess_.rows = w_rows_;
         have_feasible = true;
       }
-      const int dropped = drop_wrong();
+      const int dropped = empty ? 0 : drop_wrong();
       if (feasible && dropped == 0) {
         optimal = true;
         break;
