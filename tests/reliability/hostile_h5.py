@@ -42,9 +42,9 @@ CASES = {
 }
 
 
-def main():
-    good, folder = sys.argv[1], sys.argv[2]
-    for name, (where, damage) in CASES.items():
+def write_cases(cases, good, folder):
+    """One damaged copy of `good` per case, FOLDER/NAME.h5; prints "NAME WHERE" lines."""
+    for name, (where, damage) in cases.items():
         out = f"{folder}/{name}.h5"
         shutil.copyfile(good, out)
         with h5py.File(out, "r+") as f:
@@ -53,4 +53,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    write_cases(CASES, sys.argv[1], sys.argv[2])

@@ -6,11 +6,11 @@ GOOD.h5 is a complete Monte Carlo file of smpc and mmpc with at least 3 runs and
 2-vector. Writes FOLDER/<case>.h5 for each case below, a copy of GOOD.h5 with one defect, and
 prints "<case> <text>" per line: the text (the dataset or attribute) a reader's error must
 name."""
-import shutil
 import sys
 
-import h5py
 import numpy as np
+
+from hostile_h5 import write_cases  # the same damaged-copy writer, beside this file
 
 MC = "monte_carlo"
 
@@ -90,15 +90,5 @@ CASES = {
 }
 
 
-def main():
-    good, folder = sys.argv[1], sys.argv[2]
-    for name, (where, damage) in CASES.items():
-        out = f"{folder}/{name}.h5"
-        shutil.copyfile(good, out)
-        with h5py.File(out, "r+") as f:
-            damage(f)
-        print(name, where)
-
-
 if __name__ == "__main__":
-    main()
+    write_cases(CASES, sys.argv[1], sys.argv[2])
