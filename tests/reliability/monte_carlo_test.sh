@@ -153,10 +153,13 @@ expect_exit 0 "--jobs 10^6 writes what --jobs 1 writes" -- "$exe" diff --rtol 0 
 expect_grep out.txt "monte_carlo: equal" "diff looked at /monte_carlo"
 
 # A thread the system refuses (root only: another user with at most 1 process): the runs go on
-# the threads that started, said on stderr, the file as with --jobs 1.
+# the threads that started, said on stderr, the file as with --jobs 1. In the sanitizer build
+# LeakSanitizer's exit-time check needs a thread of its own, which that limit refuses too, so it
+# is off for this one process (ASan's other checks stay on).
 if [[ $(id -u) -eq 0 && $(nproc) -ge 2 ]] && command -v setpriv >/dev/null && command -v prlimit >/dev/null; then
   mkdir nobody && chmod 711 "$work" && chmod 777 nobody && cp s.yaml nobody/
-  expect_exit 0 "a thread refused" -- setpriv --reuid 65534 --regid 65534 --clear-groups \
+  expect_exit 0 "a thread refused" -- env ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    setpriv --reuid 65534 --regid 65534 --clear-groups \
     timeout 60 prlimit --nproc=1 "$exe" run nobody/s.yaml --quiet --runs 3 --jobs 2 -o nobody/one.h5
   expect_grep err.txt "formation-sim: --jobs: only 1 of 2 threads could start" "a thread refused: said"
   expect_exit 0 "a thread refused: the file as with --jobs 1" -- "$exe" diff --rtol 0 --atol 0 \
