@@ -69,34 +69,30 @@ int StructuredQp::chain_speed_bound(int m, int k) const {
   return -1;
 }
 
-void StructuredQp::break_chains() {
-  // A chain of speeds joined by working rows holding a second bound: the row before it leaves.
+template <typename Repeated>
+void StructuredQp::for_each_repeated_bound(Repeated repeated) {
+  // The chains of speeds joined by working rows, each scanned once (chain_end before the scan).
   int m = 0;
   while (m < n_) {
     const int k = chain_end(m);
     bool has_bound = false;
     for (int i = m; i <= k; ++i) {
       if (w_bounds_(2 * i) == 0) continue;
-      if (has_bound) w_rows_(i - 1) = 0;
+      if (has_bound) repeated(i);
       has_bound = true;
     }
     m = k + 1;
   }
 }
 
+void StructuredQp::break_chains() {
+  // A chain holding a second bound: the row before that bound leaves.
+  for_each_repeated_bound([this](int i) { w_rows_(i - 1) = 0; });
+}
+
 void StructuredQp::make_independent() {
-  // A chain of speeds joined by working rows may hold one bound: a second one would repeat it.
-  int m = 0;
-  while (m < n_) {
-    const int k = chain_end(m);
-    bool has_bound = false;
-    for (int i = m; i <= k; ++i) {
-      if (w_bounds_(2 * i) == 0) continue;
-      if (has_bound) w_bounds_(2 * i) = 0;
-      has_bound = true;
-    }
-    m = k + 1;
-  }
+  // A chain may hold one bound: a second one would repeat it, and leaves.
+  for_each_repeated_bound([this](int i) { w_bounds_(2 * i) = 0; });
 }
 
 bool StructuredQp::solve_working_set(const StageProblem& p, const MpcSettings& mpc) {

@@ -86,6 +86,9 @@ class StructuredQp {
   /// Multipliers of the working set from grad_ (condensed convention) into solution_.
   void working_set_multipliers();
   double cost(const StageProblem& p, const MpcSettings& mpc, const Eigen::VectorXd& u) const;
+  /// Calls repeated(i) for each working bound i after the first of its chain of speeds.
+  template <typename Repeated>
+  void for_each_repeated_bound(Repeated repeated);
   /// Drops the bounds of a chain of active rows beyond its first one (independence).
   void make_independent();
   /// Drops the row before each bound of a chain beyond its first one (the repair's independence).
