@@ -14,16 +14,19 @@
 // violated when lo <= up), so narrow boxes and two-sided rows need no special case. When lo == up
 // exactly it is an equality: its multiplier is free in sign and it is never dropped.
 //
-// Method. Start from the unconstrained minimizer x = -H^{-1} g with an empty active set A: a dual
-// feasible point (u = 0). Repeat:
-//   1. Pick the most violated constraint p (violation scaled by ||a_p||); if none, (x, A) is
-//      optimal: primal feasible, and dual feasible and complementary by construction.
-//   2. Move along the primal direction z (which keeps the active constraints satisfied with
-//      equality) and the dual direction (-r, 1), increasing the multiplier of p from 0, until
-//      either p becomes satisfied (full step t2: add p to A) or some multiplier of A reaches 0
-//      (partial step t1: drop it from A and repeat step 2 with the same p). If z = 0 (n_p is a
-//      combination of the active normals) and no multiplier limits the dual step, the dual is
-//      unbounded: the problem is infeasible (paper, step 2(c)(i)).
+// Method (solve_cold()). Start from the unconstrained minimizer x = -H^{-1} g with an empty
+// active set A: a dual feasible point (u = 0). Repeat:
+//   1. most_violated_side(): pick the most violated constraint p (violation scaled by ||a_p||);
+//      if none, (x, A) is optimal: primal feasible, and dual feasible and complementary by
+//      construction.
+//   2. add_violated_side(): move along the primal direction z (which keeps the active
+//      constraints satisfied with equality) and the dual direction (-r, 1)
+//      (compute_step_directions()), increasing the multiplier of p from 0, until either p becomes
+//      satisfied (full step t2: add p to A, add_active()) or some multiplier of A reaches 0
+//      (partial step t1, partial_step_length(): drop it from A, drop_active(), and repeat step 2
+//      with the same p). If z = 0 (n_p is a combination of the active normals) and no
+//      multiplier limits the dual step, the dual is unbounded: the problem is infeasible (paper,
+//      step 2(c)(i)).
 // Every step increases the dual objective (strictly, unless a step length is 0 at a degenerate
 // vertex), so no active set recurs and the method terminates (the paper proves finiteness);
 // max_iterations bounds it regardless.
@@ -43,8 +46,8 @@
 // Allocation: setup() sizes every workspace; solve() uses only those (explicit loops, or Eigen
 // products whose operands are contiguous and whose destination is `noalias()`: no temporaries).
 //
-// The warm start (a guessed active set solved first, try_guess()) and the record of the final
-// active set for the next guess are in active_set_warm_start.cpp.
+// The warm start (a guessed active set solved first, solve_from_guess() and try_guess()) and the
+// record of the final active set for the next guess are in active_set_warm_start.cpp.
 
 #include "formation/qp/active_set_solver.hpp"
 
@@ -365,17 +368,19 @@ QpStatus ActiveSetSolver::check_inputs(const QpProblem& problem, QpSolution& sol
   return QpStatus::kOptimal;
 }
 
+QpStatus ActiveSetSolver::finish(const QpProblem& problem, QpSolution& solution, QpStatus status,
+                                 int iterations) {
+  write_solution(problem, solution, status, iterations);
+  return status;
+}
+
 QpStatus ActiveSetSolver::solve(const QpProblem& problem, QpSolution& solution) {
   const int n = problem.num_variables();
   const int m = problem.num_rows();
-  const bool shapes_ok = problem.H.rows() == n && problem.H.cols() == n &&
-                         problem.lb.size() == n && problem.ub.size() == n &&
-                         (m == 0 || problem.C.cols() == n) && problem.cl.size() == m &&
-                         problem.cu.size() == m;
   if (solution.x.size() != n || solution.y_bounds.size() != n || solution.y_rows.size() != m) {
     solution.resize(n, m);
   }
-  if (!shapes_ok) {  // misuse, but solve() reports rather than throws
+  if (!problem.shapes_consistent()) {  // misuse, but solve() reports rather than throws
     solution.status = QpStatus::kSolverFailure;
     return solution.status;
   }
@@ -386,11 +391,6 @@ QpStatus ActiveSetSolver::solve(const QpProblem& problem, QpSolution& solution) 
   std::fill(is_active_.begin(), is_active_.end(), 0);
   x_.setZero();
 
-  auto fail = [&](QpStatus status, int iterations) {
-    write_solution(problem, solution, status, iterations);
-    return status;
-  };
-
   // Input checks (check_inputs): NaN anywhere, or an infinite H / g / C entry, is a numerical
   // error; a bound or row whose own two sides contradict makes the problem infeasible. With a
   // guess the sides are checked first in one pass (sides_consistent) and H, g, C in full only
@@ -399,28 +399,48 @@ QpStatus ActiveSetSolver::solve(const QpProblem& problem, QpSolution& solution) 
   // those few numbers instead.
   bool inputs_checked = false;
   if (has_guess_) {
-    if (!sides_consistent(problem)) return check_inputs(problem, solution);  // NaN or lo > up
-    GuessResult guess = try_guess(problem, solution, false);
-    if (guess == GuessResult::kSuspect) {
-      // A non-finite warm point or objective: a non-finite input (the full check fails), or an
-      // overflow (it passes: the warm path is taken again without its own check, as before).
-      if (check_inputs(problem, solution) != QpStatus::kOptimal) return solution.status;
-      inputs_checked = true;
-      guess = try_guess(problem, solution, true);
-    }
-    if (guess == GuessResult::kAccepted) {
-      last_warm_ = true;
-      has_final_ = true;
-      return QpStatus::kOptimal;
-    }
+    QpStatus status = QpStatus::kOptimal;
+    if (solve_from_guess(problem, solution, inputs_checked, status)) return status;
   }
   if (!inputs_checked && check_inputs(problem, solution) != QpStatus::kOptimal) {
     return solution.status;
   }
-  x_.setZero();
-  for (int i = 0; i < m; ++i) row_norm_(i) = problem.C.row(i).norm();
+  return solve_cold(problem, solution);
+}
 
-  if (!factorize(problem.H)) return fail(QpStatus::kNumericalError, 0);
+// The warm path: true when it settled the solve (`status` its result, `solution` written);
+// false when the cold method must run (`inputs_checked` says whether check_inputs() passed).
+bool ActiveSetSolver::solve_from_guess(const QpProblem& problem, QpSolution& solution,
+                                       bool& inputs_checked, QpStatus& status) {
+  if (!sides_consistent(problem)) {  // NaN or lo > up
+    status = check_inputs(problem, solution);
+    return true;
+  }
+  GuessResult guess = try_guess(problem, solution, false);
+  if (guess == GuessResult::kSuspect) {
+    // A non-finite warm point or objective: a non-finite input (the full check fails), or an
+    // overflow (it passes: the warm path is taken again without its own check, as before).
+    if (check_inputs(problem, solution) != QpStatus::kOptimal) {
+      status = solution.status;
+      return true;
+    }
+    inputs_checked = true;
+    guess = try_guess(problem, solution, true);
+  }
+  if (guess != GuessResult::kAccepted) return false;
+  last_warm_ = true;
+  has_final_ = true;
+  status = QpStatus::kOptimal;
+  return true;
+}
+
+// The cold dual method from the unconstrained minimizer (header comment, "Method"), on inputs
+// that passed check_inputs().
+QpStatus ActiveSetSolver::solve_cold(const QpProblem& problem, QpSolution& solution) {
+  x_.setZero();
+  for (int i = 0; i < m_; ++i) row_norm_(i) = problem.C.row(i).norm();
+
+  if (!factorize(problem.H)) return finish(problem, solution, QpStatus::kNumericalError, 0);
 
   // Unconstrained minimizer x = -H^{-1} g = -J J' g (the paper's starting S-pair (x, {})).
   work_.noalias() = J_.transpose() * problem.g;
@@ -429,42 +449,9 @@ QpStatus ActiveSetSolver::solve(const QpProblem& problem, QpSolution& solution) 
 
   int iterations = 0;
   bool polished = false;
-  const int max_iterations = settings_.max_iterations;
-
   for (;;) {
-    // ---- Step 1: the most violated constraint side, violation scaled by ||a|| (a distance).
-    if (m > 0) cx_.noalias() = problem.C * x_;
-    int p = -1;
-    double p_sign = 0.0;
-    double best = 0.0;
-    for (int i = 0; i < n + m; ++i) {
-      if (is_active_[i]) continue;
-      double value, lo, up, norm;
-      if (i < n) {
-        value = x_(i);
-        lo = problem.lb(i);
-        up = problem.ub(i);
-        norm = 1.0;
-      } else {
-        value = cx_(i - n);
-        lo = problem.cl(i - n);
-        up = problem.cu(i - n);
-        norm = row_norm_(i - n);
-      }
-      const double viol_lo = lo - value;
-      const double viol_up = value - up;
-      const bool lower = viol_lo >= viol_up;
-      const double viol = lower ? viol_lo : viol_up;
-      const double tol = kFeasibilityTol * (norm + std::abs(lower ? lo : up));
-      if (!(viol > tol)) continue;  // also skips infinite sides (viol = -inf, tol = inf)
-      const double distance = norm > 0.0 ? viol / norm : kInf;  // a zero row violated: infeasible
-      if (distance > best) {
-        best = distance;
-        p = i;
-        p_sign = lower ? 1.0 : -1.0;
-      }
-    }
-    if (p < 0) {
+    const ViolatedSide p = most_violated_side(problem);
+    if (p.index < 0) {
       // No step taken (nothing active at the unconstrained minimizer): polish() would recompute
       // the same x = J (-J' g) bit for bit (negation is exact), so it is skipped.
       if (polished || iterations == 0) break;
@@ -473,84 +460,147 @@ QpStatus ActiveSetSolver::solve(const QpProblem& problem, QpSolution& solution) 
       continue;
     }
     polished = false;
-    if (iterations >= max_iterations) return fail(QpStatus::kIterationLimit, iterations);
-
-    const bool p_equality =
-        p < n ? problem.lb(p) == problem.ub(p) : problem.cl(p - n) == problem.cu(p - n);
-    const double p_bound = p < n ? (p_sign > 0 ? problem.lb(p) : problem.ub(p))
-                                 : (p_sign > 0 ? problem.cl(p - n) : problem.cu(p - n));
-    const double b_p = p_sign * p_bound;  // n_p' x >= b_p
-    double u_p = 0.0;                     // multiplier of p, grows from 0 (dual step)
-
-    // ---- Step 2: steps towards satisfying p.
-    for (;;) {
-      const int q = q_;
-      compute_d(problem, p, p_sign);
-      double d2_sq = 0.0;
-      double d_sq = 0.0;
-      for (int j = 0; j < n; ++j) {
-        const double dj2 = d_(j) * d_(j);
-        d_sq += dj2;
-        if (j >= q) d2_sq += dj2;
-      }
-      // r = R^{-1} d1 (back substitution): the active multipliers change by -t r per step t.
-      for (int k = q - 1; k >= 0; --k) {
-        double s = d_(k);
-        for (int j = k + 1; j < q; ++j) s -= R_(k, j) * r_(j);
-        r_(k) = s / R_(k, k);
-      }
-      // Dual (partial) step length t1 = min { u_k / r_k : r_k > 0, k an inequality }: the
-      // largest step keeping every inequality multiplier u_k - t r_k >= 0 (paper, step 2(b)).
-      double t1 = kInf;
-      int blocking = -1;
-      for (int k = 0; k < q; ++k) {
-        if (active_equality_[k] || !(r_(k) > 0.0)) continue;
-        const double ratio = u_(k) / r_(k);
-        if (ratio < t1) {
-          t1 = ratio;
-          blocking = k;
-        }
-      }
-      const bool dependent = !(d2_sq > kDependenceTol * kDependenceTol * d_sq);
-      if (dependent) {
-        // z = 0: x cannot move towards p without leaving an active constraint. With no
-        // blocking multiplier the dual ray (-r, 1) is unbounded: infeasible (step 2(c)(i)).
-        if (blocking < 0) return fail(QpStatus::kInfeasible, iterations);
-        // Dual-only step (step 2(c)(ii)): u -= t1 r, u_p += t1, drop the blocking constraint.
-        if (iterations >= max_iterations) return fail(QpStatus::kIterationLimit, iterations);
-        for (int k = 0; k < q; ++k) u_(k) -= t1 * r_(k);
-        u_p += t1;
-        drop_active(blocking);
-        ++iterations;
-        continue;
-      }
-      // z = J2 d2; n_p' z = d2' d2 > 0. Full (primal) step t2 = -s_p / (z' n_p) makes p active.
-      z_.noalias() = J_.rightCols(n - q) * d_.tail(n - q);
-      const double s_p = p_sign * constraint_value(problem, p) - b_p;
-      const double t2 = std::max(-s_p / d2_sq, 0.0);
-      if (!std::isfinite(t2)) {
-        return fail(QpStatus::kNumericalError, iterations);
-      }
-      if (iterations >= max_iterations) return fail(QpStatus::kIterationLimit, iterations);
-      const double t = std::min(t1, t2);
-      x_ += t * z_;
-      for (int k = 0; k < q; ++k) u_(k) -= t * r_(k);
-      u_p += t;
-      ++iterations;
-      if (t2 <= t1) {  // full step (step 2(c)(iii)): p joins A; d = J' n_p is still current
-        add_active(p, p_sign, p_equality, u_p);
-        break;
-      }
-      drop_active(blocking);  // partial step: a multiplier reached 0, then retry p
+    if (iterations >= settings_.max_iterations) {
+      return finish(problem, solution, QpStatus::kIterationLimit, iterations);
     }
+    const QpStatus status = add_violated_side(problem, p, iterations);
+    if (status != QpStatus::kOptimal) return finish(problem, solution, status, iterations);
   }
 
   if (!all_finite(x_) || !all_finite(u_.head(q_))) {
-    return fail(QpStatus::kNumericalError, iterations);
+    return finish(problem, solution, QpStatus::kNumericalError, iterations);
   }
   write_solution(problem, solution, QpStatus::kOptimal, iterations);
   record_active_set();
   return QpStatus::kOptimal;
+}
+
+// Paper step 1: the most violated side of a bound or row not in A, violation scaled by ||a||
+// (a distance); index -1 when every side is satisfied (x is then optimal).
+ActiveSetSolver::ViolatedSide ActiveSetSolver::most_violated_side(const QpProblem& problem) {
+  const int n = n_;
+  const int m = m_;
+  if (m > 0) cx_.noalias() = problem.C * x_;
+  ViolatedSide p;
+  double best = 0.0;
+  for (int i = 0; i < n + m; ++i) {
+    if (is_active_[i]) continue;
+    double value, lo, up, norm;
+    if (i < n) {
+      value = x_(i);
+      lo = problem.lb(i);
+      up = problem.ub(i);
+      norm = 1.0;
+    } else {
+      value = cx_(i - n);
+      lo = problem.cl(i - n);
+      up = problem.cu(i - n);
+      norm = row_norm_(i - n);
+    }
+    const double viol_lo = lo - value;
+    const double viol_up = value - up;
+    const bool lower = viol_lo >= viol_up;
+    const double viol = lower ? viol_lo : viol_up;
+    const double tol = kFeasibilityTol * (norm + std::abs(lower ? lo : up));
+    if (!(viol > tol)) continue;  // also skips infinite sides (viol = -inf, tol = inf)
+    const double distance = norm > 0.0 ? viol / norm : kInf;  // a zero row violated: infeasible
+    if (distance > best) {
+      best = distance;
+      p.index = i;
+      p.sign = lower ? 1.0 : -1.0;
+    }
+  }
+  return p;
+}
+
+// Paper step 2: steps along (z, -r) that raise the multiplier u_p of side p from 0, dropping
+// each blocking constraint met (partial steps), until p joins A (a full step). kOptimal once p is
+// in A; otherwise the status the solve ends with (infeasible, iteration limit, not finite).
+QpStatus ActiveSetSolver::add_violated_side(const QpProblem& problem, ViolatedSide p,
+                                            int& iterations) {
+  const int n = n_;
+  const int max_iterations = settings_.max_iterations;
+  const int i = p.index;
+  const bool p_equality =
+      i < n ? problem.lb(i) == problem.ub(i) : problem.cl(i - n) == problem.cu(i - n);
+  const double p_bound = i < n ? (p.sign > 0 ? problem.lb(i) : problem.ub(i))
+                               : (p.sign > 0 ? problem.cl(i - n) : problem.cu(i - n));
+  const double b_p = p.sign * p_bound;  // n_p' x >= b_p
+  double u_p = 0.0;                     // multiplier of p, grows from 0 (dual step)
+  for (;;) {
+    const int q = q_;
+    const StepDirections dir = compute_step_directions(problem, p);
+    const PartialStep partial = partial_step_length();
+    if (!(dir.d2_sq > kDependenceTol * kDependenceTol * dir.d_sq)) {
+      // z = 0: x cannot move towards p without leaving an active constraint. With no
+      // blocking multiplier the dual ray (-r, 1) is unbounded: infeasible (step 2(c)(i)).
+      if (partial.blocking < 0) return QpStatus::kInfeasible;
+      // Dual-only step (step 2(c)(ii)): u -= t1 r, u_p += t1, drop the blocking constraint.
+      if (iterations >= max_iterations) return QpStatus::kIterationLimit;
+      step_active_multipliers(partial.t1);
+      u_p += partial.t1;
+      drop_active(partial.blocking);
+      ++iterations;
+      continue;
+    }
+    // z = J2 d2; n_p' z = d2' d2 > 0. Full (primal) step t2 = -s_p / (z' n_p) makes p active.
+    z_.noalias() = J_.rightCols(n - q) * d_.tail(n - q);
+    const double s_p = p.sign * constraint_value(problem, i) - b_p;
+    const double t2 = std::max(-s_p / dir.d2_sq, 0.0);
+    if (!std::isfinite(t2)) return QpStatus::kNumericalError;
+    if (iterations >= max_iterations) return QpStatus::kIterationLimit;
+    const double t = std::min(partial.t1, t2);
+    x_ += t * z_;
+    step_active_multipliers(t);
+    u_p += t;
+    ++iterations;
+    if (t2 <= partial.t1) {  // full step (step 2(c)(iii)): p joins A; d = J' n_p is still current
+      add_active(i, p.sign, p_equality, u_p);
+      return QpStatus::kOptimal;
+    }
+    drop_active(partial.blocking);  // partial step: a multiplier reached 0, then retry p
+  }
+}
+
+// d = J' n_p with its squared norms (whole, and of the part d2 outside the active normals), and
+// r = R^{-1} d1 (back substitution): the active multipliers change by -t r per step t.
+ActiveSetSolver::StepDirections ActiveSetSolver::compute_step_directions(const QpProblem& problem,
+                                                                        ViolatedSide p) {
+  const int n = n_;
+  const int q = q_;
+  compute_d(problem, p.index, p.sign);
+  StepDirections dir;
+  for (int j = 0; j < n; ++j) {
+    const double dj2 = d_(j) * d_(j);
+    dir.d_sq += dj2;
+    if (j >= q) dir.d2_sq += dj2;
+  }
+  for (int k = q - 1; k >= 0; --k) {
+    double s = d_(k);
+    for (int j = k + 1; j < q; ++j) s -= R_(k, j) * r_(j);
+    r_(k) = s / R_(k, k);
+  }
+  return dir;
+}
+
+// Dual (partial) step length t1 = min { u_k / r_k : r_k > 0, k an inequality }: the largest step
+// keeping every inequality multiplier u_k - t r_k >= 0 (paper, step 2(b)); blocking = its k.
+ActiveSetSolver::PartialStep ActiveSetSolver::partial_step_length() const {
+  PartialStep partial;
+  for (int k = 0; k < q_; ++k) {
+    if (active_equality_[k] || !(r_(k) > 0.0)) continue;
+    const double ratio = u_(k) / r_(k);
+    if (ratio < partial.t1) {
+      partial.t1 = ratio;
+      partial.blocking = k;
+    }
+  }
+  return partial;
+}
+
+// u -= t r on the active multipliers.
+void ActiveSetSolver::step_active_multipliers(double t) {
+  for (int k = 0; k < q_; ++k) u_(k) -= t * r_(k);
 }
 
 }  // namespace formation::qp

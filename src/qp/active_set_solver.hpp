@@ -17,6 +17,7 @@
 // method runs. Either way the result is the unique optimum, to round-off. The guess stays until
 // replaced or cleared.
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -54,6 +55,34 @@ class ActiveSetSolver final : public QpSolver {
   //   sign = +1 for the lower side (a'x >= lo), -1 for the upper side (-a'x >= -up).
   //   equality (lo == up): multiplier free in sign, never dropped.
 
+  // A side of a bound or row not in the active set: index as above, sign +1 lower, -1 upper.
+  struct ViolatedSide {
+    int index = -1;
+    double sign = 0.0;
+  };
+  // Squared norms of d = J' n_p and of its part d2 beyond the q active columns.
+  struct StepDirections {
+    double d_sq = 0.0;
+    double d2_sq = 0.0;
+  };
+  // The dual step length t1 and the position in A of the multiplier that limits it (-1: none).
+  struct PartialStep {
+    double t1 = std::numeric_limits<double>::infinity();
+    int blocking = -1;
+  };
+
+  // Phases of the cold method (active_set_solver.cpp; paper steps 1 and 2).
+  bool solve_from_guess(const QpProblem& problem, QpSolution& solution, bool& inputs_checked,
+                        QpStatus& status);
+  QpStatus solve_cold(const QpProblem& problem, QpSolution& solution);
+  ViolatedSide most_violated_side(const QpProblem& problem);
+  QpStatus add_violated_side(const QpProblem& problem, ViolatedSide p, int& iterations);
+  StepDirections compute_step_directions(const QpProblem& problem, ViolatedSide p);
+  PartialStep partial_step_length() const;
+  void step_active_multipliers(double t);
+  QpStatus finish(const QpProblem& problem, QpSolution& solution, QpStatus status,
+                  int iterations);
+
   bool factorize(const Eigen::MatrixXd& H);
   void compute_d(const QpProblem& problem, int index, double sign);
   double constraint_value(const QpProblem& problem, int index) const;
@@ -69,6 +98,19 @@ class ActiveSetSolver final : public QpSolver {
   // false): the inputs must be checked in full.
   enum class GuessResult { kAccepted, kRefused, kSuspect };
   GuessResult try_guess(const QpProblem& problem, QpSolution& solution, bool inputs_checked);
+  // Phases of the warm start (active_set_warm_start.cpp): the trial set solved as equalities,
+  // then repaired (wrong-sign multipliers out, violated sides in), or accepted.
+  bool hold_guessed_sides(const QpProblem& problem, int& nf, int& nr);
+  bool solve_guessed_equalities(const QpProblem& problem, int nf, int nr);
+  bool minimize_over_free_variables(const QpProblem& problem, int nf);
+  bool project_onto_guessed_rows(const QpProblem& problem, int nf, int nr);
+  bool repair_guess(const QpProblem& problem, int nf, int nr);
+  bool drop_wrong_sign_rows(const QpProblem& problem, int nr);
+  bool drop_wrong_sign_bounds(const QpProblem& problem, int nr);
+  bool add_violated_bounds(const QpProblem& problem, int nf);
+  bool add_violated_rows(const QpProblem& problem);
+  GuessResult accept_guess(const QpProblem& problem, QpSolution& solution, int nr,
+                           bool inputs_checked);
   void record_active_set();
 
   QpSettings settings_;

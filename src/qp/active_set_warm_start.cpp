@@ -18,6 +18,9 @@ using active_set_detail::kFeasibilityTol;
 // the recorded paper-scenario QPs, see docs/performance.md).
 constexpr int kMaxGuessRounds = 2;
 
+// A multiplier has the wrong sign when it is beyond kSignTol of the magnitudes it is made of.
+constexpr double kSignTol = 1e-12;
+
 // The warm start's factorizations keep every product, zero multipliers included (the loops
 // this kernel replaced did).
 bool cholesky_in_place(Eigen::MatrixXd& a, int k) {
@@ -71,191 +74,255 @@ void ActiveSetSolver::record_active_set() {
 ActiveSetSolver::GuessResult ActiveSetSolver::try_guess(const QpProblem& problem,
                                                         QpSolution& solution,
                                                         bool inputs_checked) {
-  constexpr double kSignTol = 1e-12;
-  const int n = n_;
-  const int m = m_;
-  const Eigen::MatrixXd& H = problem.H;
   trial_.bounds = guess_.bounds;
   trial_.rows = guess_.rows;
   int nr = 0;
   for (int round = 0;; ++round) {
     if (round > kMaxGuessRounds) return GuessResult::kRefused;
-    bool changed = false;
     int nf = 0;
-    for (int i = 0; i < n; ++i) {
-      const int side = trial_.bounds(i);
-      if (side == 0) {
-        free_[nf++] = i;
-        x_(i) = 0.0;
-      } else {
-        x_(i) = side < 0 ? problem.lb(i) : problem.ub(i);
-        if (!std::isfinite(x_(i))) return GuessResult::kRefused;
-      }
-    }
-    nr = 0;
-    for (int r = 0; r < m; ++r) {
-      const int side = trial_.rows(r);
-      if (side == 0) continue;
-      const double b = side < 0 ? problem.cl(r) : problem.cu(r);
-      if (!std::isfinite(b)) return GuessResult::kRefused;
-      rows_[nr] = r;
-      yr_(nr) = b;  // b_R for now
-      ++nr;
-    }
-    if (nr > nf) return GuessResult::kRefused;  // more equations than free variables: dependent
-    // h = g_F + H_FB x_B and H_FF (lower triangle) into Lf_ (no bound in the set: h = g).
-    const bool any_bound = nf < n;
-    for (int a = 0; a < nf; ++a) {
-      const int i = free_[a];
-      double s = problem.g(i);
-      if (any_bound) {
-        for (int j = 0; j < n; ++j) {
-          if (trial_.bounds(j) != 0) s += H(i, j) * x_(j);
-        }
-      }
-      h_(a) = s;
-      for (int b = a; b < nf; ++b) Lf_(b, a) = H(free_[b], i);
-    }
-    if (!cholesky_in_place(Lf_, nf)) return GuessResult::kRefused;
-    // x0 = -L^{-T} L^{-1} h, in h_.
-    for (int a = 0; a < nf; ++a) {
-      double s = -h_(a);
-      for (int p = 0; p < a; ++p) s -= Lf_(a, p) * h_(p);
-      h_(a) = s / Lf_(a, a);
-    }
-    for (int a = nf - 1; a >= 0; --a) {
-      double s = h_(a);
-      for (int p = a + 1; p < nf; ++p) s -= Lf_(p, a) * h_(p);
-      h_(a) = s / Lf_(a, a);
-    }
-    if (nr > 0) {
-      // W(:, k) = L^{-1} C(r_k, F)'; residual C_RF x0 - (b_R - C_RB x_B) into yr_.
-      for (int k = 0; k < nr; ++k) {
-        const int r = rows_[k];
-        double resid = -yr_(k);
-        for (int j = 0; j < n; ++j) {
-          if (trial_.bounds(j) != 0) resid += problem.C(r, j) * x_(j);
-        }
-        for (int a = 0; a < nf; ++a) {
-          const double c = problem.C(r, free_[a]);
-          resid += c * h_(a);
-          double s = c;
-          for (int p = 0; p < a; ++p) s -= Lf_(a, p) * W_(p, k);
-          W_(a, k) = s / Lf_(a, a);
-        }
-        yr_(k) = resid;
-      }
-      for (int k = 0; k < nr; ++k)
-        for (int l = k; l < nr; ++l) {
-          double s = 0.0;
-          for (int a = 0; a < nf; ++a) s += W_(a, l) * W_(a, k);
-          S_(l, k) = s;
-        }
-      if (!cholesky_in_place(S_, nr)) return GuessResult::kRefused;  // dependent rows and bounds
-      for (int k = 0; k < nr; ++k) {
-        double s = yr_(k);
-        for (int p = 0; p < k; ++p) s -= S_(k, p) * yr_(p);
-        yr_(k) = s / S_(k, k);
-      }
-      for (int k = nr - 1; k >= 0; --k) {
-        double s = yr_(k);
-        for (int p = k + 1; p < nr; ++p) s -= S_(p, k) * yr_(p);
-        yr_(k) = s / S_(k, k);
-      }
-      // x_F -= L^{-T} (W y_R)  (work_ holds W y_R, then the back substitution).
-      for (int a = 0; a < nf; ++a) {
-        double s = 0.0;
-        for (int k = 0; k < nr; ++k) s += W_(a, k) * yr_(k);
-        work_(a) = s;
-      }
-      for (int a = nf - 1; a >= 0; --a) {
-        double s = work_(a);
-        for (int p = a + 1; p < nf; ++p) s -= Lf_(p, a) * work_(p);
-        work_(a) = s / Lf_(a, a);
-      }
-      for (int a = 0; a < nf; ++a) h_(a) -= work_(a);
-    }
-    for (int a = 0; a < nf; ++a) x_(free_[a]) = h_(a);
-    if (!all_finite(x_)) return GuessResult::kRefused;
+    if (!hold_guessed_sides(problem, nf, nr)) return GuessResult::kRefused;
+    if (!solve_guessed_equalities(problem, nf, nr)) return GuessResult::kRefused;
+    if (!repair_guess(problem, nf, nr)) break;
+  }
+  return accept_guess(problem, solution, nr, inputs_checked);
+}
 
-    // Multiplier signs: rows (+ upper, - lower), then bounds from the gradient.
+// The bounds of the trial set at their sides in x_ (free ones 0, listed in free_[0..nf)), the
+// rows of the set in rows_[0..nr) with b_R in yr_. False when a side held is infinite.
+bool ActiveSetSolver::hold_guessed_sides(const QpProblem& problem, int& nf, int& nr) {
+  nf = 0;
+  for (int i = 0; i < n_; ++i) {
+    const int side = trial_.bounds(i);
+    if (side == 0) {
+      free_[nf++] = i;
+      x_(i) = 0.0;
+    } else {
+      x_(i) = side < 0 ? problem.lb(i) : problem.ub(i);
+      if (!std::isfinite(x_(i))) return false;
+    }
+  }
+  nr = 0;
+  for (int r = 0; r < m_; ++r) {
+    const int side = trial_.rows(r);
+    if (side == 0) continue;
+    const double b = side < 0 ? problem.cl(r) : problem.cu(r);
+    if (!std::isfinite(b)) return false;
+    rows_[nr] = r;
+    yr_(nr) = b;  // b_R for now
+    ++nr;
+  }
+  return true;
+}
+
+// x_F of the trial set into x_ (x0, then corrected onto the guessed rows; y_R in yr_). False
+// when the set is dependent or H_FF not positive definite, or x is not finite.
+bool ActiveSetSolver::solve_guessed_equalities(const QpProblem& problem, int nf, int nr) {
+  if (nr > nf) return false;  // more equations than free variables: dependent
+  if (!minimize_over_free_variables(problem, nf)) return false;
+  if (nr > 0 && !project_onto_guessed_rows(problem, nf, nr)) return false;
+  for (int a = 0; a < nf; ++a) x_(free_[a]) = h_(a);
+  return all_finite(x_);
+}
+
+// x0 = -H_FF^{-1} h into h_, with h = g_F + H_FB x_B and H_FF = L L' (L in Lf_).
+bool ActiveSetSolver::minimize_over_free_variables(const QpProblem& problem, int nf) {
+  const int n = n_;
+  const Eigen::MatrixXd& H = problem.H;
+  // h and H_FF (lower triangle) into Lf_ (no bound in the set: h = g).
+  const bool any_bound = nf < n;
+  for (int a = 0; a < nf; ++a) {
+    const int i = free_[a];
+    double s = problem.g(i);
+    if (any_bound) {
+      for (int j = 0; j < n; ++j) {
+        if (trial_.bounds(j) != 0) s += H(i, j) * x_(j);
+      }
+    }
+    h_(a) = s;
+    for (int b = a; b < nf; ++b) Lf_(b, a) = H(free_[b], i);
+  }
+  if (!cholesky_in_place(Lf_, nf)) return false;
+  // x0 = -L^{-T} L^{-1} h, in h_.
+  for (int a = 0; a < nf; ++a) {
+    double s = -h_(a);
+    for (int p = 0; p < a; ++p) s -= Lf_(a, p) * h_(p);
+    h_(a) = s / Lf_(a, a);
+  }
+  for (int a = nf - 1; a >= 0; --a) {
+    double s = h_(a);
+    for (int p = a + 1; p < nf; ++p) s -= Lf_(p, a) * h_(p);
+    h_(a) = s / Lf_(a, a);
+  }
+  return true;
+}
+
+// x_F = x0 - L^{-T} W y_R with (W'W) y_R = C_RF x0 - (b_R - C_RB x_B), W = L^{-1} C_RF' (the
+// Schur complement of the guessed rows); y_R into yr_. False when the rows and bounds held are
+// dependent (W'W not positive definite).
+bool ActiveSetSolver::project_onto_guessed_rows(const QpProblem& problem, int nf, int nr) {
+  const int n = n_;
+  // W(:, k) = L^{-1} C(r_k, F)'; residual C_RF x0 - (b_R - C_RB x_B) into yr_.
+  for (int k = 0; k < nr; ++k) {
+    const int r = rows_[k];
+    double resid = -yr_(k);
+    for (int j = 0; j < n; ++j) {
+      if (trial_.bounds(j) != 0) resid += problem.C(r, j) * x_(j);
+    }
+    for (int a = 0; a < nf; ++a) {
+      const double c = problem.C(r, free_[a]);
+      resid += c * h_(a);
+      double s = c;
+      for (int p = 0; p < a; ++p) s -= Lf_(a, p) * W_(p, k);
+      W_(a, k) = s / Lf_(a, a);
+    }
+    yr_(k) = resid;
+  }
+  for (int k = 0; k < nr; ++k)
+    for (int l = k; l < nr; ++l) {
+      double s = 0.0;
+      for (int a = 0; a < nf; ++a) s += W_(a, l) * W_(a, k);
+      S_(l, k) = s;
+    }
+  if (!cholesky_in_place(S_, nr)) return false;
+  for (int k = 0; k < nr; ++k) {
+    double s = yr_(k);
+    for (int p = 0; p < k; ++p) s -= S_(k, p) * yr_(p);
+    yr_(k) = s / S_(k, k);
+  }
+  for (int k = nr - 1; k >= 0; --k) {
+    double s = yr_(k);
+    for (int p = k + 1; p < nr; ++p) s -= S_(p, k) * yr_(p);
+    yr_(k) = s / S_(k, k);
+  }
+  // x_F -= L^{-T} (W y_R)  (work_ holds W y_R, then the back substitution).
+  for (int a = 0; a < nf; ++a) {
+    double s = 0.0;
+    for (int k = 0; k < nr; ++k) s += W_(a, k) * yr_(k);
+    work_(a) = s;
+  }
+  for (int a = nf - 1; a >= 0; --a) {
+    double s = work_(a);
+    for (int p = a + 1; p < nf; ++p) s -= Lf_(p, a) * work_(p);
+    work_(a) = s / Lf_(a, a);
+  }
+  for (int a = 0; a < nf; ++a) h_(a) -= work_(a);
+  return true;
+}
+
+// The guess repair of one round, in this order: wrong-sign multipliers out (rows, then bounds),
+// then violated sides in (free variables, then rows not in the set), so that a side added here
+// is not sign-tested in this round. True when the trial set changed.
+bool ActiveSetSolver::repair_guess(const QpProblem& problem, int nf, int nr) {
+  bool changed = drop_wrong_sign_rows(problem, nr);
+  changed |= drop_wrong_sign_bounds(problem, nr);
+  changed |= add_violated_bounds(problem, nf);
+  changed |= add_violated_rows(problem);
+  return changed;
+}
+
+// Rows of the set whose multiplier has the wrong sign (+ upper, - lower) leave it.
+bool ActiveSetSolver::drop_wrong_sign_rows(const QpProblem& problem, int nr) {
+  bool changed = false;
+  for (int k = 0; k < nr; ++k) {
+    const int r = rows_[k];
+    if (problem.cl(r) == problem.cu(r)) continue;  // equality: free sign
+    const double y = yr_(k);
+    const double tol = kSignTol * (1.0 + std::abs(y));
+    if (trial_.rows(r) > 0 ? y < -tol : y > tol) {
+      trial_.rows(r) = 0;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// Bound multipliers from the gradient, y_B = -(H x + g + C_R' y_R)_B, into grad_; those of the
+// wrong sign leave the set. scale = |H||x| + |g| + |C_R'||y_R| entrywise, for the sign test.
+// H x stays in work_ for the objective of an accepted point.
+bool ActiveSetSolver::drop_wrong_sign_bounds(const QpProblem& problem, int nr) {
+  const int n = n_;
+  const Eigen::MatrixXd& H = problem.H;
+  bool changed = false;
+  work_.noalias() = H * x_;
+  for (int i = 0; i < n; ++i) {
+    if (trial_.bounds(i) == 0) continue;
+    double g_i = work_(i) + problem.g(i);
+    double scale = std::abs(problem.g(i));
+    for (int j = 0; j < n; ++j) scale += std::abs(H(i, j) * x_(j));
     for (int k = 0; k < nr; ++k) {
-      const int r = rows_[k];
-      if (problem.cl(r) == problem.cu(r)) continue;  // equality: free sign
-      const double y = yr_(k);
-      const double tol = kSignTol * (1.0 + std::abs(y));
-      if (trial_.rows(r) > 0 ? y < -tol : y > tol) {
-        trial_.rows(r) = 0;
-        changed = true;
-      }
+      const double t = problem.C(rows_[k], i) * yr_(k);
+      g_i += t;
+      scale += std::abs(t);
     }
-    // grad = H x + g + C_R' y_R; scale = |H||x| + |g| + |C_R'||y_R| entrywise, for the sign test.
-    // H x stays in work_ for the objective of an accepted point.
-    work_.noalias() = H * x_;
-    for (int i = 0; i < n; ++i) {
-      if (trial_.bounds(i) == 0) continue;
-      double g_i = work_(i) + problem.g(i);
-      double scale = std::abs(problem.g(i));
-      for (int j = 0; j < n; ++j) scale += std::abs(H(i, j) * x_(j));
-      for (int k = 0; k < nr; ++k) {
-        const double t = problem.C(rows_[k], i) * yr_(k);
-        g_i += t;
-        scale += std::abs(t);
-      }
-      const double y = -g_i;
-      grad_(i) = y;  // now the bound multiplier
-      if (problem.lb(i) == problem.ub(i)) continue;
-      const double tol = kSignTol * (1.0 + scale);
-      if (trial_.bounds(i) > 0 ? y < -tol : y > tol) {
-        trial_.bounds(i) = 0;
-        changed = true;
-      }
+    const double y = -g_i;
+    grad_(i) = y;  // now the bound multiplier
+    if (problem.lb(i) == problem.ub(i)) continue;
+    const double tol = kSignTol * (1.0 + scale);
+    if (trial_.bounds(i) > 0 ? y < -tol : y > tol) {
+      trial_.bounds(i) = 0;
+      changed = true;
     }
-    // Primal feasibility of the free variables and of the rows not in the set (after the signs:
-    // a side added here must not be sign-tested in this round).
-    for (int a = 0; a < nf; ++a) {
-      const int i = free_[a];
-      const double v = x_(i);
-      const double lo = problem.lb(i), up = problem.ub(i);
-      if (lo - v > kFeasibilityTol * (1.0 + std::abs(lo))) {
-        trial_.bounds(i) = -1;
-        changed = true;
-      } else if (v - up > kFeasibilityTol * (1.0 + std::abs(up))) {
-        trial_.bounds(i) = 1;
-        changed = true;
-      }
-    }
-    if (m > 0) {
-      cx_.noalias() = problem.C * x_;
-      for (int r = 0; r < m; ++r) {
-        if (trial_.rows(r) != 0) continue;
-        const double lo = problem.cl(r), up = problem.cu(r);
-        // ||C_r|| only when the side is violated by more than its |b| part alone: the test
-        // tol (||C_r|| + |b|) can hold only then (||C_r|| >= 0), and this is how it is every step.
-        const double viol_lo = lo - cx_(r), viol_up = cx_(r) - up;
-        if (viol_lo > kFeasibilityTol * std::abs(lo) || viol_up > kFeasibilityTol * std::abs(up)) {
-          const double norm = problem.C.row(r).norm();
-          if (viol_lo > kFeasibilityTol * (norm + std::abs(lo))) {
-            trial_.rows(r) = -1;
-            changed = true;
-          } else if (viol_up > kFeasibilityTol * (norm + std::abs(up))) {
-            trial_.rows(r) = 1;
-            changed = true;
-          }
-        }
-      }
-    }
-    if (!changed) break;
-  }  // rounds
+  }
+  return changed;
+}
 
+// Free variables outside their bounds join the set at the violated side.
+bool ActiveSetSolver::add_violated_bounds(const QpProblem& problem, int nf) {
+  bool changed = false;
+  for (int a = 0; a < nf; ++a) {
+    const int i = free_[a];
+    const double v = x_(i);
+    const double lo = problem.lb(i), up = problem.ub(i);
+    if (lo - v > kFeasibilityTol * (1.0 + std::abs(lo))) {
+      trial_.bounds(i) = -1;
+      changed = true;
+    } else if (v - up > kFeasibilityTol * (1.0 + std::abs(up))) {
+      trial_.bounds(i) = 1;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// Rows not in the set whose value C x (into cx_) violates a side join the set at that side.
+bool ActiveSetSolver::add_violated_rows(const QpProblem& problem) {
+  if (m_ == 0) return false;
+  bool changed = false;
+  cx_.noalias() = problem.C * x_;
+  for (int r = 0; r < m_; ++r) {
+    if (trial_.rows(r) != 0) continue;
+    const double lo = problem.cl(r), up = problem.cu(r);
+    // ||C_r|| only when the side is violated by more than its |b| part alone: the test
+    // tol (||C_r|| + |b|) can hold only then (||C_r|| >= 0), and this is how it is every step.
+    const double viol_lo = lo - cx_(r), viol_up = cx_(r) - up;
+    if (viol_lo > kFeasibilityTol * std::abs(lo) || viol_up > kFeasibilityTol * std::abs(up)) {
+      const double norm = problem.C.row(r).norm();
+      if (viol_lo > kFeasibilityTol * (norm + std::abs(lo))) {
+        trial_.rows(r) = -1;
+        changed = true;
+      } else if (viol_up > kFeasibilityTol * (norm + std::abs(up))) {
+        trial_.rows(r) = 1;
+        changed = true;
+      }
+    }
+  }
+  return changed;
+}
+
+// The trial set is a KKT point: its x, multipliers (grad_ for bounds, yr_ for rows) and
+// objective (H x in work_) into `solution`, the set recorded as final_. kSuspect instead when
+// the inputs are unchecked and the objective or C x is not finite.
+ActiveSetSolver::GuessResult ActiveSetSolver::accept_guess(const QpProblem& problem,
+                                                           QpSolution& solution, int nr,
+                                                           bool inputs_checked) {
   const double objective = 0.5 * x_.dot(work_) + problem.g.dot(x_);
-  if (!inputs_checked && (!std::isfinite(objective) || (m > 0 && !all_finite(cx_)))) {
+  if (!inputs_checked && (!std::isfinite(objective) || (m_ > 0 && !all_finite(cx_)))) {
     return GuessResult::kSuspect;
   }
   solution.x = x_;
   solution.y_bounds.setZero();
   solution.y_rows.setZero();
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n_; ++i)
     if (trial_.bounds(i) != 0) solution.y_bounds(i) = grad_(i);
   for (int k = 0; k < nr; ++k) solution.y_rows(rows_[k]) = yr_(k);
   solution.objective = objective;

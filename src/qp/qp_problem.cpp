@@ -28,6 +28,13 @@ void QpProblem::resize(int n, int m) {
   cu.setConstant(m, kInf);
 }
 
+bool QpProblem::shapes_consistent() const {
+  const Eigen::Index n = g.size();
+  const Eigen::Index m = C.rows();
+  return H.rows() == n && H.cols() == n && lb.size() == n && ub.size() == n &&
+         (m == 0 || C.cols() == n) && cl.size() == m && cu.size() == m;
+}
+
 void QpSolution::resize(int n, int m) {
   x.setZero(n);
   y_bounds.setZero(n);

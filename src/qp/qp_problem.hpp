@@ -44,6 +44,8 @@ struct QpProblem {
 
   int num_variables() const { return static_cast<int>(g.size()); }
   int num_rows() const { return static_cast<int>(C.rows()); }
+  /// Every member sized for num_variables() and num_rows() (C may be 0 x anything when m = 0).
+  bool shapes_consistent() const;
   /// Allocates every member for n variables and m rows, bounds open, C zero.
   void resize(int n, int m);
 };
