@@ -122,50 +122,74 @@ QpStatus NloptSlsqpSolver::run(const QpProblem& problem, QpSolution& solution) {
   solution.y_bounds.setZero();  // NLopt returns no multipliers
   solution.y_rows.setZero();
   solution.iterations = 0;
-  auto finish = [&](QpStatus status) {
-    solution.objective = 0.5 * solution.x.dot(problem.H * solution.x) + problem.g.dot(solution.x);
-    solution.status = status;
-    return status;
-  };
-  const bool shapes_ok = problem.H.rows() == n && problem.H.cols() == n &&
-                         problem.lb.size() == n && problem.ub.size() == n &&
-                         (m == 0 || problem.C.cols() == n) && problem.cl.size() == m &&
-                         problem.cu.size() == m;
-  if (!shapes_ok) {
+  if (!problem.shapes_consistent()) {
     solution.status = QpStatus::kSolverFailure;
     return solution.status;
   }
   solution.x.setZero();
-  if (!problem.H.allFinite() || !problem.g.allFinite() || !problem.C.allFinite() ||
-      has_nan(problem.lb) || has_nan(problem.ub) || has_nan(problem.cl) || has_nan(problem.cu)) {
+  if (!inputs_usable(problem)) {
     solution.objective = 0.0;
     solution.status = QpStatus::kNumericalError;
     return solution.status;
   }
-  for (int i = 0; i < n; ++i) {
-    if (problem.lb(i) > problem.ub(i) || problem.lb(i) == kInf || problem.ub(i) == -kInf) {
-      return finish(QpStatus::kInfeasible);
-    }
-  }
-  for (int i = 0; i < m; ++i) {
-    if (problem.cl(i) > problem.cu(i) || problem.cl(i) == kInf || problem.cu(i) == -kInf) {
-      return finish(QpStatus::kInfeasible);
-    }
-  }
+  if (has_contradictory_side(problem)) return finish(problem, solution, QpStatus::kInfeasible);
   // Strict convexity is a precondition of the QP; SLSQP on an indefinite H would return a
   // meaningless point, so check it as the active-set solver does.
   const Eigen::LLT<Eigen::MatrixXd> llt(problem.H);
-  if (llt.info() != Eigen::Success) return finish(QpStatus::kNumericalError);
-  if (n == 0) {
+  if (llt.info() != Eigen::Success) return finish(problem, solution, QpStatus::kNumericalError);
+  if (n == 0) {  // no variables: the rows are 0, feasible or not
     for (int i = 0; i < m; ++i) {
-      if (problem.cl(i) > 0.0 || problem.cu(i) < 0.0) return finish(QpStatus::kInfeasible);
+      if (problem.cl(i) > 0.0 || problem.cu(i) < 0.0) {
+        return finish(problem, solution, QpStatus::kInfeasible);
+      }
     }
-    return finish(QpStatus::kOptimal);
+    return finish(problem, solution, QpStatus::kOptimal);
   }
   if (n != n_ || m != m_ || opt_ == nullptr) setup(n, m);
-  if (opt_ == nullptr) return finish(QpStatus::kSolverFailure);
+  if (opt_ == nullptr || !load_scaled_problem(problem) || !add_row_constraints(problem)) {
+    return finish(problem, solution, QpStatus::kSolverFailure);
+  }
+  // Start: the unconstrained minimizer, projected onto the bounds (in z).
+  const Eigen::VectorXd x_free = llt.solve(-problem.g);
+  for (int i = 0; i < n; ++i) {
+    z_(i) = std::clamp(x_free(i) / scale_(i), lbz_(i), ubz_(i));
+  }
+  return finish(problem, solution, optimize(problem, solution));
+}
 
-  // Scaled data: x = D z.
+// Objective at solution.x, and the status.
+QpStatus NloptSlsqpSolver::finish(const QpProblem& problem, QpSolution& solution,
+                                  QpStatus status) {
+  solution.objective = 0.5 * solution.x.dot(problem.H * solution.x) + problem.g.dot(solution.x);
+  solution.status = status;
+  return status;
+}
+
+// H, g, C finite and no side NaN (an infinite side is an absent one).
+bool NloptSlsqpSolver::inputs_usable(const QpProblem& problem) {
+  return problem.H.allFinite() && problem.g.allFinite() && problem.C.allFinite() &&
+         !has_nan(problem.lb) && !has_nan(problem.ub) && !has_nan(problem.cl) &&
+         !has_nan(problem.cu);
+}
+
+// A bound or row whose own two sides contradict: lo > up, lo = +inf or up = -inf.
+bool NloptSlsqpSolver::has_contradictory_side(const QpProblem& problem) {
+  for (int i = 0; i < problem.num_variables(); ++i) {
+    if (problem.lb(i) > problem.ub(i) || problem.lb(i) == kInf || problem.ub(i) == -kInf) {
+      return true;
+    }
+  }
+  for (int i = 0; i < problem.num_rows(); ++i) {
+    if (problem.cl(i) > problem.cu(i) || problem.cl(i) == kInf || problem.cu(i) == -kInf) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The scaled data (x = D z, file comment) and the bounds in z handed to NLopt.
+bool NloptSlsqpSolver::load_scaled_problem(const QpProblem& problem) {
+  const int n = n_;
   for (int i = 0; i < n; ++i) scale_(i) = 1.0 / std::sqrt(problem.H(i, i));
   hs_ = scale_.asDiagonal() * problem.H * scale_.asDiagonal();
   gs_ = scale_.cwiseProduct(problem.g);
@@ -174,12 +198,14 @@ QpStatus NloptSlsqpSolver::run(const QpProblem& problem, QpSolution& solution) {
     lbz_(i) = problem.lb(i) / scale_(i);
     ubz_(i) = problem.ub(i) / scale_(i);
   }
-  if (nlopt_set_lower_bounds(opt_, lbz_.data()) != NLOPT_SUCCESS ||
-      nlopt_set_upper_bounds(opt_, ubz_.data()) != NLOPT_SUCCESS) {
-    return finish(QpStatus::kSolverFailure);
-  }
+  return nlopt_set_lower_bounds(opt_, lbz_.data()) == NLOPT_SUCCESS &&
+         nlopt_set_upper_bounds(opt_, ubz_.data()) == NLOPT_SUCCESS;
+}
 
-  // Constraints: every finite side of every row with cl < cu; the rows with cl == cu as equalities.
+// Constraints: every finite side of every row with cl < cu; the rows with cl == cu as
+// equalities; and NLopt's evaluation cap. False when NLopt refuses any of them.
+bool NloptSlsqpSolver::add_row_constraints(const QpProblem& problem) {
+  const int m = m_;
   nlopt_remove_inequality_constraints(opt_);
   nlopt_remove_equality_constraints(opt_);
   ineq_row_.clear();
@@ -191,18 +217,8 @@ QpStatus NloptSlsqpSolver::run(const QpProblem& problem, QpSolution& solution) {
   eq_tol_.clear();
   for (int i = 0; i < m; ++i) {
     if (problem.cl(i) == problem.cu(i)) continue;
-    if (std::isfinite(problem.cu(i))) {
-      ineq_row_.push_back(i);
-      ineq_sign_.push_back(1.0);
-      ineq_bound_.push_back(problem.cu(i));
-      ineq_tol_.push_back(kConstraintTol * (1.0 + std::abs(problem.cu(i))));
-    }
-    if (std::isfinite(problem.cl(i))) {
-      ineq_row_.push_back(i);
-      ineq_sign_.push_back(-1.0);
-      ineq_bound_.push_back(problem.cl(i));
-      ineq_tol_.push_back(kConstraintTol * (1.0 + std::abs(problem.cl(i))));
-    }
+    if (std::isfinite(problem.cu(i))) add_inequality(i, 1.0, problem.cu(i));
+    if (std::isfinite(problem.cl(i))) add_inequality(i, -1.0, problem.cl(i));
   }
   for (int i = 0; i < m; ++i) {
     if (problem.cl(i) == problem.cu(i)) {
@@ -223,38 +239,42 @@ QpStatus NloptSlsqpSolver::run(const QpProblem& problem, QpSolution& solution) {
                       this, eq_tol_.data()) == NLOPT_SUCCESS;
   }
   configured &= nlopt_set_maxeval(opt_, std::max(settings_.max_iterations, 1)) == NLOPT_SUCCESS;
-  if (!configured) return finish(QpStatus::kSolverFailure);
+  return configured;
+}
 
-  // Start: the unconstrained minimizer, projected onto the bounds (in z).
-  const Eigen::VectorXd x_free = llt.solve(-problem.g);
-  for (int i = 0; i < n; ++i) {
-    z_(i) = std::clamp(x_free(i) / scale_(i), lbz_(i), ubz_(i));
-  }
+// One side of row `row` as sign (a'x - bound) <= 0.
+void NloptSlsqpSolver::add_inequality(int row, double sign, double bound) {
+  ineq_row_.push_back(row);
+  ineq_sign_.push_back(sign);
+  ineq_bound_.push_back(bound);
+  ineq_tol_.push_back(kConstraintTol * (1.0 + std::abs(bound)));
+}
 
+// NLopt from z_; x and the evaluation count into `solution`. NLopt may report success for a
+// point it never made feasible (seen with redundant equality rows): a point outside the
+// constraints by more than kFeasibilityCheckTol (1 + |side|) is not an optimum that may be
+// applied, whatever NLopt says.
+QpStatus NloptSlsqpSolver::optimize(const QpProblem& problem, QpSolution& solution) {
   evaluations_ = 0;
   double f = 0.0;
   const nlopt_result result = nlopt_optimize(opt_, z_.data(), &f);
   last_result_ = static_cast<int>(result);
   solution.x = scale_.cwiseProduct(z_);
   solution.iterations = evaluations_;
-  QpStatus status = status_from_nlopt(result);
-  // NLopt may report success for a point it never made feasible (seen with redundant equality
-  // rows): a point outside the constraints by more than kFeasibilityCheckTol (1 + |side|) is
-  // not an optimum that may be applied, whatever NLopt says.
-  if (status == QpStatus::kOptimal) {
-    auto outside = [](double v, double lo, double up) {
-      return outside_by_more_than(v, lo, up, kFeasibilityCheckTol);
-    };
-    for (int i = 0; i < n; ++i) {
-      if (outside(solution.x(i), problem.lb(i), problem.ub(i))) status = QpStatus::kSolverFailure;
-    }
-    for (int i = 0; i < m; ++i) {
-      if (outside(problem.C.row(i).dot(solution.x), problem.cl(i), problem.cu(i))) {
-        status = QpStatus::kSolverFailure;
-      }
+  const QpStatus status = status_from_nlopt(result);
+  if (status != QpStatus::kOptimal) return status;
+  auto outside = [](double v, double lo, double up) {
+    return outside_by_more_than(v, lo, up, kFeasibilityCheckTol);
+  };
+  for (int i = 0; i < problem.num_variables(); ++i) {
+    if (outside(solution.x(i), problem.lb(i), problem.ub(i))) return QpStatus::kSolverFailure;
+  }
+  for (int i = 0; i < problem.num_rows(); ++i) {
+    if (outside(problem.C.row(i).dot(solution.x), problem.cl(i), problem.cu(i))) {
+      return QpStatus::kSolverFailure;
     }
   }
-  return finish(status);
+  return QpStatus::kOptimal;
 }
 
 }  // namespace formation::qp

@@ -60,6 +60,14 @@ class NloptSlsqpSolver final : public QpSolver {
   static void equalities(unsigned count, double* result, unsigned n, const double* z,
                          double* grad, void* data);
   QpStatus run(const QpProblem& problem, QpSolution& solution);
+  // Phases of run() (nlopt_solver.cpp).
+  static QpStatus finish(const QpProblem& problem, QpSolution& solution, QpStatus status);
+  static bool inputs_usable(const QpProblem& problem);
+  static bool has_contradictory_side(const QpProblem& problem);
+  bool load_scaled_problem(const QpProblem& problem);
+  bool add_row_constraints(const QpProblem& problem);
+  void add_inequality(int row, double sign, double bound);
+  QpStatus optimize(const QpProblem& problem, QpSolution& solution);
 
   QpSettings settings_;
   int n_ = -1;
