@@ -6,12 +6,9 @@
 #include "diff_command.hpp"
 
 namespace formation {
+namespace {
 
-std::function<int()> add_analysis_commands(CLI::App& app) {
-  // Owned by the returned function: CLI11 writes the parsed values into them.
-  auto compare = std::make_shared<CompareOptions>();
-  auto diff = std::make_shared<DiffCommandOptions>();
-
+CLI::App* add_compare_command(CLI::App& app, CompareOptions* compare) {
   CLI::App* compare_cmd = app.add_subcommand(
       "compare",
       "the controllers of one result file side by side, and the verdict of each tested pair");
@@ -55,7 +52,10 @@ std::function<int()> add_analysis_commands(CLI::App& app) {
   compare_cmd->add_flag("--json", compare->json,
                         "print controllers, metrics, every pair's verdict and tolerance as JSON "
                         "(NaN and infinity as null)");
+  return compare_cmd;
+}
 
+CLI::App* add_diff_command(CLI::App& app, DiffCommandOptions* diff) {
   CLI::App* diff_cmd = app.add_subcommand(
       "diff", "regression check: a candidate result file against a baseline");
   diff_cmd->footer(
@@ -84,6 +84,17 @@ std::function<int()> add_analysis_commands(CLI::App& app) {
   diff_cmd->add_flag("--strict", diff->tolerances.strict,
                      "a controller group only in the candidate is a regression too");
 
+  return diff_cmd;
+}
+
+}  // namespace
+
+std::function<int()> add_analysis_commands(CLI::App& app) {
+  // Owned by the returned function: CLI11 writes the parsed values into them.
+  auto compare = std::make_shared<CompareOptions>();
+  auto diff = std::make_shared<DiffCommandOptions>();
+  CLI::App* compare_cmd = add_compare_command(app, compare.get());
+  CLI::App* diff_cmd = add_diff_command(app, diff.get());
   return [=]() -> int {
     if (*compare_cmd) return compare_command(*compare);
     if (*diff_cmd) return diff_command(*diff);
