@@ -94,9 +94,9 @@ void print_pair(const PairComparison& p) {
 }  // namespace
 
 int monte_carlo_compare(const ResultFile& file, const CompareOptions& o) {
-  std::vector<std::string> metrics;
+  std::vector<MetricToCompare> metrics;
   for (const SummaryMetric& m : monte_carlo_metrics()) {
-    if (m.compared) metrics.push_back(m.name);
+    if (m.compared) metrics.emplace_back(m.name, m.higher_is_better);
   }
   MonteCarloComparison c;
   try {

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "formation/sim/metric_table.hpp"
+
 namespace formation {
 namespace {
 double metric(const ControllerResult& r, const std::string& name) {
@@ -24,23 +26,27 @@ void print_summary_table(std::ostream& out, const Scenario& s,
   out << line;
   int width = 10;  // the controller column: as wide as its longest name ("mmpc/wing_left")
   for (const ControllerResult& r : results) width = std::max(width, static_cast<int>(r.controller.size()));
-  // The step time (solve_time_*_us) as mean, p50, p99 and max: a mean above the p99 then reads
-  // as a few slow steps. solve_fail counts the steps whose solver reported a failure
-  // (qp_failures: the QP for smpc/mmpc/ampc, NLopt for nmpc; docs/result-format.md).
-  std::snprintf(line, sizeof line, "%-*s %9s %10s %9s %9s %9s %10s %6s %12s %11s %11s %11s %10s\n",
-                width, "controller", "settle_s", "iae_m_s", "final_m", "over_x_m", "over_y_m", "min_sep_m",
-                "models", "step_mean_us", "step_p50_us", "step_p99_us", "step_max_us", "solve_fail");
-  out << line;
+  // The columns are the metric table's run-table columns (sim/metric_table.hpp), in its order:
+  // the step time (solve_time_*_us) as mean, p50, p99 and max, so a mean above the p99 reads as
+  // a few slow steps; solve_fail counts the steps whose solver reported a failure (qp_failures,
+  // docs/result-format.md).
+  std::string header(line, static_cast<std::size_t>(std::snprintf(line, sizeof line, "%-*s", width, "controller")));
+  for (const MetricSpec& m : metric_table()) {
+    if (m.run_table.header == nullptr) continue;
+    std::snprintf(line, sizeof line, " %*s", m.run_table.width, m.run_table.header);
+    header += line;
+  }
+  out << header << '\n';
   const auto print_row = [&](const ControllerResult& r) {
-    std::snprintf(line, sizeof line,
-                  "%-*s %9.2f %10.2f %9.3f %9.3f %9.3f %10.2f %6.0f %12.2f %11.2f %11.2f %11.2f %10.0f%s\n",
-                  width, r.controller.c_str(), metric(r, "settle_time_s"), metric(r, "iae_m_s"),
-                  metric(r, "final_error_m"), metric(r, "overshoot_x_m"), metric(r, "overshoot_y_m"),
-                  metric(r, "min_separation_m"), metric(r, "num_models"),
-                  metric(r, "solve_time_mean_us"), metric(r, "solve_time_p50_us"),
-                  metric(r, "solve_time_p99_us"), metric(r, "solve_time_max_us"),
-                  metric(r, "qp_failures"), r.completed ? "" : ("  [stopped: " + r.status_text + "]").c_str());
-    out << line;
+    std::snprintf(line, sizeof line, "%-*s", width, r.controller.c_str());
+    std::string row = line;
+    for (const MetricSpec& m : metric_table()) {
+      if (m.run_table.header == nullptr) continue;
+      std::snprintf(line, sizeof line, " %*.*f", m.run_table.width, m.run_table.precision,
+                    metric(r, m.name));
+      row += line;
+    }
+    out << row << (r.completed ? "" : "  [stopped: " + r.status_text + "]") << '\n';
   };
   // With followers, a formation group (no '/') comes before its followers in the file; the table
   // shows the followers first, then the formation's smallest distance between any two aircraft.

@@ -228,9 +228,9 @@ SettleEvents settle_events(const std::vector<double>& b, const std::vector<doubl
   return s;
 }
 
-MonteCarloComparison compare_monte_carlo(
-    const ControllerResult& entry, const std::vector<std::string>& metrics,
-    const std::vector<std::pair<std::string, std::string>>& pairs, double alpha, double tolerance) {
+namespace {
+
+void check_levels(double alpha, double tolerance) {
   if (!(alpha > 0.0 && alpha <= 0.5)) {
     throw std::invalid_argument("--alpha: expected a significance level in (0, 0.5], found " +
                                 fmt(alpha, "%g"));
@@ -239,46 +239,45 @@ MonteCarloComparison compare_monte_carlo(
     throw std::invalid_argument("--tolerance: expected a relative tolerance in (0, 1) for a "
                                 "Monte Carlo file, found " + fmt(tolerance, "%g"));
   }
-  MonteCarloComparison c;
-  c.alpha = alpha;
-  c.tolerance = tolerance;
-  for (const Attribute& a : entry.metrics) {
-    if (a.first == "runs_completed") c.runs = static_cast<int>(a.second);
-    if (a.first == "runs_requested") c.runs_requested = static_cast<int>(a.second);
-  }
-  c.interrupted = !entry.completed;
-  c.controllers = monte_carlo_controllers(entry);
-  for (const auto& [a, b] : pairs) {
-    if (a == b) throw std::invalid_argument("pair " + a + "," + b + ": a controller against itself");
-    for (const std::string* name : {&a, &b}) {
-      if (std::find(c.controllers.begin(), c.controllers.end(), *name) == c.controllers.end()) {
-        std::string known;
-        for (const std::string& k : c.controllers) known += (known.empty() ? "" : ", ") + k;
-        throw std::invalid_argument("pair " + a + "," + b + ": the Monte Carlo group has no "
-                                    "controller " + *name + " (it has " + known + ")");
-      }
+}
+
+void check_pair(const MonteCarloComparison& c, const std::string& a, const std::string& b) {
+  if (a == b) throw std::invalid_argument("pair " + a + "," + b + ": a controller against itself");
+  for (const std::string* name : {&a, &b}) {
+    if (std::find(c.controllers.begin(), c.controllers.end(), *name) == c.controllers.end()) {
+      std::string known;
+      for (const std::string& k : c.controllers) known += (known.empty() ? "" : ", ") + k;
+      throw std::invalid_argument("pair " + a + "," + b + ": the Monte Carlo group has no "
+                                  "controller " + *name + " (it has " + known + ")");
     }
-    PairComparison pc;
-    pc.a = a;
-    pc.b = b;
-    for (const std::string& m : metrics) {
-      const bool higher = m == "min_separation_m" || m == "completed";
-      pc.metrics.push_back(paired_metric(m, monte_carlo_column(entry, b, m),
-                                         monte_carlo_column(entry, a, m), higher));
-    }
-    const std::vector<double> ib = monte_carlo_column(entry, b, "iae_m_s");
-    const std::vector<double> ia = monte_carlo_column(entry, a, "iae_m_s");
-    pc.iae = iae_tests(ib, ia, tolerance);
-    pc.settle = settle_events(monte_carlo_column(entry, b, "settle_time_s"),
-                              monte_carlo_column(entry, a, "settle_time_s"));
-    c.pairs.push_back(std::move(pc));
   }
-  // Holm across the pairs, each kind of p-value a family of its own (docs/monte-carlo.md).
+}
+
+/// One pair's paired statistics before Holm: every metric, the IAE tests, settling.
+PairComparison test_pair(const ControllerResult& entry, const std::string& a, const std::string& b,
+                         const std::vector<MetricToCompare>& metrics, double tolerance) {
+  PairComparison pc;
+  pc.a = a;
+  pc.b = b;
+  for (const MetricToCompare& m : metrics) {
+    pc.metrics.push_back(paired_metric(m.name, monte_carlo_column(entry, b, m.name),
+                                       monte_carlo_column(entry, a, m.name), m.higher_is_better));
+  }
+  const std::vector<double> ib = monte_carlo_column(entry, b, "iae_m_s");
+  const std::vector<double> ia = monte_carlo_column(entry, a, "iae_m_s");
+  pc.iae = iae_tests(ib, ia, tolerance);
+  pc.settle = settle_events(monte_carlo_column(entry, b, "settle_time_s"),
+                            monte_carlo_column(entry, a, "settle_time_s"));
+  return pc;
+}
+
+/// Holm across the pairs, each kind of p-value a family of its own (docs/monte-carlo.md).
+void holm_across_pairs(std::vector<PairComparison>& pairs) {
   const auto adjust = [&](auto raw, auto holm) {
     std::vector<double> p;
-    for (const PairComparison& pc : c.pairs) p.push_back(raw(pc));
+    for (const PairComparison& pc : pairs) p.push_back(raw(pc));
     const std::vector<double> q = holm_adjust(p);
-    for (std::size_t i = 0; i < c.pairs.size(); ++i) holm(c.pairs[i]) = q[i];
+    for (std::size_t i = 0; i < pairs.size(); ++i) holm(pairs[i]) = q[i];
   };
   adjust([](const PairComparison& p) { return p.iae.p_direction; },
          [](PairComparison& p) -> double& { return p.iae.p_direction_holm; });
@@ -290,24 +289,49 @@ MonteCarloComparison compare_monte_carlo(
          [](PairComparison& p) -> double& { return p.iae.p_tost_holm; });
   adjust([](const PairComparison& p) { return p.settle.p_mcnemar; },
          [](PairComparison& p) -> double& { return p.settle.p_mcnemar_holm; });
-  for (PairComparison& pc : c.pairs) {
-    const IaeTests& t = pc.iae;
-    if (std::isnan(t.median_relative)) {
-      pc.iae.runs_to_decide = std::nullopt;
-    } else {
-      pc.iae.runs_to_decide =
-          runs_for(t.sd_relative, std::fabs(tolerance - std::fabs(t.median_relative)), alpha);
-    }
-    const PairedMetric* iae = nullptr;
-    for (const PairedMetric& m : pc.metrics) {
-      if (m.metric == "iae_m_s") iae = &m;
-    }
-    const PairedMetric fallback =
-        iae != nullptr ? *iae
-                       : paired_metric("iae_m_s", monte_carlo_column(entry, pc.b, "iae_m_s"),
-                                       monte_carlo_column(entry, pc.a, "iae_m_s"), false);
-    decide(pc, fallback, alpha, tolerance, c.pairs.size(), c.runs);
+}
+
+/// The runs that would decide it and the verdict of one pair, after Holm.
+void decide_pair(const ControllerResult& entry, PairComparison& pc, const MonteCarloComparison& c) {
+  const IaeTests& t = pc.iae;
+  if (std::isnan(t.median_relative)) {
+    pc.iae.runs_to_decide = std::nullopt;
+  } else {
+    pc.iae.runs_to_decide =
+        runs_for(t.sd_relative, std::fabs(c.tolerance - std::fabs(t.median_relative)), c.alpha);
   }
+  const PairedMetric* iae = nullptr;
+  for (const PairedMetric& m : pc.metrics) {
+    if (m.metric == "iae_m_s") iae = &m;
+  }
+  const PairedMetric fallback =
+      iae != nullptr ? *iae
+                     : paired_metric("iae_m_s", monte_carlo_column(entry, pc.b, "iae_m_s"),
+                                     monte_carlo_column(entry, pc.a, "iae_m_s"), false);
+  decide(pc, fallback, c.alpha, c.tolerance, c.pairs.size(), c.runs);
+}
+
+}  // namespace
+
+MonteCarloComparison compare_monte_carlo(
+    const ControllerResult& entry, const std::vector<MetricToCompare>& metrics,
+    const std::vector<std::pair<std::string, std::string>>& pairs, double alpha, double tolerance) {
+  check_levels(alpha, tolerance);
+  MonteCarloComparison c;
+  c.alpha = alpha;
+  c.tolerance = tolerance;
+  for (const Attribute& a : entry.metrics) {
+    if (a.first == "runs_completed") c.runs = static_cast<int>(a.second);
+    if (a.first == "runs_requested") c.runs_requested = static_cast<int>(a.second);
+  }
+  c.interrupted = !entry.completed;
+  c.controllers = monte_carlo_controllers(entry);
+  for (const auto& [a, b] : pairs) {
+    check_pair(c, a, b);
+    c.pairs.push_back(test_pair(entry, a, b, metrics, tolerance));
+  }
+  holm_across_pairs(c.pairs);
+  for (PairComparison& pc : c.pairs) decide_pair(entry, pc, c);
   return c;
 }
 

@@ -24,7 +24,7 @@ struct PairedMetric {
   double p_value = 1.0;       // two-sided Wilcoxon signed-rank
   bool exact = false;
   int wins = 0, losses = 0, ties = 0;  // wins: runs where a is better (lower, or higher for
-                                       // min_separation_m and completed)
+                                       // a metric whose better direction is higher)
 };
 
 /// The IAE statements of one pair, on the relative differences r_i = (a_i - b_i) / b_i.
@@ -84,13 +84,23 @@ std::vector<double> monte_carlo_column(const ControllerResult& entry, const std:
 /// The controllers that have an iae_m_s column in the /monte_carlo entry, in file order.
 std::vector<std::string> monte_carlo_controllers(const ControllerResult& entry);
 
+/// A metric to test, with its direction (the metric table's, sim/metric_table.hpp).
+struct MetricToCompare {
+  MetricToCompare(std::string metric_name, bool higher = false)  // NOLINT: from a name
+      : name(std::move(metric_name)), higher_is_better(higher) {}
+  MetricToCompare(const char* metric_name, bool higher = false)  // NOLINT: from a name
+      : name(metric_name), higher_is_better(higher) {}
+  std::string name;
+  bool higher_is_better = false;  // wins: runs where a is higher
+};
+
 /// Tests every pair (a, b) on `metrics` and decides each verdict on IAE: `a better` when the
 /// one-sided test of r_i + tol < 0 is significant (Holm-adjusted p < alpha), `b better` the
 /// mirror, `equivalent within ±tol` when TOST is, else `inconclusive`. Throws
 /// std::invalid_argument when a pair names a controller without columns, or a == b, or alpha
 /// is outside (0, 0.5] or tolerance outside (0, 1).
 MonteCarloComparison compare_monte_carlo(const ControllerResult& entry,
-                                         const std::vector<std::string>& metrics,
+                                         const std::vector<MetricToCompare>& metrics,
                                          const std::vector<std::pair<std::string, std::string>>& pairs,
                                          double alpha, double tolerance);
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "formation/sim/closed_loop.hpp"
+#include "formation/sim/metric_table.hpp"
 #include "formation/sim/rank_select.hpp"
 
 namespace formation {
@@ -118,24 +119,11 @@ Metrics compute_metrics(const Scenario& scenario, const ClosedLoopRun& run) {
 }
 
 std::vector<Attribute> metric_attributes(const Metrics& m) {
-  std::vector<Attribute> a = {
-      {"settle_time_s", m.settle_time_s},     {"iae_m_s", m.iae_m_s},
-      {"final_error_m", m.final_error_m},     {"rms_steady_m", m.rms_steady_m},
-      {"overshoot_x_m", m.overshoot_x_m},     {"overshoot_y_m", m.overshoot_y_m},
-      {"min_separation_m", m.min_separation_m}, {"num_models", m.num_models}};
-  const std::pair<const char*, const TimingStats*> timings[] = {{"solve_time", &m.solve_time_us},
-                                                                {"qp_time", &m.qp_time_us}};
-  for (const auto& [prefix, stats] : timings) {
-    const std::string p = prefix;
-    a.push_back({p + "_mean_us", stats->mean});
-    a.push_back({p + "_p50_us", stats->p50});
-    a.push_back({p + "_p95_us", stats->p95});
-    a.push_back({p + "_p99_us", stats->p99});
-    a.push_back({p + "_max_us", stats->max});
+  std::vector<Attribute> a;
+  const MetricInputs in{m, nullptr};
+  for (const MetricSpec& spec : metric_table()) {
+    if (spec.single_run) a.emplace_back(spec.name, spec.value(in));
   }
-  a.push_back({"qp_failures", m.qp_failures});
-  a.push_back({"qp_iterations_mean", m.qp_iterations_mean});
-  a.push_back({"qp_iterations_max", m.qp_iterations_max});
   return a;
 }
 

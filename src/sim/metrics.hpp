@@ -40,8 +40,8 @@ std::vector<double> formation_error(const ClosedLoopRecord& record);
 
 Metrics compute_metrics(const Scenario& scenario, const ClosedLoopRun& run);
 
-/// The metrics as named attributes, in the one fixed order used by the result file, the CSV and
-/// the summary table.
+/// The metrics as named attributes: the single-run rows of the metric table (metric_table.hpp),
+/// in its order, used by the result file, the CSV and the summary table.
 std::vector<Attribute> metric_attributes(const Metrics& metrics);
 
 }  // namespace formation

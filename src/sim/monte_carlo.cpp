@@ -9,53 +9,32 @@
 #include <utility>
 
 #include "formation/sim/closed_loop.hpp"
+#include "formation/sim/metric_table.hpp"
 #include "formation/sim/metrics.hpp"
 #include "formation/sim/result_export.hpp"
 
 namespace formation {
 
 const std::vector<SummaryMetric>& monte_carlo_metrics() {
-  static const std::vector<SummaryMetric> metrics = {
-      {"settle_time_s", "s", false, true},
-      {"iae_m_s", "m s", false, true},
-      {"final_error_m", "m", false, true},
-      {"overshoot_x_m", "m", false, true},
-      {"overshoot_y_m", "m", false, true},
-      {"min_separation_m", "m", true, true},
-      {"qp_failures", "", false, true},
-      {"solve_time_p50_us", "us", false, true},
-      {"solve_time_p99_us", "us", false, true},
-      {"completed", "", true, true},
-      {"initial_relative_x_m", "m", false, false},
-      {"initial_relative_y_m", "m", false, false},
-      {"first_noise_x_m", "m", false, false},
-      {"first_noise_y_m", "m", false, false},
-  };
+  static const std::vector<SummaryMetric> metrics = [] {
+    std::vector<SummaryMetric> out;
+    for (const MetricSpec* spec : monte_carlo_metric_specs()) {
+      out.push_back({spec->name, spec->units, spec->better == Better::kHigher, spec->compared});
+    }
+    return out;
+  }();
   return metrics;
 }
 
 namespace {
 
-/// The summary of one run (monte_carlo_metrics' order).
+/// The summary of one run: the Monte Carlo rows of the metric table, in their order.
 std::vector<double> summary_of(const Scenario& scenario, const ClosedLoopRun& run) {
   const Metrics m = compute_metrics(scenario, run);
-  const ClosedLoopRecord& r = run.record;
-  const bool any = !r.relative_x_m.empty();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  return {m.settle_time_s,
-          m.iae_m_s,
-          m.final_error_m,
-          m.overshoot_x_m,
-          m.overshoot_y_m,
-          m.min_separation_m,
-          static_cast<double>(m.qp_failures),
-          m.solve_time_us.p50,
-          m.solve_time_us.p99,
-          run.completed ? 1.0 : 0.0,
-          any ? r.relative_x_m[0] : nan,
-          any ? r.relative_y_m[0] : nan,
-          any ? r.measured_x_m[0] - r.leader_x_m[0] : nan,
-          any ? r.measured_y_m[0] - r.leader_y_m[0] : nan};
+  const MetricInputs in{m, &run};
+  std::vector<double> out;
+  for (const MetricSpec* spec : monte_carlo_metric_specs()) out.push_back(spec->value(in));
+  return out;
 }
 
 void add_solve_times_s(const ClosedLoopRecord& r, double& sum_s) {

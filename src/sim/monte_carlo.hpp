@@ -16,15 +16,12 @@
 
 namespace formation {
 
-/// The per-run summary values kept for every controller, in this order, with their units:
-/// settle_time_s (NaN: never settles), iae_m_s, final_error_m, overshoot_x_m, overshoot_y_m,
-/// min_separation_m, qp_failures, solve_time_p50_us, solve_time_p99_us, completed, then the
-/// pairing checks initial_relative_x_m, initial_relative_y_m (the true state at t_0) and
-/// first_noise_x_m, first_noise_y_m (measured minus true leader position at t_0).
+/// The per-run summary values kept for every controller: the Monte Carlo rows of the metric
+/// table (metric_table.hpp), in their file order, with their units and direction.
 struct SummaryMetric {
   std::string name;
   std::string units;
-  bool higher_is_better = false;  // min_separation_m and completed
+  bool higher_is_better = false;
   bool compared = true;           // false: a pairing check, not a performance metric
 };
 const std::vector<SummaryMetric>& monte_carlo_metrics();

@@ -1,7 +1,10 @@
 #include "formation/sim/result_datasets.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
+
+#include "formation/sim/metric_table.hpp"
 
 namespace formation {
 namespace {
@@ -25,11 +28,31 @@ bool matches(const std::string& pattern, const std::string& path) {
   return !middle.empty() && middle.find('/') == std::string::npos;
 }
 
+/// `rows` with one /monte_carlo row "*/<metric>" per Monte Carlo row of the metric table
+/// (its units, type and description) inserted before "varied/*".
+std::vector<DatasetSpec> with_monte_carlo_metrics(std::vector<DatasetSpec> rows) {
+  static const std::vector<std::string> paths = [] {
+    std::vector<std::string> out;
+    for (const MetricSpec* m : monte_carlo_metric_specs()) out.push_back(std::string("*/") + m->name);
+    return out;
+  }();
+  std::vector<DatasetSpec> metrics;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const MetricSpec& m = *monte_carlo_metric_specs()[i];
+    metrics.push_back({kMc, paths[i].c_str(), m.units, m.type, m.description});
+  }
+  const auto varied = std::find_if(rows.begin(), rows.end(), [](const DatasetSpec& d) {
+    return d.group == kMc && std::string(d.path) == "varied/*";
+  });
+  rows.insert(varied, metrics.begin(), metrics.end());
+  return rows;
+}
+
 }  // namespace
 
 const std::vector<DatasetSpec>& dataset_table() {
   // Equation numbers: Ru et al. 2014, as in docs/model.md.
-  static const std::vector<DatasetSpec> table = {
+  static const std::vector<DatasetSpec> table = with_monte_carlo_metrics({
       {kC, "time", "s", kF64, "Sample time t_k = k dt of the state samples."},
       {kC, "leader/x", "m", kF64, "True leader position, world x."},
       {kC, "leader/y", "m", kF64, "True leader position, world y."},
@@ -78,25 +101,9 @@ const std::vector<DatasetSpec>& dataset_table() {
       {kF, "separation/*", "m", kF64,
        "Distance between the two aircraft named after separation/ at each sample."},
       {kMc, "seed", "", kU64, "Noise seed of each run."},
-      {kMc, "*/settle_time_s", "s", kF64, "Settle time of each run; NaN: never settles."},
-      {kMc, "*/iae_m_s", "m s", kF64, "Integral of absolute formation error of each run."},
-      {kMc, "*/final_error_m", "m", kF64, "Formation error at the last sample of each run."},
-      {kMc, "*/overshoot_x_m", "m", kF64, "Overshoot past the target in x of each run."},
-      {kMc, "*/overshoot_y_m", "m", kF64, "Overshoot past the target in y of each run."},
-      {kMc, "*/min_separation_m", "m", kF64, "Smallest leader-follower distance of each run."},
-      {kMc, "*/qp_failures", "", kI64, "Steps whose solve did not end optimal, of each run."},
-      {kMc, "*/solve_time_p50_us", "us", kF64, "Median control-step time of each run."},
-      {kMc, "*/solve_time_p99_us", "us", kF64, "99th percentile control-step time of each run."},
-      {kMc, "*/completed", "", kI64, "1 when the run reached its duration, else 0."},
-      {kMc, "*/initial_relative_x_m", "m", kF64, "True relative x at t_0 of each run (pairing check)."},
-      {kMc, "*/initial_relative_y_m", "m", kF64, "True relative y at t_0 of each run (pairing check)."},
-      {kMc, "*/first_noise_x_m", "m", kF64,
-       "Measured minus true leader x at t_0 of each run (pairing check)."},
-      {kMc, "*/first_noise_y_m", "m", kF64,
-       "Measured minus true leader y at t_0 of each run (pairing check)."},
       {kMc, "varied/*", "", kF64,
        "Drawn value of the varied key of each run (a choice: its value, or its index)."},
-  };
+  });
   return table;
 }
 
@@ -129,8 +136,13 @@ Dataset make_dataset(ResultGroup group, const std::string& path, std::vector<dou
 
 std::map<std::string, NumberType> metric_types(ResultGroup group) {
   switch (group) {
-    case ResultGroup::kController:
-      return {{"num_models", kI64}, {"qp_failures", kI64}, {"qp_iterations_max", kI64}};
+    case ResultGroup::kController: {
+      std::map<std::string, NumberType> types;
+      for (const MetricSpec& m : metric_table()) {
+        if (m.single_run && m.type != kF64) types[m.name] = m.type;
+      }
+      return types;
+    }
     case ResultGroup::kFormation:
       return {{"num_followers", kI64}};
     case ResultGroup::kMonteCarlo:

@@ -2,7 +2,8 @@
 // The one table of what a result file holds (docs/result-format.md): every dataset's path,
 // units, stored type and description, and the metrics stored as integers. result_export and the
 // Monte Carlo run build their datasets from it, so the names, units and descriptions live here
-// only.
+// only; the /monte_carlo per-run rows and the metrics' types come from the metric table
+// (metric_table.hpp).
 
 #include <map>
 #include <string>
