@@ -59,17 +59,17 @@ std::function<int()> add_analysis_commands(CLI::App& app) {
   CLI::App* diff_cmd = app.add_subcommand(
       "diff", "regression check: a candidate result file against a baseline");
   diff_cmd->footer(
-      "Equal means: every controller group of the baseline in the candidate (a group only in\n"
-      "the candidate is reported as added, and is a regression only with --strict); the same\n"
-      "datasets with the same shapes and\n"
+      "Equal means: every controller group and metric of the baseline in the candidate (a group\n"
+      "or a metric only in the candidate is reported as added, and is a regression only with\n"
+      "--strict); the same datasets with the same shapes and\n"
       "units; every dataset value and every metric attribute (and 'completed') within\n"
       "|baseline - candidate| <= atol + rtol |baseline|, NaN equal to NaN. Not compared (not\n"
       "reproducible): datasets solver/solve_time_us, solver/qp_time_us and metrics\n"
       "solve_time_*_us, qp_time_*_us. Prints per controller the first differing dataset with\n"
       "its index, both values and the difference, and how many datasets differ.\n"
       "Exit codes: 0 equal within tolerance (groups may have been added); 1 regression (a\n"
-      "group missing from the candidate, any value or layout difference, or with --strict an\n"
-      "added group); 2 unusable input (missing file, not\n"
+      "group or metric missing from the candidate, any value or layout difference, or with\n"
+      "--strict an added group or metric); 2 unusable input (missing file, not\n"
       "a formation-sim result file, bad tolerance).");
   diff_cmd->add_option("baseline", diff->baseline_path, "reference result file (HDF5)")
       ->required();
@@ -82,7 +82,7 @@ std::function<int()> add_analysis_commands(CLI::App& app) {
   diff_cmd->add_flag("--metrics-only", diff->tolerances.metrics_only,
                      "compare only the metric attributes of the controller groups");
   diff_cmd->add_flag("--strict", diff->tolerances.strict,
-                     "a controller group only in the candidate is a regression too");
+                     "a controller group or metric only in the candidate is a regression too");
 
   return [=]() -> int {
     if (*compare_cmd) return compare_command(*compare);

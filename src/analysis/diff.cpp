@@ -36,6 +36,13 @@ bool is_seed(const ControllerDiff& out, const std::string& name) {
   return out.controller == "monte_carlo" && (name == "seed" || name == "first_seed");
 }
 
+/// A Monte Carlo per-run metric array: <controller>/<metric> of the /monte_carlo group.
+bool is_monte_carlo_metric(const ControllerDiff& out, const std::string& path) {
+  const std::size_t slash = path.find('/');
+  return out.controller == "monte_carlo" && slash != std::string::npos && slash > 0 &&
+         path.find('/', slash + 1) == std::string::npos && !starts_with(path, "varied/");
+}
+
 /// The exact integer `name` of `r`, when it has one.
 const std::uint64_t* exact_metric(const ControllerResult& r, const std::string& name) {
   const auto it = r.exact_metrics.find(name);
@@ -74,7 +81,7 @@ void diff_metrics(const ControllerResult& b, const ControllerResult& c, const Di
   }
   for (const Attribute& a : c.metrics) {
     if (!is_excluded_metric(a.first) && find_by(b.metrics, a.first, name_of) == nullptr) {
-      out.layout_problems.push_back("metric " + a.first + ": only in the candidate");
+      out.added_metrics.push_back(a.first);
     }
   }
 }
@@ -120,7 +127,10 @@ void diff_datasets(const ControllerResult& b, const ControllerResult& c, const D
     }
   }
   for (const Dataset& dc : c.datasets) {
-    if (!is_excluded_dataset(dc.path) && find_by(b.datasets, dc.path, path_of) == nullptr) {
+    if (is_excluded_dataset(dc.path) || find_by(b.datasets, dc.path, path_of) != nullptr) continue;
+    if (is_monte_carlo_metric(out, dc.path)) {
+      out.added_metrics.push_back(dc.path);
+    } else {
       out.layout_problems.push_back("dataset " + dc.path + ": only in the candidate");
     }
   }
@@ -154,7 +164,7 @@ bool is_excluded_metric(const std::string& name) {
 bool DiffReport::regression() const {
   if (!only_in_baseline.empty() || (strict && !only_in_candidate.empty())) return true;
   return std::any_of(controllers.begin(), controllers.end(),
-                     [](const ControllerDiff& c) { return !c.equal(); });
+                     [this](const ControllerDiff& c) { return c.regression(strict); });
 }
 
 DiffReport diff_results(const ResultFile& baseline, const ResultFile& candidate,

@@ -2,7 +2,9 @@
 // `diff`: regression check of a candidate result file against a baseline (docs/testing.md).
 // Same controllers, same datasets with the same shapes and units, every value and every metric
 // within |a - b| <= atol + rtol |a| (a = baseline; NaN equals NaN), solve times excluded.
-// A controller group only in the candidate is an addition, not a regression, unless strict.
+// A controller group or a metric only in the candidate is an addition, not a regression, unless
+// strict; one missing from the candidate is a regression. A metric is a group attribute, or a
+// Monte Carlo per-run array <controller>/<metric>.
 // The /monte_carlo group of a Monte Carlo file is compared as one more group, "monte_carlo"
 // (its attributes, statistics included, and every per-run array); its seeds exactly.
 
@@ -18,7 +20,7 @@ struct DiffOptions {
   double rtol = 1e-9;   // relative to the baseline value
   double atol = 1e-12;  // absolute, in the dataset's own units
   bool metrics_only = false;  // compare the group attributes only, not the datasets
-  bool strict = false;        // a controller group only in the candidate is a regression too
+  bool strict = false;        // a group or metric only in the candidate is a regression too
 };
 
 /// |a - b| <= atol + rtol |a|; NaN equals NaN; infinities equal only themselves.
@@ -48,9 +50,12 @@ struct ControllerDiff {
   std::vector<std::string> layout_problems;  // missing/extra datasets or metrics, shapes, units
   std::vector<ValueDifference> metrics;      // every differing metric, file order
   std::vector<ValueDifference> datasets;     // every differing dataset (its first index), file order
+  std::vector<std::string> added_metrics;    // only in the candidate: a regression only when strict
   std::size_t metrics_compared = 0;
   std::size_t datasets_compared = 0;
+  /// Nothing differs in what both files have, and nothing is missing from the candidate.
   bool equal() const { return layout_problems.empty() && metrics.empty() && datasets.empty(); }
+  bool regression(bool strict) const { return !equal() || (strict && !added_metrics.empty()); }
 };
 
 struct DiffReport {
@@ -60,7 +65,7 @@ struct DiffReport {
   std::vector<std::string> notes;              // informative only (e.g. scenario text differs)
   bool strict = false;                         // the options' strict
   /// A group missing from the candidate, any difference in a common group, or (strict) a group
-  /// only in the candidate.
+  /// or metric only in the candidate.
   bool regression() const;
 };
 

@@ -164,6 +164,21 @@ expect_grep out.txt "smpc: added: only in the candidate" "added controller named
 expect_grep out.txt "1 group added in the candidate" "added controller counted"
 expect_exit 1 "an added controller with --strict" -- "$exe" diff only_mmpc.h5 base.h5 --strict
 expect_grep out.txt "differs from only_mmpc.h5 in smpc" "strict regression names the added controller"
+# A metric only in the candidate (a baseline from before it existed) is added: exit 0, a
+# regression with --strict; one missing from the candidate is a regression.
+cp base.h5 no_rms.h5
+$fixture drop-metric no_rms.h5 smpc rms_steady_m
+$fixture drop-metric no_rms.h5 mmpc rms_steady_m
+expect_exit 0 "an added metric is not a regression" -- "$exe" diff no_rms.h5 base.h5
+expect_grep out.txt "smpc: metric rms_steady_m: added: only in the candidate" "added metric named"
+expect_grep out.txt "smpc: equal (" "the group with an added metric is equal"
+expect_grep out.txt "; 2 metrics added in the candidate (" "added metrics counted"
+expect_exit 1 "an added metric with --strict" -- "$exe" diff no_rms.h5 base.h5 --strict
+expect_grep out.txt "smpc: metric rms_steady_m: added: only in the candidate (a regression with --strict)" "strict added metric named"
+expect_grep out.txt "differs from no_rms.h5 in smpc, mmpc (" "strict regression names the groups"
+expect_exit 1 "a metric missing from the candidate" -- "$exe" diff base.h5 no_rms.h5
+expect_grep out.txt "smpc: metric rms_steady_m: missing in the candidate" "missing metric named"
+expect_grep out.txt "differs from base.h5 in smpc, mmpc (" "missing metric is a regression"
 expect_exit 2 "diff a non-result HDF5 file" -- "$exe" diff base.h5 other.h5
 expect_grep err.txt "'other.h5': not a formation-sim result file" "diff non-result message"
 expect_exit 2 "diff a text file" -- "$exe" diff text.h5 base.h5

@@ -18,6 +18,18 @@ expect_exit 0 "single run" -- "$exe" run "$sc/paper_turn.yaml" --set seed=7 -o s
 expect_exit 0 "4 runs from seed 7" -- "$exe" run "$sc/paper_turn.yaml" --runs 4 --first-seed 7 --jobs 2 -o mc.h5 --quiet
 expect_exit 0 "run 0 equals the single run" -- "$exe" diff --rtol 0 --atol 0 single.h5 mc.h5
 
+# A per-run metric only in the candidate is added (exit 0; --strict: a regression), one missing
+# from the candidate a regression: a copy without final_error_m (h5py, result_fixture.py).
+cp mc.h5 no_final.h5
+/usr/bin/python3 "$src/tests/analysis/result_fixture.py" drop-metric no_final.h5 monte_carlo \
+  smpc/final_error_m mmpc/final_error_m
+expect_exit 0 "an added per-run metric" -- "$exe" diff no_final.h5 mc.h5
+expect_grep out.txt "monte_carlo: metric mmpc/final_error_m: added: only in the candidate" "added per-run metric named"
+expect_exit 1 "an added per-run metric with --strict" -- "$exe" diff --strict no_final.h5 mc.h5
+expect_grep out.txt "differs from no_final.h5 in monte_carlo (" "strict: the Monte Carlo group regresses"
+expect_exit 1 "a per-run metric missing from the candidate" -- "$exe" diff mc.h5 no_final.h5
+expect_grep out.txt "monte_carlo: dataset smpc/final_error_m: missing in the candidate" "missing per-run metric named"
+
 # Determinism across --jobs: every dataset but the timings equal (lateral map: varied starts).
 expect_exit 0 "jobs 1" -- "$exe" run "$sc/lateral_map_mc.yaml" --runs 6 --jobs 1 -o j1.h5 --quiet
 expect_exit 0 "jobs 2" -- "$exe" run "$sc/lateral_map_mc.yaml" --runs 6 --jobs 2 -o j2.h5 --quiet

@@ -4,6 +4,9 @@ independent of formation-sim's own (src/io/result_writer.cpp, result_reader.cpp)
 
   result_fixture.py set-metrics FILE CONTROLLER NAME=VALUE...   overwrite metric attributes
   result_fixture.py perturb FILE CONTROLLER DATASET INDEX DELTA add DELTA to one value
+  result_fixture.py drop-metric FILE GROUP NAME...              delete metric attributes of
+                                                                /GROUP, or its datasets NAME
+                                                                (a Monte Carlo per-run metric)
   result_fixture.py non-result FILE                             an HDF5 file without 'format'
   result_fixture.py check-json JSON FILE VERDICT TOLERANCE      compare --json against h5py
 """
@@ -31,6 +34,18 @@ def perturb(path, controller, dataset, index, delta):
         values = d[...]
         values.flat[int(index)] += float(delta)
         d[...] = values
+
+
+def drop_metric(path, group, names):
+    with h5py.File(path, "r+") as f:
+        g = f[group]
+        for name in names:
+            if name in g.attrs:
+                del g.attrs[name]
+            elif name in g:
+                del g[name]
+            else:
+                sys.exit(f"{path}: /{group} has no attribute or dataset {name}")
 
 
 def non_result(path):
@@ -89,6 +104,8 @@ def main(argv):
         set_metrics(argv[2], argv[3], argv[4:])
     elif cmd == "perturb":
         perturb(*argv[2:7])
+    elif cmd == "drop-metric":
+        drop_metric(argv[2], argv[3], argv[4:])
     elif cmd == "non-result":
         non_result(argv[2])
     elif cmd == "check-json":
