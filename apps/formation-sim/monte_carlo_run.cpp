@@ -15,6 +15,7 @@
 #include "formation/io/summary_csv.hpp"
 #include "progress.hpp"
 #include "signals.hpp"
+#include "formation/sim/metric_table.hpp"
 #include "formation/sim/monte_carlo.hpp"
 #include "formation/sim/result_datasets.hpp"
 #include "monte_carlo_plan.hpp"
@@ -217,6 +218,7 @@ int write_outputs(const RunOptions& options, const LoadedScenario& loaded, const
   const MonteCarloOutcome& outcome = flown.outcome;
   RunMetadata metadata = run_metadata(loaded, first_seed, options.command_line);
   metadata.root_integers = {{"monte_carlo_runs", outcome.runs_completed}};
+  metadata.metrics = metric_descriptions(results);
   try {
     write_result_file(output, metadata, results, options.storage);
     if (!options.summary_csv_path.empty() && !outcome.interrupted) {

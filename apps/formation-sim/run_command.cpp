@@ -19,6 +19,7 @@
 #include "signals.hpp"
 #include "formation/sim/closed_loop.hpp"
 #include "formation/sim/convexity_check.hpp"
+#include "formation/sim/metric_table.hpp"
 #include "formation/sim/metrics.hpp"
 #include "formation/sim/result_export.hpp"
 #include "formation/sim/run_budget.hpp"
@@ -189,7 +190,8 @@ int run_command(const RunOptions& options) {
               << ": writing the results so far to " << terminal_safe(output) << "\n";
   }
 
-  const RunMetadata metadata = run_metadata(loaded, scenario.seed, options.command_line);
+  RunMetadata metadata = run_metadata(loaded, scenario.seed, options.command_line);
+  metadata.metrics = metric_descriptions(results);
   try {
     raise_injected_write_signal();
     write_result_file(output, metadata, results, options.storage);

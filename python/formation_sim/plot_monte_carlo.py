@@ -5,7 +5,8 @@
                      bootstrap interval of its mean (as `compare` gives it) and the +-2% tolerance
                      band converted to m s by SMPC's median IAE (the conversion in the legend)
   mc_paired_iae      MMPC's IAE against SMPC's per run, with y = x and y = (1 +- 2%) x
-  mc_metrics         every metric per controller (box plots)
+  mc_metrics         every per-run metric with a better direction per controller (box plots);
+                     the names, units and directions read from the file (Result.metric_table)
   mc_map_<key>       for a varied 2-vector key such as follower.relative: the relative paired IAE
                      difference over the drawn values, the colour scale centred at zero
                      (symmetric logarithmic beyond the tolerance) and labelled
@@ -13,8 +14,6 @@
 Reads the file through formation_sim (Result.monte_carlo, docs/python.md)."""
 import numpy as np
 
-METRICS = ["settle_time_s", "iae_m_s", "final_error_m", "overshoot_x_m", "overshoot_y_m",
-           "min_separation_m", "qp_failures", "solve_time_p50_us", "solve_time_p99_us"]
 TOLERANCE = 0.02  # compare's default --tolerance (docs/monte-carlo.md, "The verdict")
 
 
@@ -75,6 +74,19 @@ def _paired_scatter(ax, smpc, mmpc):
             transform=ax.transAxes, ha="right", va="bottom", fontsize=8)
 
 
+def _metrics(result, mc):
+    """The per-run metrics to show, in the file's order, with their axis labels: every one the
+    file gives a better direction (older files: every per-run array, direction unknown)."""
+    per_run = [c.split("/", 1)[1] for c in mc.columns if "/" in c and not c.startswith("varied/")]
+    shown = {}
+    for name, info in result.metric_table.items():
+        if name in per_run and info["better"] != "none":
+            units = f" [{info['units']}]" if info["units"] else ""
+            better = f", {info['better']} is better" if info["better"] else ""
+            shown[name] = f"{name}{units}{better}"
+    return shown
+
+
 def figures(result, folder, fmt, dpi, save, suffix=""):
     """Writes the figures of a formation_sim.Result with save(fig, folder, filename, dpi,
     written), each file name ending in suffix; returns the paths."""
@@ -84,7 +96,8 @@ def figures(result, folder, fmt, dpi, save, suffix=""):
         return written
     ctrls = list(dict.fromkeys(c.split("/", 1)[0] for c in mc.columns
                                if "/" in c and not c.startswith("varied/")))
-    col = {c: {m: mc[f"{c}/{m}"].to_numpy(dtype=float) for m in METRICS + ["iae_m_s"]
+    metrics = _metrics(result, mc)
+    col = {c: {m: mc[f"{c}/{m}"].to_numpy(dtype=float) for m in list(metrics) + ["iae_m_s"]
                if f"{c}/{m}" in mc.columns} for c in ctrls}
     varied = {}
     for name in mc.columns:
@@ -110,12 +123,15 @@ def figures(result, folder, fmt, dpi, save, suffix=""):
         ax.set_title(_title(result, "IAE per run, MMPC against SMPC", n))
         fig.tight_layout()
         save(fig, folder, f"mc_paired_iae{suffix}.{fmt}", dpi, written)
-    if ctrls:
-        fig, axes = plt.subplots(3, 3, figsize=(11, 9))
-        for ax, m in zip(axes.flat, METRICS):
+    if ctrls and metrics:
+        rows = -(-len(metrics) // 3)
+        fig, axes = plt.subplots(rows, 3, figsize=(11, 3 * rows), squeeze=False)
+        for ax in axes.flat[len(metrics):]:
+            ax.set_visible(False)
+        for ax, (m, label) in zip(axes.flat, metrics.items()):
             data = [col[c][m][np.isfinite(col[c][m])] for c in ctrls if m in col[c]]
             ax.boxplot(data, labels=[c.upper() for c in ctrls if m in col[c]])
-            ax.set_title(m, fontsize=9)
+            ax.set_title(label, fontsize=9)
         fig.suptitle(_title(result, "metrics per controller", n))
         fig.tight_layout()
         save(fig, folder, f"mc_metrics{suffix}.{fmt}", dpi, written)

@@ -154,6 +154,30 @@ class Result:
         follower None on a `followers:` file, the formation group's."""
         return dict(self.attrs[self._group_path(controller, follower)])
 
+    @property
+    def metric_table(self):
+        """{metric: {'units': ..., 'better': 'lower' | 'higher' | 'none'}} for every metric the
+        file holds, in the writer's order, from the root attributes metric_names, metric_units
+        and metric_better (docs/result-format.md, "Metrics"). Older files without them: the
+        Monte Carlo per-run arrays with their units and 'better' None; {} for a single run."""
+        root = self.attrs["/"]
+        names = root.get("metric_names")
+        if names is not None:
+            units, better = root.get("metric_units") or [], root.get("metric_better") or []
+            if not (isinstance(names, list) and len(units) == len(names) == len(better)):
+                raise NotAResultError(f"{self.path}: root attributes metric_names, metric_units "
+                                      f"and metric_better: expected three string arrays of "
+                                      f"the same length")
+            return {n: {"units": u, "better": b} for n, u, b in zip(names, units, better)}
+        table = {}
+        if self._monte_carlo_runs is not None:
+            df = self.monte_carlo
+            for column in df.columns:
+                if "/" in column and not column.startswith("varied/"):
+                    metric = column.split("/", 1)[1]
+                    table.setdefault(metric, {"units": df.attrs["units"][column], "better": None})
+        return table
+
     def summary(self):
         """Every run's metrics: one row per (controller, follower), one column per attribute."""
         rows, index = [], []

@@ -34,5 +34,8 @@ constexpr const char* kDescription = "description";
 constexpr const char* kCommandLine = "command_line";
 constexpr const char* kIncludedFiles = "included_files";
 constexpr const char* kIncludedYaml = "included_yaml";
+constexpr const char* kMetricNames = "metric_names";    // the metric table's rows in the file
+constexpr const char* kMetricUnits = "metric_units";
+constexpr const char* kMetricBetter = "metric_better";  // lower, higher or none
 
 }  // namespace formation::h5

@@ -349,6 +349,97 @@ ControllerResult read_entry(hid_t group, const std::string& name, Visited& visit
 
 }  // namespace
 
+namespace {
+
+/// The root's string-array attribute `name`; empty when absent (older files).
+std::vector<std::string> root_strings(hid_t r, const char* name) {
+  if (check(H5Aexists(r, name), "cannot read the root attributes") <= 0) return {};
+  Hid attr = open_attribute(r, name, "/");
+  return read_strings(attr.get(), "attribute " + squote(name) + " of '/'");
+}
+
+/// The run's description: the root attributes (docs/result-format.md); newer ones, absent from
+/// older files, read as empty.
+void read_root_attributes(hid_t r, RunMetadata& m) {
+  m.scenario_name = read_string_attribute(r, "scenario_name", "/");
+  m.scenario_yaml = read_string_attribute(r, "scenario_yaml", "/");
+  m.resolved_yaml = read_string_attribute(r, "resolved_yaml", "/");
+  m.version = read_string_attribute(r, "version", "/");
+  m.dependencies = read_string_attribute(r, "dependencies", "/");
+  m.created_utc = read_string_attribute(r, "created_utc", "/");
+  m.seed = read_scalar_attribute<std::uint64_t>(r, "seed", H5T_NATIVE_UINT64, "/");
+  m.dt_s = read_scalar_attribute<double>(r, "dt", H5T_NATIVE_DOUBLE, "/");
+  if (check(H5Aexists(r, kCommandLine), "cannot read the root attributes") > 0) {
+    m.command_line = read_string_attribute(r, kCommandLine, "/");
+  }
+  if (check(H5Aexists(r, kIncludedFiles), "cannot read the root attributes") > 0) {
+    Hid paths_attr = open_attribute(r, kIncludedFiles, "/");
+    Hid texts_attr = open_attribute(r, kIncludedYaml, "/");
+    const std::vector<std::string> paths =
+        read_strings(paths_attr.get(), "attribute " + squote(kIncludedFiles) + " of '/'");
+    const std::vector<std::string> texts =
+        read_strings(texts_attr.get(), "attribute " + squote(kIncludedYaml) + " of '/'");
+    if (paths.size() != texts.size()) {
+      throw Failure("attributes " + squote(kIncludedFiles) + " and " + squote(kIncludedYaml) +
+                    " of '/': " + std::to_string(paths.size()) + " paths but " +
+                    std::to_string(texts.size()) + " texts");
+    }
+    for (std::size_t i = 0; i < paths.size(); ++i) m.included_files.emplace_back(paths[i], texts[i]);
+  }
+  const std::vector<std::string> names = root_strings(r, kMetricNames);
+  const std::vector<std::string> units = root_strings(r, kMetricUnits);
+  const std::vector<std::string> better = root_strings(r, kMetricBetter);
+  if (units.size() != names.size() || better.size() != names.size()) {
+    throw Failure("attributes " + squote(kMetricNames) + ", " + squote(kMetricUnits) + " and " +
+                  squote(kMetricBetter) + " of '/': " + std::to_string(names.size()) + ", " +
+                  std::to_string(units.size()) + " and " + std::to_string(better.size()) +
+                  " values, expected as many of each");
+  }
+  for (std::size_t i = 0; i < names.size(); ++i) m.metrics.push_back({names[i], units[i], better[i]});
+}
+
+/// The /monte_carlo group (docs/monte-carlo.md), checked against the root's monte_carlo_runs.
+ControllerResult read_monte_carlo(hid_t r, hid_t group, Visited& visited, RunMetadata& m) {
+  ControllerResult mc = read_controller(group, "monte_carlo", visited);
+  for (const char* required : {kCompleted, kStatusText}) {
+    if (check(H5Aexists(group, required), "cannot read '/monte_carlo'") <= 0) {
+      throw Failure("'/monte_carlo': attribute " + squote(required) + " missing");
+    }
+  }
+  std::optional<std::int64_t> written;  // the root's monte_carlo_runs
+  if (check(H5Aexists(r, "monte_carlo_runs"), "cannot read the root attributes") > 0) {
+    written = read_scalar_attribute<std::int64_t>(r, "monte_carlo_runs", H5T_NATIVE_INT64, "/");
+    m.root_integers.emplace_back("monte_carlo_runs", *written);
+  }
+  check_monte_carlo_group(mc, written);
+  return mc;
+}
+
+/// Every root group: the entries (each followed by its followers' entries) and /monte_carlo.
+void read_groups(hid_t r, ResultFile& out) {
+  Visited visited;
+  visit_once(r, "/", visited);
+  for (const std::string& name : link_names(r, "/")) {
+    Hid obj = checked(H5Oopen(r, name.c_str(), H5P_DEFAULT), H5Oclose,
+                      "cannot open " + squote(name));
+    if (H5Iget_type(obj.get()) != H5I_GROUP) continue;
+    if (name == "monte_carlo") {
+      out.monte_carlo = read_monte_carlo(r, obj.get(), visited, out.metadata);
+      continue;
+    }
+    std::vector<std::string> followers;
+    out.controllers.push_back(read_entry(obj.get(), name, visited, &followers));
+    for (const std::string& follower : followers) {  // right after their formation entry
+      const std::string entry = name + "/" + follower;
+      Hid child = checked(H5Gopen2(obj.get(), follower.c_str(), H5P_DEFAULT), H5Gclose,
+                          "cannot open " + squote(entry));
+      out.controllers.push_back(read_entry(child.get(), entry, visited));
+    }
+  }
+}
+
+}  // namespace
+
 ResultFile read_result_file(const std::string& path) {
   const std::string prefix = "cannot read results from " + squote(path);
   std::lock_guard<std::mutex> lock(h5::hdf5_mutex());
@@ -374,64 +465,8 @@ ResultFile read_result_file(const std::string& path) {
       throw InputError(prefix + ": not a formation-sim result file (format " +
                        squote(out.format) + ", expected " + squote(kFormatPrefix) + "...)");
     }
-    RunMetadata& m = out.metadata;
-    m.scenario_name = read_string_attribute(r, "scenario_name", "/");
-    m.scenario_yaml = read_string_attribute(r, "scenario_yaml", "/");
-    m.resolved_yaml = read_string_attribute(r, "resolved_yaml", "/");
-    m.version = read_string_attribute(r, "version", "/");
-    m.dependencies = read_string_attribute(r, "dependencies", "/");
-    m.created_utc = read_string_attribute(r, "created_utc", "/");
-    m.seed = read_scalar_attribute<std::uint64_t>(r, "seed", H5T_NATIVE_UINT64, "/");
-    m.dt_s = read_scalar_attribute<double>(r, "dt", H5T_NATIVE_DOUBLE, "/");
-    // Newer attributes: absent from older files, read as empty.
-    if (check(H5Aexists(r, kCommandLine), "cannot read the root attributes") > 0) {
-      m.command_line = read_string_attribute(r, kCommandLine, "/");
-    }
-    if (check(H5Aexists(r, kIncludedFiles), "cannot read the root attributes") > 0) {
-      Hid paths_attr = open_attribute(r, kIncludedFiles, "/");
-      Hid texts_attr = open_attribute(r, kIncludedYaml, "/");
-      const std::vector<std::string> paths =
-          read_strings(paths_attr.get(), "attribute " + squote(kIncludedFiles) + " of '/'");
-      const std::vector<std::string> texts =
-          read_strings(texts_attr.get(), "attribute " + squote(kIncludedYaml) + " of '/'");
-      if (paths.size() != texts.size()) {
-        throw Failure("attributes " + squote(kIncludedFiles) + " and " + squote(kIncludedYaml) +
-                      " of '/': " + std::to_string(paths.size()) + " paths but " +
-                      std::to_string(texts.size()) + " texts");
-      }
-      for (std::size_t i = 0; i < paths.size(); ++i) m.included_files.emplace_back(paths[i], texts[i]);
-    }
-
-    Visited visited;
-    visit_once(r, "/", visited);
-    for (const std::string& name : link_names(r, "/")) {
-      Hid obj = checked(H5Oopen(r, name.c_str(), H5P_DEFAULT), H5Oclose,
-                        "cannot open " + squote(name));
-      if (H5Iget_type(obj.get()) != H5I_GROUP) continue;
-      std::vector<std::string> followers;
-      if (name == "monte_carlo") {
-        out.monte_carlo = read_controller(obj.get(), name, visited);
-        for (const char* required : {kCompleted, kStatusText}) {
-          if (check(H5Aexists(obj.get(), required), "cannot read '/monte_carlo'") <= 0) {
-            throw Failure("'/monte_carlo': attribute " + squote(required) + " missing");
-          }
-        }
-        std::optional<std::int64_t> written;  // the root's monte_carlo_runs
-        if (check(H5Aexists(r, "monte_carlo_runs"), "cannot read the root attributes") > 0) {
-          written = read_scalar_attribute<std::int64_t>(r, "monte_carlo_runs", H5T_NATIVE_INT64, "/");
-          m.root_integers.emplace_back("monte_carlo_runs", *written);
-        }
-        check_monte_carlo_group(*out.monte_carlo, written);
-        continue;
-      }
-      out.controllers.push_back(read_entry(obj.get(), name, visited, &followers));
-      for (const std::string& follower : followers) {  // right after their formation entry
-        const std::string entry = name + "/" + follower;
-        Hid child = checked(H5Gopen2(obj.get(), follower.c_str(), H5P_DEFAULT), H5Gclose,
-                            "cannot open " + squote(entry));
-        out.controllers.push_back(read_entry(child.get(), entry, visited));
-      }
-    }
+    read_root_attributes(r, out.metadata);
+    read_groups(r, out);
     return out;
   } catch (const Failure& e) {
     throw InputError(prefix + ": " + e.what());

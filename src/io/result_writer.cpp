@@ -383,6 +383,22 @@ void write_controller(hid_t file, const ControllerResult& result, const WriteCon
 /// image. HDF5 never touches the disk: a full disk or an I/O error is met by write_image, with
 /// errno, instead of inside HDF5 (whose 1.10 exit-time cleanup crashes on a file whose close
 /// failed half-way).
+/// The metrics' names, units and better directions as three parallel string arrays of the root
+/// (docs/result-format.md, "Metrics"); nothing when there are none.
+void write_metric_descriptions(hid_t root, const std::vector<MetricInfo>& metrics,
+                               const WriteContext& ctx) {
+  if (metrics.empty()) return;
+  std::vector<std::string> names, units, better;
+  for (const MetricInfo& m : metrics) {
+    names.push_back(m.name);
+    units.push_back(m.units);
+    better.push_back(m.better);
+  }
+  write_string_array_attribute(root, kMetricNames, names, ctx, "/");
+  write_string_array_attribute(root, kMetricUnits, units, ctx, "/");
+  write_string_array_attribute(root, kMetricBetter, better, ctx, "/");
+}
+
 std::vector<unsigned char> build_hdf5_image(const std::string& file_name, const RunMetadata& meta,
                                             const std::vector<ControllerResult>& controllers,
                                             const ResultStorage& storage) {
@@ -429,6 +445,7 @@ std::vector<unsigned char> build_hdf5_image(const std::string& file_name, const 
     for (const auto& [name, value] : meta.root_integers) {
       write_scalar_attribute(r, name, H5T_STD_I64LE, H5T_NATIVE_INT64, value, "/");
     }
+    write_metric_descriptions(r, meta.metrics, ctx);
     for (const ControllerResult& c : controllers) write_controller(r, c, ctx);
     root.close("cannot close the root group");
   }

@@ -53,6 +53,14 @@ struct ControllerResult {
   std::vector<std::string> status_names;
 };
 
+/// One metric as a result file describes it: better is "lower", "higher" or "none".
+struct MetricInfo {
+  std::string name, units, better;
+  bool operator==(const MetricInfo& o) const {
+    return name == o.name && units == o.units && better == o.better;
+  }
+};
+
 struct RunMetadata {
   std::string scenario_name;
   std::string scenario_yaml;   // the scenario file as read
@@ -69,6 +77,9 @@ struct RunMetadata {
   std::vector<std::pair<std::string, std::string>> included_files;
   /// More integer attributes of the root, in order (monte_carlo_runs, docs/monte-carlo.md).
   std::vector<std::pair<std::string, std::int64_t>> root_integers;
+  /// The metrics the file holds, from the metric table: root attributes metric_names,
+  /// metric_units, metric_better (docs/result-format.md); none written when empty.
+  std::vector<MetricInfo> metrics;
 };
 
 }  // namespace formation

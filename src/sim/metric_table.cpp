@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iterator>
 #include <limits>
+#include <set>
 
 namespace formation {
 namespace {
@@ -143,6 +144,25 @@ const std::vector<const MetricSpec*>& monte_carlo_metric_specs() {
     return out;
   }();
   return kept;
+}
+
+std::vector<MetricInfo> metric_descriptions(const std::vector<ControllerResult>& results) {
+  std::set<std::string> held;
+  for (const ControllerResult& r : results) {
+    for (const Attribute& a : r.metrics) held.insert(a.first);
+    if (r.controller != "monte_carlo") continue;
+    for (const Dataset& d : r.datasets) {
+      const std::size_t slash = d.path.find('/');
+      if (slash != std::string::npos && d.path.compare(0, slash, "varied") != 0) {
+        held.insert(d.path.substr(slash + 1));
+      }
+    }
+  }
+  std::vector<MetricInfo> out;
+  for (const MetricSpec& m : metric_table()) {
+    if (held.count(m.name) > 0) out.push_back({m.name, m.units, to_string(m.better)});
+  }
+  return out;
 }
 
 bool higher_is_better(const std::string& name) {

@@ -56,6 +56,10 @@ const MetricSpec* find_metric_spec(const std::string& name);
 /// The rows kept per run by Monte Carlo, in their file order.
 const std::vector<const MetricSpec*>& monte_carlo_metric_specs();
 
+/// The rows of the metrics `results` hold (a group's attribute, or a Monte Carlo per-run array
+/// "<controller>/<name>"), in table order, as the file describes them (RunMetadata::metrics).
+std::vector<MetricInfo> metric_descriptions(const std::vector<ControllerResult>& results);
+
 /// Whether higher values of `name` are better (false for a name the table lacks).
 bool higher_is_better(const std::string& name);
 

@@ -25,10 +25,9 @@ SAMPLE_SERIES = ["time", "leader/x", "leader/y", "leader/heading", "leader/speed
 STEP_SERIES = ["command/speed", "command/turn_rate", "solver/solve_time_us", "solver/qp_time_us",
                "solver/iterations", "solver/status", "solver/objective", "correction/x",
                "correction/y"]
-METRICS = ["settle_time_s", "iae_m_s", "final_error_m", "rms_steady_m", "overshoot_x_m",
-           "overshoot_y_m", "min_separation_m", "qp_failures", "qp_iterations_mean",
-           "qp_iterations_max"] + [f"{w}_{s}_us" for w in ("solve_time", "qp_time")
-                                   for s in ("mean", "p50", "p95", "p99", "max")]
+# The suffix of a metric's name gives its units (docs/result-format.md, "Metrics").
+UNIT_SUFFIXES = [("_m_s", "m s"), ("_us", "us"), ("_m", "m"), ("_s", "s")]
+BETTER = {"lower", "higher", "none"}
 ROOT_ATTRS = ["format", "scenario_name", "scenario_yaml", "resolved_yaml", "version",
               "dependencies", "created_utc", "seed", "dt", "command_line", "included_files",
               "included_yaml"]
@@ -42,7 +41,40 @@ def fail(msg):
     sys.exit(1)
 
 
-def check_group(g, c, dt):
+def text_list(values):
+    return [v.decode() if isinstance(v, bytes) else str(v) for v in values]
+
+
+def metric_table(f):
+    """{name: (units, better)} from the root attributes metric_names, metric_units and
+    metric_better, each checked: three string arrays of one length, units as the name's suffix
+    says (no suffix: a count, units ''), better lower, higher or none."""
+    for a in ("metric_names", "metric_units", "metric_better"):
+        if a not in f.attrs:
+            fail(f"root attribute {a} missing")
+    names, units, better = (text_list(f.attrs[a]) for a in
+                            ("metric_names", "metric_units", "metric_better"))
+    if not len(names) == len(units) == len(better) or len(set(names)) != len(names):
+        fail(f"metric_names/units/better: lengths {len(names)}, {len(units)}, {len(better)}")
+    for n, u, b in zip(names, units, better):
+        want = next((unit for suffix, unit in UNIT_SUFFIXES if n.endswith(suffix)), "")
+        if u != want or b not in BETTER:
+            fail(f"metric {n}: units {u!r} (expected {want!r}), better {b!r}")
+    table = dict(zip(names, zip(units, better)))
+    # A Monte Carlo file also names its per-run-only metrics (/monte_carlo/<controller>/<name>,
+    # e.g. the pairing checks): those no controller group holds as an attribute.
+    mc = f.get("monte_carlo")
+    if mc is not None:
+        per_run = {n for c in mc if isinstance(mc[c], h5py.Group) and c != "varied" for n in mc[c]}
+        attrs = {a for c in f if c != "monte_carlo" for a in f[c].attrs}
+        missing = set(table) - per_run - attrs
+        if missing:
+            fail(f"metric_names {sorted(missing)}: in no group of the file")
+        table = {n: v for n, v in table.items() if n in attrs}
+    return table
+
+
+def check_group(g, c, dt, metrics):
     """One controller's (or one follower's) group: the per-controller layout."""
     k_plus_1 = g["time"].shape[0]
     if not np.allclose(g["time"][:], dt * np.arange(k_plus_1), rtol=0, atol=1e-9):
@@ -65,9 +97,11 @@ def check_group(g, c, dt):
     g.visititems(every_dataset)
     if "command/time" not in g or not np.array_equal(g["command/time"][:], g["time"][:-1]):
         fail(f"{c}/command/time is not the time of the K command samples")
-    for m in METRICS + ["completed", "num_models"]:
-        if m not in g.attrs:
-            fail(f"{c}: metric attribute {m} missing")
+    held = {a for a in g.attrs if a not in ("completed", "status_text")}
+    if held != set(metrics):
+        fail(f"{c}: metric attributes {sorted(held)}, but the file's metric_names are "
+             f"{sorted(metrics)}")
+    for m in list(metrics) + ["completed"]:
         integer = isinstance(g.attrs[m], np.integer)
         if integer != (m in INTEGER_METRICS):
             fail(f"{c}@{m}: type {type(g.attrs[m]).__name__}")
@@ -103,8 +137,9 @@ def layout(path, controllers):
         if groups != sorted(controllers):
             fail(f"controller groups {groups}, expected {sorted(controllers)}")
         dt = float(f.attrs["dt"])
+        metrics = metric_table(f)
         for c in controllers:
-            check_group(f[c], c, dt)
+            check_group(f[c], c, dt, metrics)
     print(f"layout ok: {path} ({', '.join(controllers)})")
 
 
@@ -137,13 +172,14 @@ def followers(path, controllers, names):
         if sorted(f.keys()) != sorted(controllers):
             fail(f"controller groups {sorted(f.keys())}, expected {sorted(controllers)}")
         dt = float(f.attrs["dt"])
+        metrics = metric_table(f)
         for c in controllers:
             g = f[c]
             members = [k for k in g.keys() if "completed" in g[k].attrs]
             if members != names:
                 fail(f"{c}: followers {members}, expected {names}")
             for n in names:
-                check_group(g[n], f"{c}/{n}", dt)
+                check_group(g[n], f"{c}/{n}", dt, metrics)
             tracks = [("leader", g[names[0]]["leader/x"][:], g[names[0]]["leader/y"][:])]
             tracks += [(n, g[n]["follower/x"][:], g[n]["follower/y"][:]) for n in names]
             smallest = np.inf

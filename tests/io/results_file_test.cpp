@@ -310,6 +310,30 @@ TEST_F(ResultFileTest, RoundTripPreservesEverythingInWriteOrder) {
   EXPECT_EQ(folder_entries(), std::vector<std::string>{"run.h5"});  // no temporary left
 }
 
+TEST_F(ResultFileTest, MetricDescriptionsRoundTripAndAreOptional) {
+  RunMetadata meta = sample_metadata();
+  meta.metrics = {{"iae_m_s", "m s", "lower"}, {"min_separation_m", "m", "higher"},
+                  {"qp_failures", "", "none"}};
+  write_result_file(path("described.h5"), meta, sample_controllers());
+  EXPECT_EQ(read_result_file(path("described.h5")).metadata.metrics, meta.metrics);
+  write_result_file(path("plain.h5"), sample_metadata(), sample_controllers());
+  EXPECT_TRUE(read_result_file(path("plain.h5")).metadata.metrics.empty());
+  // Arrays of different lengths are refused, naming them.
+  const hid_t file = H5Fopen(path("described.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  ASSERT_GE(H5Adelete_by_name(file, "/", "metric_units", H5P_DEFAULT), 0);
+  H5Fclose(file);
+  try {
+    read_result_file(path("described.h5"));
+    ADD_FAILURE() << "read a file whose metric_units is missing";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'metric_names', 'metric_units' and 'metric_better' of "
+                                         "'/': 3, 0 and 3 values"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(ResultFileTest, RoundTripOfATwoFollowerFile) {
   const RunMetadata meta = sample_metadata();
   const std::vector<ControllerResult> controllers = two_follower_controllers();

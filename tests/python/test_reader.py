@@ -196,3 +196,37 @@ def test_not_a_result(tmp_path, files):
     with pytest.raises(FileNotFoundError):
         fs.load(tmp_path / "missing.h5")
 
+
+
+def test_metric_table_from_the_file(files, tmp_path):
+    """Names, units and directions come from the root attributes: equal, name by name, to the
+    controller groups' attributes and the Monte Carlo datasets' own units (h5py); a copy without
+    the attributes (an older file) falls back to the per-run arrays, direction unknown."""
+    single = fs.load(files["single"]).metric_table
+    with h5py.File(files["single"]) as f:
+        held = [a for a in f["smpc"].attrs if a not in ("completed", "status_text")]
+    assert list(single) == held
+    assert single["iae_m_s"] == {"units": "m s", "better": "lower"}
+    assert single["min_separation_m"]["better"] == "higher"
+    assert single["num_models"]["better"] == "none"
+    mc = fs.load(files["monte_carlo"])
+    table = mc.metric_table
+    with h5py.File(files["monte_carlo"]) as f:
+        g = f["monte_carlo/smpc"]
+        for name in g:
+            assert table[name]["units"] == g[name].attrs["units"], name
+    assert table["completed"]["better"] == "higher"
+    assert table["first_noise_x_m"]["better"] == "none"
+    old = str(tmp_path / "old.h5")
+    shutil.copy(files["monte_carlo"], old)
+    with h5py.File(old, "r+") as f:
+        for a in ("metric_names", "metric_units", "metric_better"):
+            del f.attrs[a]
+    fallback = fs.load(old).metric_table
+    assert set(fallback) == set(g_names(files["monte_carlo"]))
+    assert fallback["iae_m_s"] == {"units": "m s", "better": None}
+
+
+def g_names(path):
+    with h5py.File(path) as f:
+        return list(f["monte_carlo/smpc"])
