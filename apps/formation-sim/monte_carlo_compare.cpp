@@ -2,6 +2,7 @@
 // a - b per metric, the verdict on IAE (direction and equivalence, kept apart), and settling as a
 // paired event; Holm's correction across the pairs of one call.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -91,18 +92,38 @@ void print_pair(const PairComparison& p) {
             << p.settle_line << '\n';
 }
 
+/// The compared metrics of the metric table that the file holds (an older file may lack one),
+/// each with the direction the file states (metric_better), else the table's.
+std::vector<MetricToCompare> metrics_to_compare(const ResultFile& file,
+                                                const std::vector<std::string>& controllers) {
+  std::vector<MetricToCompare> metrics;
+  for (const SummaryMetric& m : monte_carlo_metrics()) {
+    if (!m.compared) continue;
+    bool held = true;
+    for (const std::string& c : controllers) {
+      const std::string path = c + "/" + m.name;
+      held = held && std::any_of(file.monte_carlo->datasets.begin(), file.monte_carlo->datasets.end(),
+                                 [&](const Dataset& d) { return d.path == path; });
+    }
+    if (!held) continue;
+    bool higher = m.higher_is_better;
+    for (const MetricInfo& info : file.metadata.metrics) {
+      if (info.name == m.name) higher = info.better == "higher";
+    }
+    metrics.emplace_back(m.name, higher);
+  }
+  return metrics;
+}
+
 }  // namespace
 
 int monte_carlo_compare(const ResultFile& file, const CompareOptions& o) {
-  std::vector<MetricToCompare> metrics;
-  for (const SummaryMetric& m : monte_carlo_metrics()) {
-    if (m.compared) metrics.emplace_back(m.name, m.higher_is_better);
-  }
   MonteCarloComparison c;
   try {
-    const std::vector<ControllerPair> pairs =
-        pairs_to_test(o, monte_carlo_controllers(*file.monte_carlo));
-    c = compare_monte_carlo(*file.monte_carlo, metrics, pairs, o.alpha, o.tolerance);
+    const std::vector<std::string> controllers = monte_carlo_controllers(*file.monte_carlo);
+    const std::vector<ControllerPair> pairs = pairs_to_test(o, controllers);
+    c = compare_monte_carlo(*file.monte_carlo, metrics_to_compare(file, controllers), pairs,
+                            o.alpha, o.tolerance);
   } catch (const std::invalid_argument& e) {
     std::cerr << "compare: " << terminal_safe(o.result_path) << ": " << terminal_safe(e.what())
               << '\n';

@@ -91,6 +91,103 @@ LoadedScenario load_checked(const std::string& path, const std::vector<std::stri
   return loaded;
 }
 
+/// The output path (default results/<name>.h5), checked before a long simulation: not an input,
+/// writable, and the --summary-csv beside it of the right columns. Throws InputError, or
+/// another exception for a runtime failure (exit 3).
+std::string checked_output(const RunOptions& options, const LoadedScenario& loaded) {
+  const Scenario& scenario = loaded.scenario;
+  std::string output = options.output_path;
+  if (output.empty()) {
+    output = default_output_path(scenario.name);
+    std::filesystem::create_directories("results");
+    check_not_symlink(output);
+  }
+  std::vector<std::string> inputs = loaded.include_files;
+  inputs.push_back(options.scenario_path);
+  inputs.push_back(options.summary_csv_path);
+  check_output_target(output, inputs, options.force);
+  check_output_writable(output);  // fail before a long simulation, not after
+  if (!options.summary_csv_path.empty()) {
+    if (options.summary_csv_path == output) throw InputError("--summary-csv: it is the -o file");
+    check_summary_csv(options.summary_csv_path, set_pairs(options.overrides),
+                      wants_monte_carlo(options, scenario) ? monte_carlo_csv_columns()
+                                                           : metric_column_names());
+  }
+  return output;
+}
+
+/// Every controller of the scenario flown in turn, each giving its groups; a controller not
+/// yet started when a signal came still gets its group (the initial sample only, completed =
+/// 0), so every file lists every controller of its scenario. all_completed: no run stopped.
+std::vector<ControllerResult> fly_controllers(const RunOptions& options, const Scenario& scenario,
+                                              const std::atomic<bool>& stop_requested,
+                                              bool& all_completed) {
+  const int num_controllers = static_cast<int>(scenario.controllers.size());
+  ProgressBar bar(progress_bar_wanted(options.quiet), num_controllers);
+  RunControl control;
+  control.stop_requested = &stop_requested;
+  control.progress = [&bar](int done, int total) { bar.update(done, total); };
+  std::vector<ControllerResult> results;
+  all_completed = true;
+  for (int i = 0; i < num_controllers; ++i) {
+    const std::string& name = scenario.controllers[i];
+    const ControllerKind kind = *controller_kind_from_name(name);
+    const bool started = !stop_requested.load();
+    bar.begin_controller(i, name);
+    FormationRun run = run_formation(scenario, kind, control);
+    if (!started) {
+      for (ClosedLoopRun& f : run.followers) f.status_text = "not run: interrupted before it started";
+    }
+    for (ControllerResult& entry : to_controller_results(scenario, run)) {
+      results.push_back(std::move(entry));
+    }
+    for (std::size_t f = 0; f < run.followers.size(); ++f) {
+      if (run.followers[f].completed) continue;
+      all_completed = false;
+      bar.clear();
+      std::cerr << "formation-sim: controller " << name
+                << (scenario.has_follower_list ? " (follower " + run.follower_names[f] + ")" : "")
+                << " stopped early: " << run.followers[f].status_text << "\n";
+    }
+  }
+  bar.clear();
+  return results;
+}
+
+/// The result file and (not when interrupted) the --summary-csv rows; an exit code on failure.
+int write_run_outputs(const RunOptions& options, const LoadedScenario& loaded,
+                      const std::vector<ControllerResult>& results, const std::string& output,
+                      int stop_signal) {
+  const Scenario& scenario = loaded.scenario;
+  RunMetadata metadata = run_metadata(loaded, scenario.seed, options.command_line);
+  metadata.metrics = metric_descriptions(results);
+  try {
+    raise_injected_write_signal();
+    write_result_file(output, metadata, results, options.storage);
+    // An interrupted run adds no summary row: a sweep must not take it for a finished point.
+    if (!options.summary_csv_path.empty() && stop_signal == 0) {
+      const std::vector<std::pair<std::string, std::string>> sets = set_pairs(options.overrides);
+      // One row per follower run; the formation groups hold no metrics of their own but the
+      // pairwise separation (in the file and the summary table).
+      std::vector<ControllerResult> rows;
+      for (const ControllerResult& r : results) {
+        if (!scenario.has_follower_list || r.controller.find('/') != std::string::npos) rows.push_back(r);
+      }
+      append_summary_csv(options.summary_csv_path, scenario.name, sets, rows);
+    }
+  } catch (const InputError& e) {
+    std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
+    return 2;
+  } catch (const IoError& e) {
+    std::cerr << "formation-sim: " << terminal_safe(e.what()) << std::endl;
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
+    return 3;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int check_command(const std::string& scenario_path, const std::vector<std::string>& overrides,
@@ -119,25 +216,9 @@ int run_command(const RunOptions& options) {
     return 2;
   }
   const Scenario& scenario = loaded.scenario;
-
-  std::string output = options.output_path;
+  std::string output;
   try {
-    if (output.empty()) {
-      output = default_output_path(scenario.name);
-      std::filesystem::create_directories("results");
-      check_not_symlink(output);
-    }
-    std::vector<std::string> inputs = loaded.include_files;
-    inputs.push_back(options.scenario_path);
-    inputs.push_back(options.summary_csv_path);
-    check_output_target(output, inputs, options.force);
-    check_output_writable(output);  // fail before a long simulation, not after
-    if (!options.summary_csv_path.empty()) {
-      if (options.summary_csv_path == output) throw InputError("--summary-csv: it is the -o file");
-      check_summary_csv(options.summary_csv_path, set_pairs(options.overrides),
-                        wants_monte_carlo(options, scenario) ? monte_carlo_csv_columns()
-                                                             : metric_column_names());
-    }
+    output = checked_output(options, loaded);
   } catch (const InputError& e) {
     std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
     return 2;
@@ -150,38 +231,9 @@ int run_command(const RunOptions& options) {
   // SIGINT/SIGTERM from here on: the loop stops at the next step, the results so far are
   // written (completed = 0), and the exit code is 128 + the signal's number.
   const std::atomic<bool>& stop_requested = install_stop_signal_handlers();
-  const int num_controllers = static_cast<int>(scenario.controllers.size());
-  ProgressBar bar(progress_bar_wanted(options.quiet), num_controllers);
-  RunControl control;
-  control.stop_requested = &stop_requested;
-  control.progress = [&bar](int done, int total) { bar.update(done, total); };
-
-  std::vector<ControllerResult> results;
   bool all_completed = true;
-  for (int i = 0; i < num_controllers; ++i) {
-    const std::string& name = scenario.controllers[i];
-    const ControllerKind kind = *controller_kind_from_name(name);
-    // A controller not yet started when the signal came still gets its group (the initial
-    // sample only, completed = 0), so every file lists every controller of its scenario.
-    const bool started = !stop_requested.load();
-    bar.begin_controller(i, name);
-    FormationRun run = run_formation(scenario, kind, control);
-    if (!started) {
-      for (ClosedLoopRun& f : run.followers) f.status_text = "not run: interrupted before it started";
-    }
-    for (ControllerResult& entry : to_controller_results(scenario, run)) {
-      results.push_back(std::move(entry));
-    }
-    for (std::size_t f = 0; f < run.followers.size(); ++f) {
-      if (run.followers[f].completed) continue;
-      all_completed = false;
-      bar.clear();
-      std::cerr << "formation-sim: controller " << name
-                << (scenario.has_follower_list ? " (follower " + run.follower_names[f] + ")" : "")
-                << " stopped early: " << run.followers[f].status_text << "\n";
-    }
-  }
-  bar.clear();
+  const std::vector<ControllerResult> results =
+      fly_controllers(options, scenario, stop_requested, all_completed);
   const int stop_signal = stop_requested.load() ? received_stop_signal() : 0;
   if (stop_signal != 0) {
     // Never over a complete result: the partial one goes beside it (docs/result-format.md).
@@ -189,34 +241,9 @@ int run_command(const RunOptions& options) {
     std::cerr << "formation-sim: interrupted by " << (stop_signal == SIGINT ? "SIGINT" : "SIGTERM")
               << ": writing the results so far to " << terminal_safe(output) << "\n";
   }
-
-  RunMetadata metadata = run_metadata(loaded, scenario.seed, options.command_line);
-  metadata.metrics = metric_descriptions(results);
-  try {
-    raise_injected_write_signal();
-    write_result_file(output, metadata, results, options.storage);
-    // An interrupted run adds no summary row: a sweep must not take it for a finished point.
-    if (!options.summary_csv_path.empty() && stop_signal == 0) {
-      const std::vector<std::pair<std::string, std::string>> sets = set_pairs(options.overrides);
-      // One row per follower run; the formation groups hold no metrics of their own but the
-      // pairwise separation (in the file and the summary table).
-      std::vector<ControllerResult> rows;
-      for (const ControllerResult& r : results) {
-        if (!scenario.has_follower_list || r.controller.find('/') != std::string::npos) rows.push_back(r);
-      }
-      append_summary_csv(options.summary_csv_path, scenario.name, sets, rows);
-    }
-  } catch (const InputError& e) {
-    std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
-    return 2;
-  } catch (const IoError& e) {
-    std::cerr << "formation-sim: " << terminal_safe(e.what()) << std::endl;
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "formation-sim: " << terminal_safe(e.what()) << "\n";
-    return 3;
+  if (const int code = write_run_outputs(options, loaded, results, output, stop_signal)) {
+    return code;
   }
-
   if (stop_signal != 0) return 128 + stop_signal;  // 130 SIGINT, 143 SIGTERM
   // A signal during the final write: the complete result is in place, but the run was asked
   // to stop, so it says so and exits as interrupted instead of swallowing the signal.

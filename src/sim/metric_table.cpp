@@ -8,11 +8,8 @@
 namespace formation {
 namespace {
 
-constexpr NumberType kF64 = NumberType::kFloat64;
-constexpr NumberType kI64 = NumberType::kInt64;
-constexpr Better kLower = Better::kLower;
-constexpr Better kHigher = Better::kHigher;
-constexpr Better kNone = Better::kNone;
+constexpr NumberType kF64 = NumberType::kFloat64, kI64 = NumberType::kInt64;
+constexpr Better kLower = Better::kLower, kHigher = Better::kHigher, kNone = Better::kNone;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// The true state at t_0 and the first measurement error (the Monte Carlo pairing checks).

@@ -41,6 +41,114 @@ void add_solve_times_s(const ClosedLoopRecord& r, double& sum_s) {
   for (double t : r.solve_time_us) sum_s += t * 1e-6;
 }
 
+/// What the workers share: the next run to take, the results by run index, and the stop.
+struct SharedRuns {
+  int total = 0;
+  std::vector<ControllerKind> kinds;
+  RunControl control;
+  const RunScenario* scenario_of = nullptr;
+  const std::function<void(int, int)>* progress = nullptr;
+  const std::atomic<bool>* stop = nullptr;
+  MonteCarloOutcome* out = nullptr;
+  std::vector<char> finished;
+  std::vector<double> step_cpu_s;
+  std::atomic<int> next{0};
+  std::atomic<bool> failed{false};  // a worker threw: the others stop
+  std::exception_ptr failure;
+  std::mutex mutex;  // progress, run 0's results, failure
+  int done = 0;
+  bool stopped() const { return failed.load() || (stop != nullptr && stop->load()); }
+};
+
+/// Run i by every controller, its summaries stored at index i. Run 0 is written in full (the
+/// single run's own path); later runs record into `storage`'s buffers (one set per thread).
+/// Returns false when a controller was interrupted.
+bool fly_one_run(SharedRuns& sh, int i, std::vector<ClosedLoopRecord>& storage,
+                 std::vector<ControllerResult>& groups, double& cpu_s) {
+  const auto at = static_cast<std::size_t>(i);
+  const Scenario s = (*sh.scenario_of)(i);
+  bool interrupted = false;
+  for (std::size_t c = 0; c < sh.kinds.size(); ++c) {
+    const auto summarise = [&](const ClosedLoopRun& f) {
+      if (!f.completed && f.status_text == "interrupted") interrupted = true;
+      add_solve_times_s(f.record, cpu_s);
+      const std::vector<double> summary = summary_of(s, f);
+      for (std::size_t m = 0; m < summary.size(); ++m) sh.out->values[c][m][at] = summary[m];
+    };
+    if (i == 0) {
+      FormationRun run = run_formation(s, sh.kinds[c], sh.control);
+      for (ControllerResult& g : to_controller_results(s, run)) groups.push_back(std::move(g));
+      summarise(run.followers.front());
+    } else {
+      ClosedLoopRun f = run_closed_loop(s, sh.kinds[c], sh.control, std::move(storage[c]));
+      summarise(f);
+      storage[c] = std::move(f.record);
+    }
+  }
+  return !interrupted;
+}
+
+/// One worker: takes the next run index until none is left or the run stops.
+void work(SharedRuns& sh) {
+  try {
+    // Runs after 0 keep only their summaries: each thread records them into the same buffers.
+    std::vector<ClosedLoopRecord> storage(sh.kinds.size());
+    for (;;) {
+      if (sh.stopped()) return;
+      const int i = sh.next.fetch_add(1);
+      if (i >= sh.total) return;
+      std::vector<ControllerResult> groups;
+      double cpu_s = 0.0;
+      const bool whole = fly_one_run(sh, i, storage, groups, cpu_s);
+      std::lock_guard<std::mutex> lock(sh.mutex);
+      if (i == 0) sh.out->run0 = std::move(groups);  // kept even when interrupted (marked so)
+      if (!whole) return;
+      sh.finished[static_cast<std::size_t>(i)] = 1;
+      sh.step_cpu_s[static_cast<std::size_t>(i)] = cpu_s;
+      ++sh.done;
+      if (*sh.progress) (*sh.progress)(sh.done, sh.total);
+    }
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(sh.mutex);
+    if (!sh.failure) sh.failure = std::current_exception();
+    sh.failed = true;
+  }
+}
+
+/// Up to `jobs` threads, the calling one included; a thread the system refuses is said in
+/// out.thread_problem and its runs left to the others.
+void run_workers(SharedRuns& sh, int jobs) {
+  const int threads = std::max(1, std::min(jobs, sh.total));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back([&sh] { work(sh); });
+    } catch (const std::system_error& e) {  // EAGAIN: the system's thread limit
+      sh.out->thread_problem = e.what();
+      break;
+    }
+  }
+  sh.out->threads = static_cast<int>(pool.size()) + 1;
+  work(sh);
+  for (std::thread& t : pool) t.join();
+  if (sh.failure) std::rethrow_exception(sh.failure);
+}
+
+/// Keeps the prefix of runs that all finished, and its control-step time.
+void keep_finished_prefix(const SharedRuns& sh, MonteCarloOutcome& out) {
+  while (out.runs_completed < sh.total &&
+         sh.finished[static_cast<std::size_t>(out.runs_completed)]) {
+    ++out.runs_completed;
+  }
+  out.interrupted = out.runs_completed < sh.total;
+  for (int i = 0; i < out.runs_completed; ++i) {
+    out.control_step_cpu_s += sh.step_cpu_s[static_cast<std::size_t>(i)];
+  }
+  for (auto& per_controller : out.values) {
+    for (std::vector<double>& v : per_controller) v.resize(static_cast<std::size_t>(out.runs_completed));
+  }
+}
+
 }  // namespace
 
 MonteCarloOutcome run_monte_carlo(int runs, const std::vector<std::string>& controllers,
@@ -52,94 +160,23 @@ MonteCarloOutcome run_monte_carlo(int runs, const std::vector<std::string>& cont
   out.runs_requested = total;
   if (total == 0) return out;
   out.controllers = controllers;
-  const std::size_t num_controllers = out.controllers.size();
-  const std::size_t num_metrics = monte_carlo_metrics().size();
   const auto n = static_cast<std::size_t>(total);
   // [controller][metric][run], filled by index: one allocation each, no per-run containers.
-  out.values.assign(num_controllers,
-                    std::vector<std::vector<double>>(num_metrics, std::vector<double>(n, 0.0)));
-  std::vector<char> finished(n, 0);
-  std::vector<double> step_cpu_s(n, 0.0);
-
-  std::atomic<int> next{0};
-  std::atomic<bool> failed{false};  // a worker threw: the others stop
-  std::exception_ptr failure;
-  std::mutex mutex;  // progress, run 0's results, failure
-  int done = 0;
-  RunControl control;
-  control.stop_requested = stop;
-  std::vector<ControllerKind> kinds;
-  for (const std::string& name : out.controllers) kinds.push_back(*controller_kind_from_name(name));
-  const auto stopped = [&] { return failed.load() || (stop != nullptr && stop->load()); };
-  const auto worker = [&] {
-    try {
-      // Runs after 0 keep only their summaries: each thread records them into the same buffers.
-      std::vector<ClosedLoopRecord> storage(num_controllers);
-      for (;;) {
-        if (stopped()) return;
-        const int i = next.fetch_add(1);
-        if (i >= total) return;
-        const auto at = static_cast<std::size_t>(i);
-        const Scenario s = scenario_of(i);
-        std::vector<ControllerResult> groups;
-        bool interrupted = false;
-        double cpu_s = 0.0;
-        for (std::size_t c = 0; c < num_controllers; ++c) {
-          const auto summarise = [&](const ClosedLoopRun& f) {
-            if (!f.completed && f.status_text == "interrupted") interrupted = true;
-            add_solve_times_s(f.record, cpu_s);
-            const std::vector<double> summary = summary_of(s, f);
-            for (std::size_t m = 0; m < num_metrics; ++m) out.values[c][m][at] = summary[m];
-          };
-          if (i == 0) {  // written in full: the single run's own path
-            FormationRun run = run_formation(s, kinds[c], control);
-            for (ControllerResult& g : to_controller_results(s, run)) groups.push_back(std::move(g));
-            summarise(run.followers.front());
-          } else {
-            ClosedLoopRun f = run_closed_loop(s, kinds[c], control, std::move(storage[c]));
-            summarise(f);
-            storage[c] = std::move(f.record);
-          }
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        if (i == 0) out.run0 = std::move(groups);  // kept even when interrupted (marked so)
-        if (interrupted) return;
-        finished[at] = 1;
-        step_cpu_s[at] = cpu_s;
-        ++done;
-        if (progress) progress(done, total);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      failed = true;
-    }
-  };
-  const int threads = std::max(1, std::min(jobs, total));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) {
-    try {
-      pool.emplace_back(worker);
-    } catch (const std::system_error& e) {  // EAGAIN: the system's thread limit
-      out.thread_problem = e.what();
-      break;
-    }
-  }
-  out.threads = static_cast<int>(pool.size()) + 1;
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-
-  while (out.runs_completed < total && finished[static_cast<std::size_t>(out.runs_completed)]) {
-    ++out.runs_completed;
-  }
-  out.interrupted = out.runs_completed < total;
-  for (int i = 0; i < out.runs_completed; ++i) {
-    out.control_step_cpu_s += step_cpu_s[static_cast<std::size_t>(i)];
-  }
-  for (auto& per_controller : out.values) {
-    for (std::vector<double>& v : per_controller) v.resize(static_cast<std::size_t>(out.runs_completed));
-  }
+  out.values.assign(controllers.size(),
+                    std::vector<std::vector<double>>(monte_carlo_metrics().size(),
+                                                     std::vector<double>(n, 0.0)));
+  SharedRuns sh;
+  sh.total = total;
+  sh.control.stop_requested = stop;
+  for (const std::string& name : controllers) sh.kinds.push_back(*controller_kind_from_name(name));
+  sh.scenario_of = &scenario_of;
+  sh.progress = &progress;
+  sh.stop = stop;
+  sh.out = &out;
+  sh.finished.assign(n, 0);
+  sh.step_cpu_s.assign(n, 0.0);
+  run_workers(sh, jobs);
+  keep_finished_prefix(sh, out);
   return out;
 }
 
