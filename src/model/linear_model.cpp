@@ -1,7 +1,5 @@
 #include "formation/model/linear_model.hpp"
 
-#include <cmath>
-
 namespace formation {
 
 LinearModel local_model(const Eigen::Vector2d& point_m, double leader_speed_mps, double dt_s) {
@@ -27,31 +25,19 @@ Eigen::Vector2d local_model_position_step(const RelativeState& s, const Eigen::V
 LinearModel linearize_relative_kinematics(const RelativeState& s0, double speed_mps,
                                           double turn_rate_rps, double leader_speed_mps,
                                           double dt_s) {
-  const double x0 = s0(0), y0 = s0(1), psi0 = s0(2);
-  const double w0 = turn_rate_rps;
-  const double vl_sin = leader_speed_mps * std::sin(psi0);
-  const double vl_cos = leader_speed_mps * std::cos(psi0);
-
+  // f and its Jacobians from relative_rate() (omega_l = 0, (14)): A = I + dt A_c, B = dt B_c.
+  const RelativeRateJacobian jac =
+      relative_rate_jacobian(s0, speed_mps, turn_rate_rps, leader_speed_mps);
   LinearModel m;
-  // A = I + dt A_c, A_c = df/ds.
-  m.A << 1.0, dt_s * w0, dt_s * vl_sin,  // x' = v_w - v_l cos(psi) + omega_w y
-      -dt_s * w0, 1.0, dt_s * vl_cos,    // y' = v_l sin(psi) - omega_w x
-      0.0, 0.0, 1.0;                     // psi' = omega_w (omega_l = 0, (14))
-  // B = dt B_c, B_c = df/du. The same products as local_model (dt times each entry).
-  m.B << dt_s * 1.0, dt_s * y0,
-      0.0, dt_s * -x0,
-      0.0, dt_s * 1.0;
-  // c = dt (f(s0, u0) - A_c s0 - B_c u0), with the terms cancelled by hand (no round-off from
-  // subtracting v_w and the bilinear omega_w y, omega_w x twice):
-  //   x: v0 - v_l cos + w0 y0 - (w0 y0 + v_l sin psi0) - (v0 + y0 w0)
-  //        = -v_l cos - v_l psi0 sin - w0 y0
-  //   y: v_l sin - w0 x0 - (-w0 x0 + v_l cos psi0) - (-x0 w0) = v_l sin - v_l psi0 cos + w0 x0
-  //   psi: w0 - w0 = 0.
-  // speed_mps drops out: f is affine in v_w.
-  (void)speed_mps;
-  m.c << dt_s * (-vl_cos - psi0 * vl_sin - w0 * y0),
-      dt_s * (vl_sin - psi0 * vl_cos + w0 * x0),
-      0.0;
+  m.A = Eigen::Matrix3d::Identity() + dt_s * jac.d_state;
+  m.B = dt_s * jac.d_input;
+  // c = dt (f(s0, u0) - A_c s0 - B_c u0) = dt (f(s0, 0) - A_c s0): f is affine in u with
+  // df/du = B_c, so the input terms cancel exactly (none is computed). A_c s0 is subtracted
+  // column by column, psi first (its v_l sin, v_l cos terms are the largest).
+  const Eigen::Vector3d f_at_zero_input = relative_rate(s0, 0.0, 0.0, leader_speed_mps, 0.0);
+  const Eigen::Vector3d c = f_at_zero_input - jac.d_state.col(2) * s0(2) -
+                            jac.d_state.col(1) * s0(1) - jac.d_state.col(0) * s0(0);
+  m.c = dt_s * c;
   return m;
 }
 

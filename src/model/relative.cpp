@@ -37,4 +37,20 @@ Eigen::Vector3d relative_rate(const RelativeState& s, double follower_speed_mps,
           follower_turn_rate_rps - leader_turn_rate_rps};
 }
 
+RelativeRateJacobian relative_rate_jacobian(const RelativeState& s, double follower_speed_mps,
+                                            double follower_turn_rate_rps,
+                                            double leader_speed_mps) {
+  (void)follower_speed_mps;  // f is affine in v_w
+  const double x = s(0), y = s(1), psi = s(2);
+  const double w = follower_turn_rate_rps;
+  RelativeRateJacobian j;
+  j.d_state << 0.0, w, leader_speed_mps * std::sin(psi),
+      -w, 0.0, leader_speed_mps * std::cos(psi),
+      0.0, 0.0, 0.0;
+  j.d_input << 1.0, y,
+      0.0, -x,
+      0.0, 1.0;
+  return j;
+}
+
 }  // namespace formation

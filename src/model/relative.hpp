@@ -29,4 +29,16 @@ Eigen::Vector3d relative_rate(const RelativeState& s, double follower_speed_mps,
                               double follower_turn_rate_rps, double leader_speed_mps,
                               double leader_turn_rate_rps);
 
+/// The Jacobians of relative_rate() (its omega_l enters only psi' and no derivative):
+///   d f / d s = [[0, omega_w, v_l sin(psi)], [-omega_w, 0, v_l cos(psi)], [0, 0, 0]],
+///   d f / d (v_w, omega_w) = [[1, y], [0, -x], [0, 1]].
+/// f is affine in (v_w, omega_w). The follower's speed does not enter; it names the point.
+struct RelativeRateJacobian {
+  Eigen::Matrix3d d_state;
+  Eigen::Matrix<double, 3, 2> d_input;
+};
+RelativeRateJacobian relative_rate_jacobian(const RelativeState& s, double follower_speed_mps,
+                                            double follower_turn_rate_rps,
+                                            double leader_speed_mps);
+
 }  // namespace formation

@@ -11,10 +11,19 @@ namespace formation {
 
 void CondensedQp::setup(int horizon) {
   horizon_ = horizon;
-  gamma_.setZero(2 * horizon, 2 * horizon);
+  generic_prediction_.resize(horizon, horizon);
+  generic_.setup(horizon);
   free_.setZero(2 * horizon);
   free_outputs_.setZero(2 * horizon);
   points_m_.setZero(2, horizon);
+}
+
+void CondensedQp::remember_problem(const PredictionProblem& p) {
+  dt_s_ = p.dt_s;
+  leader_speed_mps_ = p.leader_speed_mps;
+  initial_state_ = p.initial_state;
+  correction_m_ = p.correction_m;
+  points_m_ = p.linearization_points_m;  // same size: no allocation
 }
 
 // Outputs with u = 0: A^i s_0 + sum A^q c = (x_0 - i v_l dt, y_0 + i a psi_0), plus e(k); and f,
@@ -24,9 +33,8 @@ void CondensedQp::fill_free_response(const PredictionProblem& p) {
   const double dt = p.dt_s;
   const double a = p.leader_speed_mps * dt;
   const RelativeState& s0 = p.initial_state;
-  dt_s_ = dt;
+  remember_problem(p);
   a_ = a;
-  points_m_ = p.linearization_points_m;  // same size: no allocation
   for (int i = 1; i <= n; ++i) {
     const int rx = 2 * (i - 1), ry = rx + 1;
     free_outputs_(rx) = s0(0) - i * p.leader_speed_mps * dt + p.correction_m.x();
@@ -105,41 +113,28 @@ void CondensedQp::build(const PredictionProblem& p, const MpcSettings& mpc,
 
 void CondensedQp::build_dense(const PredictionProblem& p, const MpcSettings& mpc,
                               const LimitsSettings& limits, qp::QpProblem& qp) {
-  fill_free_response(p);  // also dt_s_ and a_ = v_l dt
-  const Eigen::Matrix2Xd& pts = p.linearization_points_m;
-  // Output rows of A^q B(p_m): x: dt [1, y^m];  y: dt [0, -x^m + q a].
-  for (int i = 1; i <= horizon_; ++i) {  // output y_hat_i, rows 2(i-1) (x) and 2(i-1)+1 (y)
-    const int rx = 2 * (i - 1), ry = rx + 1;
-    for (int m = 0; m < horizon_; ++m) {
-      const int cv = 2 * m, cw = cv + 1;
-      if (m < i) {
-        const int q = i - 1 - m;  // powers of A between transition m and output i
-        gamma_(rx, cv) = dt_s_;
-        gamma_(rx, cw) = dt_s_ * pts(1, m);
-        gamma_(ry, cv) = 0.0;
-        gamma_(ry, cw) = dt_s_ * (-pts(0, m) + q * a_);
-      } else {
-        gamma_(rx, cv) = gamma_(rx, cw) = gamma_(ry, cv) = gamma_(ry, cw) = 0.0;
-      }
-    }
+  remember_problem(p);
+  AffinePrediction& g = generic_prediction_;
+  g.initial_state = p.initial_state;
+  g.correction_m = p.correction_m;
+  g.dt_s = p.dt_s;
+  g.previous_speed_mps = p.previous_speed_mps;
+  g.reference_m = p.reference_m;  // same size: no allocation
+  for (int m = 0; m < horizon_; ++m) {
+    g.models[static_cast<std::size_t>(m)] =
+        local_model(p.linearization_points_m.col(m), p.leader_speed_mps, p.dt_s);  // (27)-(31)
   }
-  qp.H.noalias() = 2.0 * gamma_.transpose() * gamma_;
-  qp.g.noalias() = 2.0 * gamma_.transpose() * free_;
-  fill_bounds_rows_constant(p, mpc, limits, qp);
+  generic_.build(g, mpc, limits, qp);
+  constant_ = generic_.constant_term();
 }
 
 void CondensedQp::predict_outputs(const Eigen::VectorXd& u, Eigen::Matrix2Xd& outputs) const {
-  // y_hat_i = free output + sum_{m < i} dt [v_m + y^m w_m ;  (-x^m + (i-1-m) a) w_m].
   outputs.resize(2, horizon_);
-  for (int i = 1; i <= horizon_; ++i) {
-    double x = free_outputs_(2 * (i - 1)), y = free_outputs_(2 * (i - 1) + 1);
-    for (int m = 0; m < i; ++m) {
-      const double v = u(2 * m), w = u(2 * m + 1);
-      x += dt_s_ * (v + points_m_(1, m) * w);
-      y += dt_s_ * (-points_m_(0, m) + (i - 1 - m) * a_) * w;
-    }
-    outputs(0, i - 1) = x;
-    outputs(1, i - 1) = y;
+  RelativeState s = initial_state_;
+  for (int m = 0; m < horizon_; ++m) {
+    const LinearModel model = local_model(points_m_.col(m), leader_speed_mps_, dt_s_);
+    s = model.A * s + model.B * u.segment<2>(2 * m) + model.c;
+    outputs.col(m) = s.head<2>() + correction_m_;  // (38)
   }
 }
 

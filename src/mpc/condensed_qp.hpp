@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "formation/model/relative.hpp"
+#include "formation/mpc/affine_condensed_qp.hpp"
 #include "formation/mpc/mpc_settings.hpp"
 #include "formation/qp/qp_problem.hpp"
 
@@ -36,22 +37,28 @@ class CondensedQp {
   int horizon() const { return horizon_; }
 
   /// Fills `qp` (already sized by setup's dimensions) for one step. Allocation-free.
-  /// O(N^2): H and g in closed form from the structure A = I + a E_23 (see the .cpp).
+  /// The tested specialisation (docs/model.md, Equation to code): O(N^2), H and g in closed form
+  /// from local_model()'s structure A = I + a E_23 (see the .cpp), equal to build_dense's to
+  /// round-off (tests/qp/condensing_structure_test.cpp).
   void build(const PredictionProblem& problem, const MpcSettings& mpc,
              const LimitsSettings& limits, qp::QpProblem& qp);
 
-  /// The same QP by the generic dense products H = 2 (Gamma'Gamma + R), g = 2 Gamma' f
-  /// (O(N^3)); kept as the second method for tests and the benchmark. Allocation-free.
+  /// The same QP built generically from local_model() of each transition by AMPC's condensing
+  /// of affine models (AffineCondensedQp, O(N^3)); the reference for build() in tests and the
+  /// benchmark. Allocation-free.
   void build_dense(const PredictionProblem& problem, const MpcSettings& mpc,
                    const LimitsSettings& limits, qp::QpProblem& qp);
 
   /// J of (39) = qp objective + constant_term() for the last build.
   double constant_term() const { return constant_; }
 
-  /// Predicted corrected outputs y_hat_i (2 x N) for a plan u, from the last build.
+  /// Predicted corrected outputs y_hat_i (2 x N) for a plan u, from the last build's problem:
+  /// local_model() of each transition stepped from s_0, plus e(k) (38).
   void predict_outputs(const Eigen::VectorXd& u, Eigen::Matrix2Xd& outputs) const;
 
  private:
+  /// What predict_outputs needs of the last build's problem.
+  void remember_problem(const PredictionProblem& problem);
   void fill_free_response(const PredictionProblem& problem);
   void fill_bounds_rows_constant(const PredictionProblem& problem, const MpcSettings& mpc,
                                  const LimitsSettings& limits, qp::QpProblem& qp);
@@ -59,8 +66,12 @@ class CondensedQp {
   int horizon_ = 0;
   double dt_s_ = 0.0;
   double a_ = 0.0;                 // v_l dt of the last build
+  double leader_speed_mps_ = 0.0;  // of the last build
+  RelativeState initial_state_ = RelativeState::Zero();   // of the last build
+  Eigen::Vector2d correction_m_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2Xd points_m_;      // 2 x N: linearization points of the last build
-  Eigen::MatrixXd gamma_;     // 2N x 2N: outputs (x_1, y_1, ..., x_N, y_N) from inputs
+  AffinePrediction generic_prediction_;  // build_dense: local_model() per transition
+  AffineCondensedQp generic_;
   Eigen::VectorXd free_;      // 2N: outputs with u = 0, minus the reference (f)
   Eigen::VectorXd free_outputs_;  // 2N: outputs with u = 0 (y_hat without the input's effect)
   double constant_ = 0.0;

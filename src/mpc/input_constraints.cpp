@@ -37,4 +37,19 @@ void fill_speed_step_rows(int horizon, const LimitsSettings& limits, Eigen::Ref<
   }
 }
 
+void clip_forward_onto_limits(double previous_speed_mps, double speed_step_mps,
+                              const Eigen::Ref<const Eigen::VectorXd>& lb,
+                              const Eigen::Ref<const Eigen::VectorXd>& ub,
+                              Eigen::Ref<Eigen::VectorXd> u) {
+  const Eigen::Index n = u.size() / 2;
+  double v_before = previous_speed_mps;  // v_{m-1}, clipped
+  for (Eigen::Index m = 0; m < n; ++m) {
+    const double lo = std::max(lb(2 * m), v_before - speed_step_mps);
+    const double hi = std::min(ub(2 * m), v_before + speed_step_mps);
+    u(2 * m) = std::clamp(u(2 * m), lo, std::max(lo, hi));
+    u(2 * m + 1) = std::clamp(u(2 * m + 1), lb(2 * m + 1), ub(2 * m + 1));
+    v_before = u(2 * m);
+  }
+}
+
 }  // namespace formation

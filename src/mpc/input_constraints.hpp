@@ -36,4 +36,13 @@ inline int speed_step_later(int row) { return 2 * (row + 1); }
 void fill_speed_step_rows(int horizon, const LimitsSettings& limits, Eigen::Ref<Eigen::MatrixXd> C,
                           Eigen::Ref<Eigen::VectorXd> cl, Eigen::Ref<Eigen::VectorXd> cu);
 
+/// The forward clip onto (40): speed after speed, v_m into [lb, ub] and within speed_step_mps of
+/// the clipped v_{m-1} (v_{-1} = previous_speed_mps), at the interval's lower end when it is
+/// empty; omega_m into [lb, ub]. u, lb, ub: 2 horizon entries (lb, ub from fill_input_box).
+/// A feasible start for NMPC and the stage-structured QP. Allocation-free.
+void clip_forward_onto_limits(double previous_speed_mps, double speed_step_mps,
+                              const Eigen::Ref<const Eigen::VectorXd>& lb,
+                              const Eigen::Ref<const Eigen::VectorXd>& ub,
+                              Eigen::Ref<Eigen::VectorXd> u);
+
 }  // namespace formation

@@ -146,15 +146,8 @@ void NmpcController::warm_start_point(int steps_ahead) {
       start_u_(2 * m + 1) = memory_.previous_turn_rate_rps;
     }
   }
-  const double dv = config_.limits.speed_step_mps;
-  double v_before = memory_.previous_speed_mps;
-  for (int m = 0; m < n; ++m) {
-    const double lo = std::max(lb_(2 * m), v_before - dv);
-    const double hi = std::min(ub_(2 * m), v_before + dv);
-    start_u_(2 * m) = std::clamp(start_u_(2 * m), lo, std::max(lo, hi));
-    start_u_(2 * m + 1) = std::clamp(start_u_(2 * m + 1), lb_(2 * m + 1), ub_(2 * m + 1));
-    v_before = start_u_(2 * m);
-  }
+  clip_forward_onto_limits(memory_.previous_speed_mps, config_.limits.speed_step_mps, lb_, ub_,
+                           start_u_);  // (40)
 }
 
 bool NmpcController::feasible(const Eigen::VectorXd& u, double tol) const {

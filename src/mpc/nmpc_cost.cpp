@@ -49,7 +49,7 @@ double NmpcCost::evaluate(const double* u, double* gradient) {
   Eigen::Vector3d adjoint = Eigen::Vector3d::Zero();
   for (int i = horizon_; i >= 1; --i) {
     // adjoint = dJ/ds_i (through s_i and every later state).
-    adjoint.head<2>() += 2.0 * (outputs_m_.col(i - 1) - p.reference_m.col(i - 1));
+    adjoint.head<2>() += tracking_gradient(outputs_m_.col(i - 1), p.reference_m.col(i - 1));
     const Eigen::Vector2d du =
         d_input_.block<3, 2>(0, 2 * (i - 1)).transpose() * adjoint;
     gradient[2 * (i - 1)] =
@@ -75,6 +75,8 @@ double NmpcCost::evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* gradient) {
 // j >= m+1: propagate S = B_{m+1} forward through the A's, summing the squared xy parts.
 void NmpcCost::gauss_newton_diagonal(const double* u, double* diagonal) {
   forward(u);
+  const InputPenaltyQuadratic input = input_penalty_quadratic(
+      problem_.previous_speed_mps, problem_.lambda_speed, problem_.lambda_turn);
   for (int m = 0; m < horizon_; ++m) {
     RelativeStepInputJacobian s = d_input_.block<3, 2>(0, 2 * m);
     double gv = 0.0, gw = 0.0;
@@ -86,9 +88,10 @@ void NmpcCost::gauss_newton_diagonal(const double* u, double* diagonal) {
         s = next;
       }
     }
-    // 2 (G'G + diag(lambda)): the input terms' curvature as in add_input_penalty (tracking_cost).
-    diagonal[2 * m] = 2.0 * (gv + problem_.lambda_speed);
-    diagonal[2 * m + 1] = 2.0 * (gw + problem_.lambda_turn);
+    // 2 G'G + the input terms' curvature (mpc/tracking_cost.hpp); equal to 2 (G'G + lambda)
+    // exactly (scaling by 2 commutes with rounding).
+    diagonal[2 * m] = kTrackingCurvature * gv + input.speed_curvature;
+    diagonal[2 * m + 1] = kTrackingCurvature * gw + input.turn_curvature;
   }
 }
 

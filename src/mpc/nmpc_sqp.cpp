@@ -10,6 +10,7 @@
 #include "formation/mpc/condensed_qp.hpp"  // shift_active_set
 #include "formation/mpc/input_constraints.hpp"
 #include "formation/mpc/structured_step.hpp"  // uses_structured_qp
+#include "formation/mpc/tracking_cost.hpp"
 
 namespace formation {
 
@@ -71,8 +72,8 @@ void NmpcSqp::condense(const NmpcCost& cost) {
   const NmpcProblem& p = cost.problem();
   const Eigen::Matrix3Xd& a = cost.state_jacobians();  // block m: A_m
   const Eigen::Matrix3Xd& b = cost.input_jacobians();  // block m: B_m
-  // 2 W (the factor of H = 2 Gamma'Gamma folded in): 2 W_{N-1} = 2 P'P.
-  Eigen::Matrix2d w11 = 2.0 * Eigen::Matrix2d::Identity();
+  // 2 W (the tracking term's curvature 2 of H = 2 Gamma'Gamma folded in): 2 W_{N-1} = 2 P'P.
+  Eigen::Matrix2d w11 = kTrackingCurvature * Eigen::Matrix2d::Identity();
   Eigen::Vector2d w = Eigen::Vector2d::Zero();
   double omega_w = 0.0;
   for (int l = n - 1;; --l) {  // weighted_input_ block l = 2 W_l B_l
@@ -92,9 +93,11 @@ void NmpcSqp::condense(const NmpcCost& cost) {
     w = r.transpose() * (w11_a + w);
     const Eigen::Matrix2d w11_r = w11 * r;
     w11.noalias() = r.transpose() * w11_r;
-    w11(0, 0) += 2.0;
-    w11(1, 1) += 2.0;
+    w11(0, 0) += kTrackingCurvature;
+    w11(1, 1) += kTrackingCurvature;
   }
+  const InputPenaltyQuadratic input =
+      input_penalty_quadratic(p.previous_speed_mps, p.lambda_speed, p.lambda_turn);
   qp_.g = gradient_;
   for (int m = 0; m < n; ++m) {
     Eigen::Matrix2d x = b.block<2, 2>(0, 2 * m);  // the xy rows of S_lm, from l = m
@@ -104,8 +107,8 @@ void NmpcSqp::condense(const NmpcCost& cost) {
       h.row(1) += beta * weighted_input_.block<1, 2>(2, 2 * l);  // 2 (Gamma'Gamma)(m, l)
       if (l == m) {
         h(1, 0) = h(0, 1);  // the diagonal block, symmetric to round-off: made exactly so
-        h(0, 0) += 2.0 * p.lambda_speed;  // the input terms of (39)
-        h(1, 1) += 2.0 * p.lambda_turn;
+        h(0, 0) += input.speed_curvature;  // the input terms of (39)
+        h(1, 1) += input.turn_curvature;
       }
       qp_.H.block<2, 2>(2 * m, 2 * l) = h;
       qp_.g.segment<2>(2 * m).noalias() -= h * u_.segment<2>(2 * l);
@@ -179,10 +182,8 @@ void NmpcSqp::remember_active_set(const MpcSettings& mpc) {
   }
 }
 
-qp::QpStatus NmpcSqp::solve(NmpcCost& cost, const MpcSettings& mpc, const LimitsSettings& limits,
-                            const Eigen::VectorXd& start, bool one_iteration, int max_iterations,
-                            double max_time_s) {
-  const auto t0 = std::chrono::steady_clock::now();
+void NmpcSqp::begin_solve(NmpcCost& cost, const LimitsSettings& limits,
+                          const Eigen::VectorXd& start) {
   iterations_ = 0;
   qp_iterations_ = 0;
   step_measure_ = std::numeric_limits<double>::quiet_NaN();
@@ -192,90 +193,59 @@ qp::QpStatus NmpcSqp::solve(NmpcCost& cost, const MpcSettings& mpc, const Limits
     fill_input_box(horizon_, cost.problem().previous_speed_mps, limits, qp_.lb, qp_.ub);
     fill_speed_step_rows(horizon_, limits, qp_.C, qp_.cl, qp_.cu);
   }
-  const double tol = mpc.nmpc_tolerance;
-  const int cap = one_iteration ? 1 : max_iterations;
-  bool full_step_before = false;  // the last iteration took alpha = 1
-  qp::QpStatus status = qp::QpStatus::kIterationLimit;
-  while (true) {
-    if (iterations_ >= cap) {
-      status = qp::QpStatus::kIterationLimit;
-      break;
-    }
-    ++iterations_;
-    const qp::QpStatus qp_status = solve_subproblem(cost, mpc, limits);
-    if (!qp::is_optimal(qp_status) || !u_qp_.allFinite()) {
-      status = qp::is_optimal(qp_status) ? qp::QpStatus::kNumericalError : qp_status;
-      break;
-    }
-    remember_active_set(mpc);
-    step_ = u_qp_ - u_;
-    const double previous_measure = step_measure_;
-    step_measure_ = (step_.array().abs() / (1.0 + u_.array().abs())).maxCoeff();
-    const bool small = step_measure_ <= tol;
-    // Within kStallFactor tol the QP's own precision shows: J may not confirm the step.
-    const bool near = step_measure_ <= kStallFactor * tol;
+}
 
-    if (one_iteration) {  // rti: the full step
-      u_ = u_qp_;
-      cost_value_ = cost.evaluate(u_.data(), nullptr);
-      status = qp::QpStatus::kOptimal;
-      break;
+NmpcSqp::LineSearch NmpcSqp::line_search(NmpcCost& cost, bool full_step_only) {
+  // Armijo backtracking on J (39) along the Gauss-Newton step (only the full step when the step
+  // is already within the tolerance).
+  const double slope = gradient_.dot(step_);
+  // J's round-off: near the optimum the model decrease of a Gauss-Newton step falls below it,
+  // and the step (still accurate) is taken.
+  const double noise = kCostRoundoff * (1.0 + std::abs(cost_value_));
+  LineSearch result;
+  for (int h = 0; h <= (full_step_only ? 0 : kMaxHalvings); ++h) {
+    trial_ = u_ + result.alpha * step_;
+    const double trial_cost = cost.evaluate(trial_.data(), trial_gradient_.data());
+    if (trial_cost <= cost_value_ + kArmijo * result.alpha * slope + noise) {
+      u_.swap(trial_);
+      gradient_.swap(trial_gradient_);
+      cost_value_ = trial_cost;
+      result.accepted = true;
+      return result;
     }
-
-    // Armijo backtracking on J (39) along the Gauss-Newton step (only the full step when the
-    // step is already within the tolerance).
-    const double slope = gradient_.dot(step_);
-    // J's round-off: near the optimum the model decrease of a Gauss-Newton step falls below it,
-    // and the step (still accurate) is taken.
-    const double noise = kCostRoundoff * (1.0 + std::abs(cost_value_));
-    double alpha = 1.0;
-    bool accepted = false;
-    for (int h = 0; h <= (small ? 0 : kMaxHalvings); ++h) {
-      trial_ = u_ + alpha * step_;
-      const double trial_cost = cost.evaluate(trial_.data(), trial_gradient_.data());
-      if (trial_cost <= cost_value_ + kArmijo * alpha * slope + noise) {
-        u_.swap(trial_);
-        gradient_.swap(trial_gradient_);
-        cost_value_ = trial_cost;
-        accepted = true;
-        break;
-      }
-      alpha *= 0.5;
-    }
-    if (small) {  // converged, with the step taken when J allows it
-      status = qp::QpStatus::kOptimal;
-      break;
-    }
-    if (!accepted) {
-      // No decrease along d: at the optimum to the QP's precision when d is near the tolerance.
-      status = near ? qp::QpStatus::kOptimal : qp::QpStatus::kRoundoffLimited;
-      break;
-    }
-    // Near the tolerance and J no longer takes the full step, or the step stopped contracting:
-    // the QP's precision floor.
-    if (near && (alpha < 1.0 || (full_step_before && step_measure_ > 0.5 * previous_measure))) {
-      status = qp::QpStatus::kOptimal;
-      break;
-    }
-    // Contraction: after two full steps in a row, rho = |d_j| / |d_{j-1}| estimates the rate of
-    // the (linearly convergent) Gauss-Newton iteration, and the distance from u^{j+1} to its
-    // fixed point is about the geometric tail rho / (1 - rho) |d_j|: within tol, the next QP
-    // would only confirm it.
-    if (alpha == 1.0 && full_step_before) {
-      const double rho = step_measure_ / previous_measure;
-      if (rho <= kMaxContraction && rho * step_measure_ <= (1.0 - rho) * tol) {
-        status = qp::QpStatus::kOptimal;
-        break;
-      }
-    }
-    full_step_before = alpha == 1.0;
-    if (max_time_s > 0.0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
-            max_time_s) {
-      status = qp::QpStatus::kTimeLimit;
-      break;
-    }
+    result.alpha *= 0.5;
   }
+  return result;
+}
+
+bool NmpcSqp::converged(const LineSearch& search, double tol, double previous_measure,
+                        bool full_step_before, qp::QpStatus& status) const {
+  const bool small = step_measure_ <= tol;
+  // Within kStallFactor tol the QP's own precision shows: J may not confirm the step.
+  const bool near = step_measure_ <= kStallFactor * tol;
+  // No decrease along d (and not converged): at the optimum to the QP's precision when d is
+  // near the tolerance.
+  status = small || search.accepted || near ? qp::QpStatus::kOptimal
+                                            : qp::QpStatus::kRoundoffLimited;
+  if (small || !search.accepted) return true;  // small: converged, the step taken if J allows
+  // Near the tolerance and J no longer takes the full step, or the step stopped contracting:
+  // the QP's precision floor.
+  if (near &&
+      (search.alpha < 1.0 || (full_step_before && step_measure_ > 0.5 * previous_measure))) {
+    return true;
+  }
+  // Contraction: after two full steps in a row, rho = |d_j| / |d_{j-1}| estimates the rate of
+  // the (linearly convergent) Gauss-Newton iteration, and the distance from u^{j+1} to its fixed
+  // point is about the geometric tail rho / (1 - rho) |d_j|: within tol, the next QP would only
+  // confirm it.
+  if (search.alpha == 1.0 && full_step_before) {
+    const double rho = step_measure_ / previous_measure;
+    if (rho <= kMaxContraction && rho * step_measure_ <= (1.0 - rho) * tol) return true;
+  }
+  return false;
+}
+
+void NmpcSqp::warm_start_next_step(qp::QpStatus status, const MpcSettings& mpc) {
   // The next step's first QP: this step's last active set, shifted one sample.
   if (status == qp::QpStatus::kOptimal && mpc.warm_start && has_active_set_) {
     shift_active_set(active_set_, shifted_);
@@ -287,6 +257,46 @@ qp::QpStatus NmpcSqp::solve(NmpcCost& cost, const MpcSettings& mpc, const Limits
   } else if (status != qp::QpStatus::kOptimal) {
     clear_warm_start();
   }
+}
+
+qp::QpStatus NmpcSqp::solve(NmpcCost& cost, const MpcSettings& mpc, const LimitsSettings& limits,
+                            const Eigen::VectorXd& start, bool one_iteration, int max_iterations,
+                            double max_time_s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  begin_solve(cost, limits, start);
+  const double tol = mpc.nmpc_tolerance;
+  const int cap = one_iteration ? 1 : max_iterations;
+  bool full_step_before = false;  // the last iteration took alpha = 1
+  qp::QpStatus status = qp::QpStatus::kIterationLimit;
+  while (iterations_ < cap) {
+    ++iterations_;
+    const qp::QpStatus qp_status = solve_subproblem(cost, mpc, limits);
+    if (!qp::is_optimal(qp_status) || !u_qp_.allFinite()) {
+      status = qp::is_optimal(qp_status) ? qp::QpStatus::kNumericalError : qp_status;
+      break;
+    }
+    remember_active_set(mpc);
+    step_ = u_qp_ - u_;
+    const double previous_measure = step_measure_;
+    step_measure_ = (step_.array().abs() / (1.0 + u_.array().abs())).maxCoeff();
+    if (one_iteration) {  // rti: the full step
+      u_ = u_qp_;
+      cost_value_ = cost.evaluate(u_.data(), nullptr);
+      status = qp::QpStatus::kOptimal;
+      break;
+    }
+    const LineSearch search = line_search(cost, step_measure_ <= tol);
+    if (converged(search, tol, previous_measure, full_step_before, status)) break;  // status set
+    full_step_before = search.alpha == 1.0;
+    if (max_time_s > 0.0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
+            max_time_s) {
+      status = qp::QpStatus::kTimeLimit;
+      break;
+    }
+    status = qp::QpStatus::kIterationLimit;  // if the cap ends the loop
+  }
+  warm_start_next_step(status, mpc);
   return status;
 }
 

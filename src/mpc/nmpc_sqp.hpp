@@ -109,6 +109,20 @@ class NmpcSqp {
   void condense(const NmpcCost& cost);
   void remember_active_set(const MpcSettings& mpc);
 
+  struct LineSearch {
+    double alpha = 1.0;
+    bool accepted = false;
+  };
+  /// Counters reset, u_ = start with J and its gradient, the bounds and rows of (40).
+  void begin_solve(NmpcCost& cost, const LimitsSettings& limits, const Eigen::VectorXd& start);
+  /// Armijo backtracking on J along step_ from u_ (u_, gradient_, cost_value_ move on success).
+  LineSearch line_search(NmpcCost& cost, bool full_step_only);
+  /// The stop rules of the header after a line search; status then set (optimal or roundoff).
+  bool converged(const LineSearch& search, double tol, double previous_measure,
+                 bool full_step_before, qp::QpStatus& status) const;
+  /// The next step's first QP from this step's last active set, or a cold start on failure.
+  void warm_start_next_step(qp::QpStatus status, const MpcSettings& mpc);
+
   int horizon_ = 0;
   bool structured_ = false;
   // Condensed path.

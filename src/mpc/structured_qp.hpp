@@ -76,11 +76,49 @@ class StructuredQp {
   using Mat42 = Eigen::Matrix<double, 4, 2>;
   using Mat24 = Eigen::Matrix<double, 2, 4>;
 
+  /// Stage s's quadratic in (z, u) with the cost-to-go of s+1 (the Riccati recursion).
+  struct StageQuadratic {
+    Mat4 Hzz;
+    Mat24 Huz;
+    Eigen::Matrix2d Huu;
+    Vec4 hz;
+    Eigen::Vector2d hu;
+  };
+  enum class Round { kOptimal, kContinue, kNumericalError };
+
   const LinearModel& model(const StageProblem& p, int m) const {
     return p.models.size() == 1 ? p.models[0] : p.models[static_cast<std::size_t>(m)];
   }
   /// The equality-constrained subproblem of the working set: u_eqp_ by the Riccati recursion.
   bool solve_working_set(const StageProblem& p, const MpcSettings& mpc);
+  /// v_kind_ and v_value_ from the working set's chains of speeds.
+  void set_stage_form();
+  void stage_quadratic(const StageProblem& p, const MpcSettings& mpc, int s,
+                       StageQuadratic& q) const;
+  /// Stage s's rows M u + Nm z + nv = 0 (stationarity of a free input or its constraint).
+  void stage_working_rows(int s, const StageQuadratic& q, Eigen::Matrix2d& M, Mat24& Nm,
+                          Eigen::Vector2d& nv) const;
+  /// L_s, l_s and the cost-to-go P_s, p_s; false on a singular stage system.
+  bool riccati_stage(int s, const StageQuadratic& q);
+  /// The largest violation of (40) by u.
+  double violation(const Eigen::VectorXd& u) const;
+  /// The constraints deciding u's projection onto (40) join the working set.
+  void add_violated(const Eigen::VectorXd& u);
+  /// Drops every wrong-signed working constraint; how many.
+  int drop_wrong_signed();
+  /// Drops the most wrong-signed working constraint; false when none is (KKT).
+  bool drop_most_wrong_signed();
+  /// Moves u_ along step_ to the first blocking constraint, which joins; false when none blocks.
+  bool step_to_blocking_constraint(double step_norm);
+  /// One primal-dual round of the start on the working set.
+  Round primal_dual_round(const StageProblem& p, const MpcSettings& mpc, bool& have_feasible);
+  /// The start's rounds; optimal when they reached the optimum, else the primal method's start.
+  qp::QpStatus start_rounds(const StageProblem& p, const MpcSettings& mpc, int max_iterations,
+                            bool& optimal, bool& have_eqp);
+  /// The primal active-set method from the feasible u_.
+  qp::QpStatus primal_method(const StageProblem& p, const MpcSettings& mpc, int max_iterations,
+                             bool have_eqp);
+  qp::QpStatus fail(qp::QpStatus status);
   /// Gradient of J at u (2N) by the adjoint of the prediction, into grad_.
   void gradient(const StageProblem& p, const MpcSettings& mpc, const Eigen::VectorXd& u);
   /// Multipliers of the working set from grad_ (condensed convention) into solution_.
@@ -113,6 +151,7 @@ class StructuredQp {
   qp::QpSolution solution_;
   qp::QpActiveSet guess_;
   bool has_guess_ = false;
+  int iterations_ = 0;  // subproblems of the current solve
 };
 
 }  // namespace formation

@@ -29,6 +29,26 @@ inline double input_penalty(double speed_mps, double turn_rate_rps, double previ
   return lambda_speed * dv * dv + lambda_turn * turn_rate_rps * turn_rate_rps;
 }
 
+/// d tracking_term / d y_hat_i = 2 (y_hat_i - r_i); its Hessian is kTrackingCurvature I.
+inline Eigen::Vector2d tracking_gradient(const Eigen::Vector2d& output_m,
+                                         const Eigen::Vector2d& reference_m) {
+  return 2.0 * (output_m - reference_m);
+}
+inline constexpr double kTrackingCurvature = 2.0;
+
+/// The input terms of one move as 0.5 u'diag(speed_curvature, turn_curvature) u
+/// + speed_linear v + lambda_speed v_prev^2: the curvatures 2 lambda and the linear -2 lambda_speed
+/// v_prev of (39) (the quadratic forms of the condensings and the Riccati stages).
+struct InputPenaltyQuadratic {
+  double speed_curvature = 0.0;
+  double turn_curvature = 0.0;
+  double speed_linear = 0.0;
+};
+inline InputPenaltyQuadratic input_penalty_quadratic(double previous_speed_mps,
+                                                     double lambda_speed, double lambda_turn) {
+  return {2.0 * lambda_speed, 2.0 * lambda_turn, -(2.0 * lambda_speed * previous_speed_mps)};
+}
+
 /// d input_penalty / d v_m and d / d omega_m.
 inline double input_penalty_speed_gradient(double speed_mps, double previous_speed_mps,
                                            double lambda_speed) {

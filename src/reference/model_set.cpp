@@ -32,9 +32,35 @@ ModelSet::ModelSet(const ExponentialReference& reference, int axis, double dt_s,
 }
 
 double ModelSet::tangent_error(int j, double t_s) const {
+  return tangent_error(j, t_s, reference_.position(t_s)(axis_));
+}
+
+double ModelSet::tangent_error(int j, double t_s, double reference_axis_m) const {
   const CharacteristicPoint& p = points_[j];
   const double tangent = p.axis_value_m + p.axis_rate_mps * (t_s - p.time_s);  // (22), (24)
-  return reference_.position(t_s)(axis_) - tangent;
+  return reference_axis_m - tangent;
+}
+
+int ModelSet::time_region(int grid_index) const {
+  // The point with the largest t_j <= tau, compared as grid indices.
+  int region = 0;
+  for (int j = 0; j < size(); ++j) {
+    if (points_[j].grid_index <= grid_index) region = j;
+  }
+  return region;
+}
+
+Eigen::Vector2d ModelSet::normalized_blend(Eigen::Ref<Eigen::VectorXd> weights, double total,
+                                           int fallback) const {
+  if (total > 0.0) {
+    weights /= total;  // (33)-(34)
+  } else {
+    weights.setZero();
+    weights(fallback) = 1.0;
+  }
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  for (int j = 0; j < size(); ++j) point += weights(j) * points_[j].position_m;
+  return point;
 }
 
 Eigen::Vector2d ModelSet::blend(int grid_index, Eigen::Ref<Eigen::VectorXd> weights) const {
@@ -42,26 +68,12 @@ Eigen::Vector2d ModelSet::blend(int grid_index, Eigen::Ref<Eigen::VectorXd> weig
   const double r_axis = reference_.position(tau_s)(axis_);
   double total = 0.0;
   for (int j = 0; j < size(); ++j) {
-    const CharacteristicPoint& p = points_[j];
-    const double e = r_axis - (p.axis_value_m + p.axis_rate_mps * (tau_s - p.time_s));
+    const double e = tangent_error(j, tau_s, r_axis);
     const double ratio = e / e_max_m_;
     weights(j) = std::abs(e) <= e_max_m_ ? std::exp(-ratio * ratio) : 0.0;  // (32)
     total += weights(j);
   }
-  if (total > 0.0) {
-    weights /= total;  // (33)-(34)
-  } else {
-    // Time-region fallback: the point with the largest t_j <= tau, compared as grid indices.
-    int region = 0;
-    for (int j = 0; j < size(); ++j) {
-      if (points_[j].grid_index <= grid_index) region = j;
-    }
-    weights.setZero();
-    weights(region) = 1.0;
-  }
-  Eigen::Vector2d point = Eigen::Vector2d::Zero();
-  for (int j = 0; j < size(); ++j) point += weights(j) * points_[j].position_m;
-  return point;
+  return normalized_blend(weights, total, total > 0.0 ? 0 : time_region(grid_index));
 }
 
 Eigen::Vector2d ModelSet::blend_by_position(const Eigen::Vector2d& position_m,
@@ -79,15 +91,7 @@ Eigen::Vector2d ModelSet::blend_by_position(const Eigen::Vector2d& position_m,
       nearest = j;
     }
   }
-  if (total > 0.0) {
-    weights /= total;
-  } else {
-    weights.setZero();
-    weights(nearest) = 1.0;
-  }
-  Eigen::Vector2d point = Eigen::Vector2d::Zero();
-  for (int j = 0; j < size(); ++j) point += weights(j) * points_[j].position_m;
-  return point;
+  return normalized_blend(weights, total, nearest);
 }
 
 }  // namespace formation

@@ -51,6 +51,15 @@ class ModelSet {
                                     Eigen::Ref<Eigen::VectorXd> weights) const;
 
  private:
+  /// E_j at t_s given the reference r(t_s) on the model axis (the one formula of the tangent error).
+  double tangent_error(int j, double t_s, double reference_axis_m) const;
+  /// The time region's point for the all-zero fallback of blend().
+  int time_region(int grid_index) const;
+  /// Normalizes weights by total (33)-(34), or puts weight 1 on `fallback` when total is 0, and
+  /// returns the blended point sum_j w_j (x^j, y^j).
+  Eigen::Vector2d normalized_blend(Eigen::Ref<Eigen::VectorXd> weights, double total,
+                                   int fallback) const;
+
   ExponentialReference reference_;
   std::vector<CharacteristicPoint> points_;
   int axis_ = 0;

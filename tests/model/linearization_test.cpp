@@ -148,5 +148,48 @@ TEST(Linearization, OneStepErrorIsSecondOrderInTheOffset) {
   }
 }
 
+TEST(RelativeRateJacobian, MatchesCentralDifferencesOfTheRate) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> pos(-150.0, 150.0), psi(-1.0, 1.0), w(-0.2, 0.2);
+  for (int trial = 0; trial < 50; ++trial) {
+    const RelativeState s(pos(rng), pos(rng), psi(rng));
+    const Eigen::Vector2d u(40.0 + psi(rng), w(rng));
+    const double vl = 38.0;
+    const RelativeRateJacobian jac = relative_rate_jacobian(s, u(0), u(1), vl);
+    for (int k = 0; k < 3; ++k) {
+      RelativeState up = s, down = s;
+      up(k) += kFdStep;
+      down(k) -= kFdStep;
+      const Eigen::Vector3d fd = (rate(up, u, vl) - rate(down, u, vl)) / (2.0 * kFdStep);
+      for (int r = 0; r < 3; ++r) EXPECT_NEAR(jac.d_state(r, k), fd(r), kFdTol) << r << k;
+    }
+    for (int k = 0; k < 2; ++k) {
+      Eigen::Vector2d up = u, down = u;
+      up(k) += kFdStep;
+      down(k) -= kFdStep;
+      const Eigen::Vector3d fd = (rate(s, up, vl) - rate(s, down, vl)) / (2.0 * kFdStep);
+      for (int r = 0; r < 3; ++r) EXPECT_NEAR(jac.d_input(r, k), fd(r), kFdTol) << r << k;
+    }
+  }
+}
+
+// The correction's one-step position (a specialisation kept for its arithmetic) against the
+// product A s + B u + c of local_model() itself.
+TEST(LocalModelPositionStep, EqualsTheLocalModelsProduct) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> pos(-150.0, 150.0), psi(-0.5, 0.5), w(-0.2, 0.2);
+  for (int trial = 0; trial < 100; ++trial) {
+    const RelativeState s(pos(rng), pos(rng), psi(rng));
+    const Eigen::Vector2d point(pos(rng), pos(rng));
+    const Eigen::Vector2d u(40.0 + psi(rng), w(rng));
+    const double vl = 35.0 + 10.0 * psi(rng), dt = 0.2;
+    const LinearModel m = local_model(point, vl, dt);
+    const Eigen::Vector3d expected = m.A * s + m.B * u + m.c;
+    const Eigen::Vector2d step = local_model_position_step(s, point, u(0), u(1), vl, dt);
+    EXPECT_NEAR(step.x(), expected.x(), kRoundoffTol * 200.0);
+    EXPECT_NEAR(step.y(), expected.y(), kRoundoffTol * 200.0);
+  }
+}
+
 }  // namespace
 }  // namespace formation

@@ -1,7 +1,7 @@
-// The structured condensing (CondensedQp::build, O(N^2) closed forms) against the generic dense
-// product Gamma'Gamma (build_dense, the second method): H and g equal to 1e-12 relative on
-// random problems; bounds, rows and the constant term identical; and predict_outputs against a
-// step-by-step simulation of the same linear model (27)-(31).
+// The structured condensing (CondensedQp::build, O(N^2) closed forms) against the generic build
+// from local_model() (build_dense, AMPC's condensing of affine models): H, g and the constant
+// term equal to 1e-12 relative on random problems; bounds and rows identical; and
+// predict_outputs against a step-by-step simulation of the same linear model (27)-(31).
 
 #include <gtest/gtest.h>
 
@@ -65,7 +65,9 @@ TEST(StructuredCondensing, EqualsDenseProduct) {
       ASSERT_EQ(qs.C, qd.C);
       ASSERT_EQ(qs.cl, qd.cl);
       ASSERT_EQ(qs.cu, qd.cu);
-      ASSERT_EQ(structured.constant_term(), dense.constant_term());
+      // The generic build steps the free response model by model (round-off of its own).
+      ASSERT_LE(std::abs(structured.constant_term() - dense.constant_term()),
+                1e-12 * std::abs(dense.constant_term()));
     }
   }
 }
