@@ -29,8 +29,8 @@ using RelativeStepInputJacobian = Eigen::Matrix<double, 3, 2>;
 RelativeState relative_step(const RelativeState& s, double follower_speed_mps,
                             double follower_turn_rate_rps, double leader_speed_mps, double h_s);
 
-/// The same map (to round-off: cos and sin of theta from theta/2) and its analytic Jacobians
-/// (exact for every omega, including 0).
+/// The same map, bit for bit (one arithmetic for both: cos and sin of theta from theta/2), and
+/// its analytic Jacobians (exact for every omega, including 0).
 RelativeState relative_step(const RelativeState& s, double follower_speed_mps,
                             double follower_turn_rate_rps, double leader_speed_mps, double h_s,
                             RelativeStepStateJacobian& d_state, RelativeStepInputJacobian& d_input);

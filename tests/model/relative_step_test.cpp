@@ -61,15 +61,16 @@ TEST(RelativeStep, MatchesBothAircraftPropagatedExactly) {
 }
 
 TEST(RelativeStep, JacobianOverloadReturnsTheSameState) {
-  // The same map to round-off (its cos and sin of theta come from theta/2): a few ulps of the
-  // position's scale.
+  // One arithmetic for both overloads (NMPC's prediction, its correction and MMPC's state
+  // schedule use the same map): equal bit for bit.
   RelativeStepStateJacobian a;
   RelativeStepInputJacobian b;
   for (double omega : {0.0, 1e-9, 0.07, -1.3, 3.0, -15.0}) {
     const RelativeState s(-61.0, 28.0, 0.3);
     const RelativeState plain = relative_step(s, 41.0, omega, 39.0, 0.2);
     const RelativeState with_jacobians = relative_step(s, 41.0, omega, 39.0, 0.2, a, b);
-    EXPECT_LE((plain - with_jacobians).cwiseAbs().maxCoeff(), 1e-13) << "w " << omega;
+    EXPECT_EQ(plain(0), with_jacobians(0)) << "w " << omega;
+    EXPECT_EQ(plain(1), with_jacobians(1)) << "w " << omega;
     EXPECT_EQ(plain(2), with_jacobians(2)) << "w " << omega;
   }
 }
