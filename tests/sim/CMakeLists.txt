@@ -3,7 +3,7 @@ formation_add_test(test_sim
   SOURCES leader_program_test.cpp metrics_test.cpp closed_loop_test.cpp formation_test.cpp
           record_reuse_test.cpp rank_select_test.cpp result_datasets_test.cpp run_budget_test.cpp
   LIBS formation::sim formation::scenario_io)
-# The leader-state estimator (library pieces; fixtures by make_kalman_fixtures.py).
+# The leader-state estimator and the datalink (library pieces; fixtures by make_kalman_fixtures.py).
 formation_add_test(test_leader_link
-  SOURCES leader_estimator_test.cpp
+  SOURCES leader_estimator_test.cpp datalink_test.cpp link_no_allocation_test.cpp
   LIBS formation::sim)

@@ -1,0 +1,107 @@
+#pragma once
+// The leader-to-follower datalink (docs/model.md, Datalink): a delay of whole samples and packet
+// losses in bursts from a two-state Gilbert-Elliott chain; per step it says whether a packet
+// arrived and how old the state the follower holds is, and what the follower makes of it (the
+// last received state held, or flown forward). Library piece: not yet wired into the closed loop
+// or the scenario file.
+//
+// Its draws come from its own std::mt19937_64, seeded with datalink_seed(run seed): apart from
+// the sensor noise (seeded with the run seed) and the Monte Carlo variation (variation_seed), so
+// a run without a datalink draws exactly what it draws today. step() does not allocate (the
+// delay line is a ring buffer sized at construction).
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "formation/model/settings_error.hpp"
+#include "formation/sim/leader_broadcast.hpp"
+
+namespace formation {
+
+/// What the follower makes of a lost or late sample.
+enum class OnLoss { kHold, kPredict };
+
+inline const char* to_string(OnLoss on_loss) {
+  return on_loss == OnLoss::kPredict ? "predict" : "hold";
+}
+
+struct DatalinkSettings {
+  static constexpr NumberRange kDelayRange = kNonNegative;             // and a multiple of dt
+  static constexpr NumberRange kLossProbabilityRange{0.0, 1.0, false, true};  // [0, 1)
+  static constexpr NumberRange kMeanBurstLengthRange = at_least(1.0);  // samples
+  static constexpr double kMaxDelaySamples = 1e5;
+  static constexpr double kStepTolerance = 1e-9;  // as the scenario's duration / dt
+
+  double delay_s = 0.0;            // a multiple of dt, at most kMaxDelaySamples samples
+  double loss_probability = 0.0;   // stationary fraction of packets lost, in [0, 1)
+  double mean_burst_length = 1.0;  // mean run of consecutive losses [samples], >= 1 and
+                                   // >= loss_probability / (1 - loss_probability)
+  OnLoss on_loss = OnLoss::kHold;
+
+  /// The error names the field; dt_s is the scenario's sample time (its own error: "dt_s").
+  std::optional<SettingsError> validate(double dt_s) const;
+  /// delay_s / dt_s rounded (valid settings: exact to kStepTolerance).
+  int delay_samples(double dt_s) const;
+};
+
+/// The chain's transition probabilities per sample.
+struct GilbertElliott {
+  double good_to_lost = 0.0;  // p
+  double lost_to_good = 1.0;  // r
+};
+
+/// p and r with stationary loss probability `loss_probability` and mean burst length
+/// `mean_burst_length` (the derivation is in datalink.cpp).
+GilbertElliott gilbert_elliott(double loss_probability, double mean_burst_length);
+
+/// The datalink stream's seed for run seed `run_seed`: splitmix64 of it XOR a constant of its own.
+std::uint64_t datalink_seed(std::uint64_t run_seed);
+
+/// One step of the link, as the follower sees it.
+struct LinkSample {
+  bool arrived = false;       // a packet arrived at this step
+  bool sent_lost = false;     // the packet the leader sent at this step is lost
+  int age_samples = 0;        // this step minus the send step of the newest state received
+  LeaderBroadcast received;   // the newest state received (the initial one before any)
+};
+
+class Datalink {
+ public:
+  /// Throws std::invalid_argument with validate()'s message on invalid settings. The follower
+  /// starts holding `initial`, the leader's state at step 0, as if received then (age 0).
+  Datalink(const DatalinkSettings& settings, double dt_s, std::uint64_t seed,
+           const LeaderBroadcast& initial);
+
+  /// Step k = 0, 1, ... in turn: the leader sends `sent` (its state at step k); the packet sent
+  /// at step k - delay arrives unless it was lost.
+  LinkSample step(const LeaderBroadcast& sent);
+
+  /// What the follower holds: the newest received state (age 0 or hold), or it flown forward
+  /// over its age with its own speed and turn rate (predict; the exact arc of (4)).
+  LeaderBroadcast follower_view(const LinkSample& sample) const;
+
+  const DatalinkSettings& settings() const { return settings_; }
+  int delay_samples() const { return delay_samples_; }
+  const GilbertElliott& chain() const { return chain_; }
+
+ private:
+  struct Slot {
+    LeaderBroadcast state;
+    bool lost = false;
+  };
+
+  DatalinkSettings settings_;
+  double dt_s_;
+  int delay_samples_;
+  GilbertElliott chain_;
+  std::mt19937_64 generator_;
+  std::vector<Slot> ring_;  // delay_samples + 1 slots; the packet of step k in slot k mod size
+  long long step_ = 0;
+  bool lost_ = false;  // the chain's state at the last step
+  LeaderBroadcast received_;
+  long long received_step_ = 0;
+};
+
+}  // namespace formation

@@ -1,0 +1,106 @@
+// "A step never allocates" for the leader estimator's predict/update, the datalink's step and
+// follower_view, and the linked estimator: this file interposes glibc's malloc family for the
+// whole binary (as tests/mpc/no_allocation_test.cpp does) and counts calls inside the measured
+// window only.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+
+#include "formation/sim/datalink.hpp"
+#include "formation/sim/leader_estimator.hpp"
+#include "formation/sim/linked_estimator.hpp"
+
+extern "C" {
+void* __libc_malloc(size_t);
+void* __libc_calloc(size_t, size_t);
+void* __libc_realloc(void*, size_t);
+void* __libc_memalign(size_t, size_t);
+void __libc_free(void*);
+}
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+void count() {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+}
+}  // namespace
+
+extern "C" {
+void* malloc(size_t n) {
+  count();
+  return __libc_malloc(n);
+}
+void* calloc(size_t n, size_t m) {
+  count();
+  return __libc_calloc(n, m);
+}
+void* realloc(void* p, size_t n) {
+  count();
+  return __libc_realloc(p, n);
+}
+void* memalign(size_t a, size_t n) {
+  count();
+  return __libc_memalign(a, n);
+}
+int posix_memalign(void** out, size_t a, size_t n) {
+  count();
+  *out = __libc_memalign(a, n);
+  return *out ? 0 : 12;
+}
+void* aligned_alloc(size_t a, size_t n) {
+  count();
+  return __libc_memalign(a, n);
+}
+void free(void* p) { __libc_free(p); }
+}
+
+namespace formation {
+namespace {
+
+TEST(DatalinkNoAllocation, StepsOfLinkAndFiltersAfterConstruction) {
+  // The counter works: a deliberate allocation is seen.
+  g_counting = true;
+  void* probe = std::malloc(64);
+  g_counting = false;
+  std::free(probe);
+  ASSERT_EQ(g_allocations.load(), 1);
+  g_allocations = 0;
+
+  LeaderBroadcast b;
+  b.speed_mps = 40.0;
+  b.turn_rate_rps = 0.05;
+  DatalinkSettings s;
+  s.delay_s = 1.0;
+  s.loss_probability = 0.3;
+  s.mean_burst_length = 3.0;
+  s.on_loss = OnLoss::kPredict;
+  const double dt = 0.2;
+  Datalink link(s, dt, datalink_seed(1), b);
+  EstimatorSettings e;
+  LinkedEstimator linked(e, dt, OnLoss::kPredict, b);
+  e.model = EstimatorModel::kConstantVelocity;
+  LeaderEstimator cv(e);
+  cv.reset(b);
+  double sink = 0.0;
+  g_counting = true;
+  for (int k = 0; k < 500; ++k) {
+    b = propagate_broadcast(b, dt);
+    const LinkSample sample = link.step(b);
+    sink += link.follower_view(sample).pose.position_m.x();
+    linked.receive(sample);
+    sink += linked.follower_view(sample).pose.position_m.y();
+    cv.predict(dt);
+    cv.update(b);
+    sink += cv.extrapolate(0.4).speed_mps;
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+}  // namespace formation
