@@ -1,12 +1,16 @@
 // "A step never allocates" for the leader estimator's predict/update, the datalink's step and
-// follower_view, and the linked estimator: this file interposes glibc's malloc family for the
-// whole binary (as tests/mpc/no_allocation_test.cpp does) and counts calls inside the measured
-// window only.
+// follower_view, and the linked estimator, checked two ways (as tests/mpc/no_allocation_test.cpp
+// does): every malloc in the process is counted inside the measured window (this executable
+// interposes glibc's malloc family), and Eigen's own guard is armed (this binary compiles the
+// pieces' sources itself with EIGEN_RUNTIME_NO_MALLOC and assertions on,
+// tests/sim/CMakeLists.txt).
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "formation/sim/datalink.hpp"
@@ -61,6 +65,18 @@ void free(void* p) { __libc_free(p); }
 namespace formation {
 namespace {
 
+// The guard is live in this binary: a dynamic Eigen allocation under it aborts.
+TEST(DatalinkNoAllocation, EigenGuardFiresOnAHeapAllocation) {
+  EXPECT_DEATH(
+      {
+        Eigen::internal::set_is_malloc_allowed(false);
+        Eigen::VectorXd v(64);
+        v.setOnes();
+        std::printf("%g\n", v.sum());
+      },
+      "");
+}
+
 TEST(DatalinkNoAllocation, StepsOfLinkAndFiltersAfterConstruction) {
   // The counter works: a deliberate allocation is seen.
   g_counting = true;
@@ -87,6 +103,7 @@ TEST(DatalinkNoAllocation, StepsOfLinkAndFiltersAfterConstruction) {
   cv.reset(b);
   double sink = 0.0;
   g_counting = true;
+  Eigen::internal::set_is_malloc_allowed(false);
   for (int k = 0; k < 500; ++k) {
     b = propagate_broadcast(b, dt);
     const LinkSample sample = link.step(b);
@@ -97,6 +114,7 @@ TEST(DatalinkNoAllocation, StepsOfLinkAndFiltersAfterConstruction) {
     cv.update(b);
     sink += cv.extrapolate(0.4).speed_mps;
   }
+  Eigen::internal::set_is_malloc_allowed(true);
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_TRUE(std::isfinite(sink));
