@@ -5,3 +5,5 @@
 formation_add_library(scenario
   SOURCES scenario.cpp monte_carlo_settings.cpp variation.cpp feasibility_warnings.cpp
   PUBLIC formation::mpc formation::model Eigen3::Eigen)
+# The estimator's and the datalink's settings (docs/model.md), held by the scenario.
+target_sources(formation_scenario PRIVATE link_settings.cpp)

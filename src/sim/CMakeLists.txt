@@ -10,4 +10,5 @@ formation_add_library(sim
   PUBLIC formation::scenario formation::mpc formation::reference formation::model Eigen3::Eigen
   PRIVATE formation::qp Threads::Threads)  # Monte Carlo's worker threads
 # Library pieces not yet wired into the loop (docs/model.md): the leader estimator, the datalink.
-target_sources(formation_sim PRIVATE leader_estimator.cpp datalink.cpp linked_estimator.cpp)
+target_sources(formation_sim PRIVATE leader_estimator.cpp datalink.cpp linked_estimator.cpp
+                                     leader_link.cpp)

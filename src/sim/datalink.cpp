@@ -2,60 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace formation {
-
-namespace {
-
-/// A count to 10 digits: "1.5", not "1.4999999999999998".
-std::string format_count(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.10g", value);
-  return buffer;
-}
-
-}  // namespace
-
-std::optional<SettingsError> DatalinkSettings::validate(double dt_s) const {
-  if (auto e = check_number("dt_s", dt_s, kPositive)) return e;
-  if (auto e = check_number("delay_s", delay_s, kDelayRange)) return e;
-  const double samples = delay_s / dt_s;
-  if (samples > kMaxDelaySamples) {
-    return SettingsError{"delay_s",
-                         "at most " + format_count(kMaxDelaySamples) + " samples of dt = " +
-                             format_value(dt_s),
-                         format_value(delay_s), format_count(samples) + " samples"};
-  }
-  if (std::abs(samples - std::round(samples)) > kStepTolerance) {
-    return SettingsError{"delay_s", "a multiple of dt = " + format_value(dt_s),
-                         format_value(delay_s), format_count(samples) + " samples"};
-  }
-  if (auto e = check_number("loss_probability", loss_probability, kLossProbabilityRange)) return e;
-  if (auto e = check_number("mean_burst_length", mean_burst_length, kMeanBurstLengthRange)) {
-    return e;
-  }
-  // p = L / (B (1 - L)) <= 1: the runs between bursts last a sample or more on average.
-  // (Relative round-off allowed: 0.8 / 0.2 is 4.000000000000001.)
-  const double shortest = loss_probability / (1.0 - loss_probability);
-  if (mean_burst_length < shortest * (1.0 - 1e-12)) {
-    return SettingsError{"mean_burst_length",
-                         "a number >= loss_probability / (1 - loss_probability) = " +
-                             format_count(shortest),
-                         format_value(mean_burst_length), ""};
-  }
-  if (on_loss != OnLoss::kHold && on_loss != OnLoss::kPredict) {
-    return SettingsError{"on_loss", "one of hold, predict",
-                         std::to_string(static_cast<int>(on_loss)), ""};
-  }
-  return std::nullopt;
-}
-
-int DatalinkSettings::delay_samples(double dt_s) const {
-  return static_cast<int>(std::llround(delay_s / dt_s));
-}
 
 // The Gilbert-Elliott chain in its simple form: state G delivers every packet, state B loses
 // every packet; per sample G -> B with probability p, B -> G with probability r.
@@ -126,6 +76,14 @@ LinkSample Datalink::step(const LeaderBroadcast& sent) {
   sample.received = received_;
   ++step_;
   return sample;
+}
+
+void Datalink::restart(const LeaderBroadcast& initial) {
+  // Every slot read is written first (the packet of step k - delay, at step k - delay >= 0).
+  step_ = 0;
+  lost_ = false;
+  received_ = initial;
+  received_step_ = 0;
 }
 
 LeaderBroadcast Datalink::follower_view(const LinkSample& sample) const {

@@ -11,40 +11,13 @@
 // delay line is a ring buffer sized at construction).
 
 #include <cstdint>
-#include <optional>
 #include <random>
 #include <vector>
 
-#include "formation/model/settings_error.hpp"
+#include "formation/scenario/link_settings.hpp"  // DatalinkSettings, OnLoss
 #include "formation/sim/leader_broadcast.hpp"
 
 namespace formation {
-
-/// What the follower makes of a lost or late sample.
-enum class OnLoss { kHold, kPredict };
-
-inline const char* to_string(OnLoss on_loss) {
-  return on_loss == OnLoss::kPredict ? "predict" : "hold";
-}
-
-struct DatalinkSettings {
-  static constexpr NumberRange kDelayRange = kNonNegative;             // and a multiple of dt
-  static constexpr NumberRange kLossProbabilityRange{0.0, 1.0, false, true};  // [0, 1)
-  static constexpr NumberRange kMeanBurstLengthRange = at_least(1.0);  // samples
-  static constexpr double kMaxDelaySamples = 1e5;
-  static constexpr double kStepTolerance = 1e-9;  // as the scenario's duration / dt
-
-  double delay_s = 0.0;            // a multiple of dt, at most kMaxDelaySamples samples
-  double loss_probability = 0.0;   // stationary fraction of packets lost, in [0, 1)
-  double mean_burst_length = 1.0;  // mean run of consecutive losses [samples], >= 1 and
-                                   // >= loss_probability / (1 - loss_probability)
-  OnLoss on_loss = OnLoss::kHold;
-
-  /// The error names the field; dt_s is the scenario's sample time (its own error: "dt_s").
-  std::optional<SettingsError> validate(double dt_s) const;
-  /// delay_s / dt_s rounded (valid settings: exact to kStepTolerance).
-  int delay_samples(double dt_s) const;
-};
 
 /// The chain's transition probabilities per sample.
 struct GilbertElliott {
@@ -77,6 +50,8 @@ class Datalink {
   /// Step k = 0, 1, ... in turn: the leader sends `sent` (its state at step k); the packet sent
   /// at step k - delay arrives unless it was lost.
   LinkSample step(const LeaderBroadcast& sent);
+  /// Back to step 0 holding `initial`, the stream where it is (no allocation).
+  void restart(const LeaderBroadcast& initial);
 
   /// What the follower holds: the newest received state (age 0 or hold), or it flown forward
   /// over its age with its own speed and turn rate (predict; the exact arc of (4)).

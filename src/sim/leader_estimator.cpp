@@ -24,27 +24,6 @@ void symmetrize(M& p) {
 
 }  // namespace
 
-double uniform_noise_sd(double amplitude) { return amplitude / std::sqrt(3.0); }
-
-std::optional<SettingsError> EstimatorSettings::validate() const {
-  if (model != EstimatorModel::kCoordinatedTurn && model != EstimatorModel::kConstantVelocity) {
-    return SettingsError{"model", "one of coordinated_turn, constant_velocity",
-                         std::to_string(static_cast<int>(model)), ""};
-  }
-  if (auto e = check_number("acceleration_density_m2ps3", acceleration_density_m2ps3,
-                            kDensityRange)) {
-    return e;
-  }
-  if (auto e = check_number("turn_acceleration_density_rad2ps3",
-                            turn_acceleration_density_rad2ps3, kDensityRange)) {
-    return e;
-  }
-  if (auto e = check_number("position_noise_sd_m", position_noise_sd_m, kNoiseSdRange)) return e;
-  if (auto e = check_number("heading_noise_sd_rad", heading_noise_sd_rad, kNoiseSdRange)) return e;
-  if (auto e = check_number("speed_noise_sd_mps", speed_noise_sd_mps, kNoiseSdRange)) return e;
-  return check_number("turn_rate_noise_sd_rps", turn_rate_noise_sd_rps, kNoiseSdRange);
-}
-
 // --- coordinated turn ---------------------------------------------------------------------------
 
 CoordinatedTurnFilter::CoordinatedTurnFilter(const EstimatorSettings& settings)

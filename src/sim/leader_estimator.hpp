@@ -16,39 +16,11 @@
 // predict() and update() use fixed-size Eigen types only: no heap allocation.
 
 #include <Eigen/Core>
-#include <optional>
 
-#include "formation/model/settings_error.hpp"
+#include "formation/scenario/link_settings.hpp"  // EstimatorSettings
 #include "formation/sim/leader_broadcast.hpp"
 
 namespace formation {
-
-enum class EstimatorModel { kCoordinatedTurn, kConstantVelocity };
-
-inline const char* to_string(EstimatorModel model) {
-  return model == EstimatorModel::kConstantVelocity ? "constant_velocity" : "coordinated_turn";
-}
-
-/// The standard deviation of uniform noise in [-a, a] (the leader-position sensor's, docs/model.md):
-/// a / sqrt(3).
-double uniform_noise_sd(double amplitude);
-
-struct EstimatorSettings {
-  static constexpr NumberRange kDensityRange = kPositive;
-  static constexpr NumberRange kNoiseSdRange = kNonNegative;
-
-  EstimatorModel model = EstimatorModel::kCoordinatedTurn;
-  double acceleration_density_m2ps3 = 1.0;         // q_a
-  double turn_acceleration_density_rad2ps3 = 1e-3; // q_alpha (coordinated_turn only)
-  // Measurement noise, one standard deviation per broadcast field. The defaults are today's
-  // sensor (docs/model.md): position uniform in [-0.5, 0.5] m, the rest received exactly.
-  double position_noise_sd_m = 0.28867513459481287;  // uniform_noise_sd(0.5)
-  double heading_noise_sd_rad = 0.0;
-  double speed_noise_sd_mps = 0.0;
-  double turn_rate_noise_sd_rps = 0.0;
-
-  std::optional<SettingsError> validate() const;
-};
 
 /// Extended Kalman filter on (x, y, phi, v, omega); every broadcast field measured (H = I).
 class CoordinatedTurnFilter {

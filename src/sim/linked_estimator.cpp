@@ -9,12 +9,20 @@ LinkedEstimator::LinkedEstimator(const EstimatorSettings& settings, double dt_s,
 }
 
 void LinkedEstimator::receive(const LinkSample& sample) {
-  if (sample.arrived) {
-    const long long sent_step = step_ - sample.age_samples;
+  const long long sent_step = step_ - sample.age_samples;
+  if (sample.arrived && sent_step > used_step_) {
     for (; estimate_step_ < sent_step; ++estimate_step_) estimator_.predict(dt_s_);
     estimator_.update(sample.received);
+    used_step_ = sent_step;
   }
   ++step_;
+}
+
+void LinkedEstimator::restart(const LeaderBroadcast& initial) {
+  estimator_.reset(initial);
+  step_ = 0;
+  estimate_step_ = 0;
+  used_step_ = 0;
 }
 
 LeaderBroadcast LinkedEstimator::follower_view(const LinkSample& sample) const {

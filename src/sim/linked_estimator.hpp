@@ -22,6 +22,9 @@ class LinkedEstimator {
 
   /// The step's link sample, in step order: on an arrival, predict to its send step and update.
   void receive(const LinkSample& sample);
+  /// Back to step 0 with the filter reset on `initial`, taken for the packet of step 0: when that
+  /// packet arrives it is not used again (no allocation).
+  void restart(const LeaderBroadcast& initial);
   /// What the follower holds at the step of `sample` (after receive(sample)).
   LeaderBroadcast follower_view(const LinkSample& sample) const;
 
@@ -33,6 +36,7 @@ class LinkedEstimator {
   OnLoss on_loss_;
   long long step_ = 0;           // the step of the next receive()
   long long estimate_step_ = 0;  // the send step the estimate belongs to
+  long long used_step_ = -1;     // the send step of the newest packet in the estimate
 };
 
 }  // namespace formation

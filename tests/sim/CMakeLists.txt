@@ -5,7 +5,7 @@ formation_add_test(test_sim
   LIBS formation::sim formation::scenario_io)
 # The leader-state estimator and the datalink (library pieces; fixtures by make_kalman_fixtures.py).
 formation_add_test(test_leader_link
-  SOURCES leader_estimator_test.cpp datalink_test.cpp
+  SOURCES leader_estimator_test.cpp datalink_test.cpp leader_link_test.cpp
   LIBS formation::sim)
 # The steps of those pieces never allocate: glibc's malloc family interposed (not in the sanitizer
 # build, whose allocator owns it) and Eigen's guard armed on their own sources (as
@@ -13,8 +13,9 @@ formation_add_test(test_leader_link
 if(NOT FORMATION_SANITIZE)
   set(src ${PROJECT_SOURCE_DIR}/src)
   formation_add_test(test_link_no_allocation
-    SOURCES link_no_allocation_test.cpp ${src}/model/unicycle.cpp ${src}/sim/leader_estimator.cpp
-            ${src}/sim/datalink.cpp ${src}/sim/linked_estimator.cpp
+    SOURCES link_no_allocation_test.cpp ${src}/model/unicycle.cpp ${src}/scenario/link_settings.cpp
+            ${src}/sim/leader_estimator.cpp
+            ${src}/sim/datalink.cpp ${src}/sim/linked_estimator.cpp ${src}/sim/leader_link.cpp
     LIBS Eigen3::Eigen)
   target_include_directories(test_link_no_allocation PRIVATE ${FORMATION_INCLUDE_ROOT})
   target_compile_definitions(test_link_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)

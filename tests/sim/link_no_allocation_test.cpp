@@ -15,6 +15,7 @@
 
 #include "formation/sim/datalink.hpp"
 #include "formation/sim/leader_estimator.hpp"
+#include "formation/sim/leader_link.hpp"
 #include "formation/sim/linked_estimator.hpp"
 
 extern "C" {
@@ -118,6 +119,36 @@ TEST(DatalinkNoAllocation, StepsOfLinkAndFiltersAfterConstruction) {
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+TEST(DatalinkNoAllocation, LeaderLinkStepsInEveryMode) {
+  for (int mode = 0; mode < 4; ++mode) {
+    LeaderLinkSettings s;
+    s.dt_s = 0.2;
+    if (mode & 1) s.estimator.kind = EstimatorKind::kKalman;
+    if (mode & 2) {
+      s.datalink.delay_s = 0.6;
+      s.datalink.loss_probability = 0.2;
+      s.datalink.mean_burst_length = 2.0;
+      s.datalink.on_loss = OnLoss::kPredict;
+    }
+    LeaderLink link(s);
+    LeaderBroadcast b;
+    b.speed_mps = 40.0;
+    b.turn_rate_rps = 0.05;
+    double sink = 0.0;
+    g_allocations = 0;
+    g_counting = true;
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (int k = 0; k < 500; ++k) {  // step 0 included: the link starts without allocating
+      b = propagate_broadcast(b, 0.2);
+      sink += link.step(b).pose.position_m.x() + link.record().age_s;
+    }
+    Eigen::internal::set_is_malloc_allowed(true);
+    g_counting = false;
+    EXPECT_EQ(g_allocations.load(), 0) << "mode " << mode;
+    EXPECT_TRUE(std::isfinite(sink));
+  }
 }
 
 }  // namespace
