@@ -25,3 +25,5 @@ formation_add_library(results_io
   PUBLIC formation::scenario
   PRIVATE hdf5::hdf5
   PRIVATE_HEADERS hdf5_handles.hpp monte_carlo_group_check.hpp)
+# The estimator's and the datalink's sections of the schema table (scenario_link_fields).
+target_sources(formation_scenario_io PRIVATE scenario_link_fields.cpp)

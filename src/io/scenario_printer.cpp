@@ -128,6 +128,18 @@ std::string to_yaml(const Scenario& s) {
         print_section(out, name, schema::monte_carlo_fields(), s.monte_carlo);
       return;
     }
+    // The follower's view of the leader: only when it differs from today's (with kind none
+    // the estimator's other keys do nothing).
+    if (name == "estimator") {
+      if (s.estimator.kind != EstimatorKind::kNone)
+        print_section(out, name, schema::estimator_fields(), s.estimator);
+      return;
+    }
+    if (name == "datalink") {
+      if (!s.datalink.is_default())
+        print_section(out, name, schema::datalink_fields(), s.datalink);
+      return;
+    }
     unprinted(name);
   });
   return out;

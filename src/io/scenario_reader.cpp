@@ -299,6 +299,18 @@ void read_controllers(const Node& n, std::vector<std::string>& out) {
   }
 }
 
+/// `estimator:` and `datalink:` (after sensors: the estimator's position noise defaults to the
+/// sensor's, as a standard deviation; the delay is checked against dt).
+void read_leader_view(const Section& top, Scenario& scenario) {
+  const Section estimator(top.get("estimator"), estimator_schema(), "estimator", top.where());
+  scenario.estimator.position_noise_sd_m =
+      uniform_noise_sd(scenario.sensors.leader_position_noise_m);
+  read_checked(estimator, estimator_fields(), scenario.estimator);
+  const Section datalink(top.get("datalink"), datalink_schema(), "datalink", top.where());
+  read_fields(datalink, datalink_fields(), scenario.datalink);
+  check(datalink, datalink_fields(), scenario.datalink.validate(scenario.dt_s));
+}
+
 }  // namespace
 
 Scenario read_scenario(const Node& root, const std::string& default_name) {
@@ -367,6 +379,7 @@ Scenario read_scenario(const Node& root, const std::string& default_name) {
   read_checked(monte_carlo, monte_carlo_fields(), scenario.monte_carlo);
 
   if (const Node* n = top.get("controllers")) read_controllers(*n, scenario.controllers);
+  read_leader_view(top, scenario);
 
   // Everything was checked key by key above; this is the whole-scenario rule set a library user
   // gets, kept as a net.

@@ -351,6 +351,10 @@ const Fields<Scenario>& top_fields() {
         section<S>("metrics", metrics_schema(), "", "how runs are scored"),
         section<S>("monte_carlo", monte_carlo_schema(), "",
                    "many paired runs in one process (docs/monte-carlo.md)"),
+        section<S>("estimator", estimator_schema(), "kind: none",
+                   "Kalman filter on the leader's broadcast, every follower (docs/model.md)"),
+        section<S>("datalink", datalink_schema(), "ideal",
+                   "delay and burst losses of the leader's broadcast, each follower its own"),
         controllers,
     });
   }();

@@ -75,6 +75,8 @@ const Fields<PlantSettings>& plant_fields();
 const Fields<SensorSettings>& sensors_fields();
 const Fields<MetricsSettings>& metrics_fields();
 const Fields<MonteCarloSettings>& monte_carlo_fields();  // scenario_monte_carlo.cpp
+const Fields<EstimatorSettings>& estimator_fields();      // scenario_link_fields.cpp
+const Fields<DatalinkSettings>& datalink_fields();        // scenario_link_fields.cpp
 
 /// The metadata of a section (the keys of its fields, in order).
 const SchemaMap& scenario_schema();  // the top level
@@ -91,6 +93,8 @@ const SchemaMap& plant_schema();
 const SchemaMap& sensors_schema();
 const SchemaMap& metrics_schema();
 const SchemaMap& monte_carlo_schema();
+const SchemaMap& estimator_schema();
+const SchemaMap& datalink_schema();
 
 /// The schema entry for `key` (either spelling of an angle key), or nullptr.
 const SchemaKey* find_key(const SchemaMap& schema, std::string_view key);

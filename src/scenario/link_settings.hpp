@@ -70,6 +70,10 @@ struct DatalinkSettings {
   std::optional<SettingsError> validate(double dt_s) const;
   /// No delay and no loss: every sample arrives at once (today's ideal link; on_loss moot).
   bool is_ideal() const { return delay_s == 0.0 && loss_probability == 0.0; }
+  /// Every field at its default (the printer leaves the block out then).
+  bool is_default() const {
+    return is_ideal() && mean_burst_length == 1.0 && on_loss == OnLoss::kHold;
+  }
   /// delay_s / dt_s rounded (valid settings: exact to kStepTolerance).
   int delay_samples(double dt_s) const;
 };

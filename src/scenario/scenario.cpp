@@ -160,6 +160,8 @@ std::optional<SettingsError> Scenario::validate() const {
   if (auto e = nested("plant.", plant.validate())) return e;
   if (auto e = nested("sensors.", sensors.validate())) return e;
   if (auto e = nested("metrics.", metrics.validate())) return e;
+  if (auto e = nested("estimator.", estimator.validate())) return e;
+  if (auto e = nested("datalink.", datalink.validate(dt_s))) return e;
   if (controllers.empty())
     return SettingsError{"controllers", "a non-empty list of controller names", "none", ""};
   for (std::size_t i = 0; i < controllers.size(); ++i) {

@@ -16,6 +16,7 @@
 #include "formation/mpc/controller_kind.hpp"  // known_controller_names(): the names `controllers` takes
 #include "formation/mpc/mpc_settings.hpp"
 #include "formation/scenario/monte_carlo_settings.hpp"
+#include "formation/scenario/link_settings.hpp"  // the estimator, the datalink
 
 namespace formation {
 
@@ -150,6 +151,11 @@ struct Scenario {
   MetricsSettings metrics;
   std::vector<std::string> controllers = {"smpc", "mmpc"};
   MonteCarloSettings monte_carlo;  // runs = 1: a single run (docs/monte-carlo.md)
+  // The follower's view of the leader (docs/model.md): one block each for the whole scenario;
+  // in a `followers:` scenario every follower gets the same settings and its own datalink
+  // stream. The defaults are today's: no filter, an ideal link.
+  EstimatorSettings estimator;  // kind none: the raw measurement
+  DatalinkSettings datalink;    // no delay, no loss
 
   /// Number of samples K = round(duration/dt).
   int num_steps() const;

@@ -3,6 +3,7 @@
 # against the loader.
 formation_add_test(test_scenario_io
     SOURCES scenario_loader_test.cpp scenario_bad_input_test.cpp scenario_schema_test.cpp
+            scenario_link_keys_test.cpp
     LIBS formation::scenario_io)
 
 # docs/scenario-format.md's generated key table is exactly `formation-sim schema`

@@ -538,9 +538,10 @@ TEST(ScenarioLoader, ResolvedYamlFollowsTheSchemaOrderWithEveryKey) {
     std::vector<std::string> expected;
     for (const auto& key : schema.keys) {
       // `followers` replaces `follower`; `events` is printed only when there are some,
-      // `monte_carlo` only when it is not the single run.
+      // `monte_carlo` only when it is not the single run, `estimator` and `datalink` only when
+      // not today's (scenario_link_keys_test.cpp).
       if (key.name != "include" && key.name != "followers" && key.name != "events" &&
-          key.name != "monte_carlo") {
+          key.name != "monte_carlo" && key.name != "estimator" && key.name != "datalink") {
         expected.emplace_back(key.name);
       }
     }
@@ -549,7 +550,9 @@ TEST(ScenarioLoader, ResolvedYamlFollowsTheSchemaOrderWithEveryKey) {
   const SchemaMap& top = scenario_schema::scenario_schema();
   expect_keys(*tree, top, "top level");
   for (const auto& key : top.keys) {
-    if (key.section == nullptr || key.name == "monte_carlo") continue;
+    if (key.section == nullptr || key.name == "monte_carlo" || key.name == "estimator" ||
+        key.name == "datalink")
+      continue;
     const yaml::Node* section = tree->find(key.name);
     ASSERT_NE(section, nullptr) << key.name;
     if (key.name == "follower") continue;  // relative or position, not both
@@ -672,7 +675,8 @@ TEST(ScenarioLoaderErrors, ExactLocationsAndText) {
   EXPECT_EQ(LoadError(std::string(kMinimal) + "zzzzzz: 1\n"),
             "test.yaml:9:1: zzzzzz: expected a scenario key, found unknown key 'zzzzzz' (valid keys: "
             "name, description, include, duration, dt, seed, leader, follower, followers, formation, "
-            "events, reference, limits, mpc, plant, sensors, metrics, monte_carlo, controllers)");
+            "events, reference, limits, mpc, plant, sensors, metrics, monte_carlo, estimator, "
+            "datalink, controllers)");
   EXPECT_EQ(LoadError(std::string(kMinimal) + "dt: 0.3\n"),
             "test.yaml:1:11: duration: expected a multiple of dt = 0.3, found 100 (333.3333333 steps)");
 }
