@@ -8,7 +8,9 @@
 //
 // With the estimator off and an ideal datalink, step() is the sensor's measure() and a branch:
 // its position is bit for bit LeaderPositionSensor(seed, a).measure(truth). step() does not
-// allocate (the datalink's delay line is sized at construction).
+// allocate (the datalink's delay line is sized at construction). The loop's inputs from it:
+// relative_position(returned position, follower pose) and wrap_angle(follower heading - returned
+// heading), relative_state's own expressions, so today's values come out bit for bit.
 
 #include <cstdint>
 
