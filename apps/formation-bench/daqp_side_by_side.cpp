@@ -30,6 +30,7 @@ extern "C" {
 
 #include "formation/io/scenario_loader.hpp"
 #include "formation/mpc/condensed_qp.hpp"
+#include "formation/qp/active_set_solver.hpp"
 #include "qp_instances.hpp"
 
 namespace {

@@ -71,27 +71,27 @@ const std::vector<qp::QpProblem>& instances(int horizon) {
   return it->second;
 }
 
-/// A controller as the benchmark flies it: its kind and, for MMPC, the schedule of the weights.
+/// A controller as the benchmark flies it: its name and, for MMPC, the schedule of the weights.
 struct Variant {
-  const char* name;  // the benchmark's label
-  ControllerKind kind;
+  const char* name;        // the benchmark's label
+  const char* controller;  // its name in the controller list (mpc/controller_kind.hpp)
   Schedule schedule;
   QpFormulation formulation = QpFormulation::kCondensed;  // mpc.qp_formulation of the replay
   NmpcSolver nmpc_solver = NmpcSolver::kSqp;               // mpc.nmpc_solver (NMPC)
 };
-constexpr Variant kSmpc{"smpc", ControllerKind::kSmpc, Schedule::kTime};
-constexpr Variant kMmpc{"mmpc", ControllerKind::kMmpc, Schedule::kTime};  // the paper's (32)
-constexpr Variant kMmpcState{"mmpc_state", ControllerKind::kMmpc, Schedule::kState};
-constexpr Variant kAmpc{"ampc", ControllerKind::kAmpc, Schedule::kTime};
-constexpr Variant kNmpc{"nmpc", ControllerKind::kNmpc, Schedule::kTime};
+constexpr Variant kSmpc{"smpc", "smpc", Schedule::kTime};
+constexpr Variant kMmpc{"mmpc", "mmpc", Schedule::kTime};  // the paper's (32)
+constexpr Variant kMmpcState{"mmpc_state", "mmpc", Schedule::kState};
+constexpr Variant kAmpc{"ampc", "ampc", Schedule::kTime};
+constexpr Variant kNmpc{"nmpc", "nmpc", Schedule::kTime};
 // NMPC's solvers (mpc.nmpc_solver) on the default QP path (mpc.qp_formulation auto).
-constexpr Variant kNmpcSqp{"nmpc_sqp", ControllerKind::kNmpc, Schedule::kTime,
+constexpr Variant kNmpcSqp{"nmpc_sqp", "nmpc", Schedule::kTime,
                            QpFormulation::kAuto, NmpcSolver::kSqp};
-constexpr Variant kNmpcRti{"nmpc_rti", ControllerKind::kNmpc, Schedule::kTime,
+constexpr Variant kNmpcRti{"nmpc_rti", "nmpc", Schedule::kTime,
                            QpFormulation::kAuto, NmpcSolver::kRti};
-constexpr Variant kNmpcSlsqp{"nmpc_slsqp", ControllerKind::kNmpc, Schedule::kTime,
+constexpr Variant kNmpcSlsqp{"nmpc_slsqp", "nmpc", Schedule::kTime,
                              QpFormulation::kAuto, NmpcSolver::kSlsqp};
-constexpr Variant kMmpcStructured{"mmpc_structured", ControllerKind::kMmpc, Schedule::kTime,
+constexpr Variant kMmpcStructured{"mmpc_structured", "mmpc", Schedule::kTime,
                                   QpFormulation::kStructured};
 
 /// The paper-turn scenario (seed 1, noise 0.5 m, horizon N) as `variant` flies it. NMPC's
@@ -109,15 +109,12 @@ Scenario turn_scenario(const Variant& variant, int horizon) {
 const RecordedRun& turn_run(const Variant& variant, int horizon) {
   static std::map<std::pair<std::string, int>, RecordedRun> cache;
   // One recording per controller and schedule: the recorded run is the condensed path's.
-  const auto key = std::make_pair(std::string(to_string(variant.kind)) +
-                                      to_string(variant.schedule) +
-                                      (variant.kind == ControllerKind::kNmpc
-                                           ? to_string(variant.nmpc_solver)
-                                           : ""),
+  const auto key = std::make_pair(std::string(variant.controller) + to_string(variant.schedule) +
+                                      to_string(variant.nmpc_solver),
                                   horizon);
   auto it = cache.find(key);
   if (it == cache.end()) {
-    it = cache.emplace(key, record_run(turn_scenario(variant, horizon), variant.kind)).first;
+    it = cache.emplace(key, record_run(turn_scenario(variant, horizon), controller_named(variant.controller))).first;
   }
   return it->second;
 }
@@ -271,7 +268,7 @@ class Replay {
   Replay(const Variant& variant, int horizon)
       : run_(turn_run(variant, horizon)),
         controller_(make_controller(
-            controller_config(turn_scenario(variant, horizon), variant.kind))) {}
+            controller_config(turn_scenario(variant, horizon), controller_named(variant.controller)))) {}
 
   std::size_t steps() const { return run_.inputs.measured.size(); }
   /// From t = 0 (reference, feedback memory, plan and warm start reset).
@@ -467,8 +464,8 @@ void BM_PaperTurnRun(benchmark::State& state) {
   metadata.dt_s = loaded.scenario.dt_s;
   for (auto _ : state) {
     std::vector<ControllerResult> results;
-    for (const ControllerKind kind : {ControllerKind::kSmpc, ControllerKind::kMmpc}) {
-      const ClosedLoopRun run = run_closed_loop(loaded.scenario, kind);
+    for (const char* name : {"smpc", "mmpc"}) {
+      const ClosedLoopRun run = run_closed_loop(loaded.scenario, controller_named(name));
       results.push_back(to_controller_result(loaded.scenario, run, compute_metrics(loaded.scenario, run)));
     }
     write_result_file(out, metadata, results);

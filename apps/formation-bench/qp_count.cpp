@@ -18,6 +18,7 @@
 
 #include "formation/io/scenario_loader.hpp"
 #include "formation/mpc/condensed_qp.hpp"
+#include "formation/qp/active_set_solver.hpp"
 #include "qp_instances.hpp"
 
 int main(int argc, char** argv) {

@@ -2,29 +2,27 @@
 // QP instances recorded along the closed loops of the paper scenarios, in trajectory order, for
 // the benchmark (apps/formation-bench) and the warm-start tests (tests/qp). Header-only.
 //
-// A RecordingSolver wraps the controller's backend, copies every QpProblem it is asked to solve
-// and delegates (warm start included), so the controller itself is unchanged. The loop below is
-// run_closed_loop's (exact plant, noisy leader position, one step per sample; docs/model.md)
-// without the recording of trajectories, and without the autopilot lags, wind and
-// formation events (the paper scenarios have none). NMPC's SQP builds its own QP backend: its
-// recorded run holds the step inputs and commands only.
+// The runs are the real closed loop's (run_closed_loop, sim/closed_loop.hpp), so a sensor or
+// plant change reaches the benchmarks: a RecordingSolver wraps the controller's backend
+// (RunControl::wrap_qp_backend), copies every QpProblem it is asked to solve and delegates (warm
+// start included), so the controller itself is unchanged; RunControl::after_step keeps each
+// step's inputs and command. A controller without the uses_qp_backend capability (NMPC, whose SQP
+// builds its own QP backend) records the step inputs and commands only.
 
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "formation/model/relative.hpp"
-#include "formation/model/unicycle.hpp"
 #include "formation/mpc/controller.hpp"
-#include "formation/mpc/controller_factory.hpp"
-#include "formation/qp/active_set_solver.hpp"
+#include "formation/mpc/controller_kind.hpp"
 #include "formation/qp/forwarding_solver.hpp"
 #include "formation/qp/qp_problem.hpp"
-#include "formation/sim/closed_loop.hpp"
-#include "formation/sim/leader_program.hpp"
 #include "formation/scenario/scenario.hpp"
-#include "formation/sim/sensors.hpp"
+#include "formation/sim/closed_loop.hpp"
 
 namespace formation::bench {
 
@@ -57,57 +55,43 @@ struct RecordedRun {
 };
 
 
-/// Flies `scenario` with `controller` (already built from the scenario), recording the inputs
-/// and the applied command of every step into `out` (its QPs, if any, are the backend's business).
-inline void fly_recorded(const Scenario& scenario, FormationController& controller,
-                         RecordedRun& out) {
-  const int num_steps = scenario.num_steps();
-  const double dt = scenario.dt_s;
-  const LeaderProgram program(scenario.leader);
-  LeaderPositionSensor sensor(scenario.seed, scenario.sensors.leader_position_noise_m);
-  const InitialConditions ic = initial_conditions(scenario);
-  Pose leader = ic.leader, follower = ic.follower;
-  for (int k = 0; k < num_steps; ++k) {
-    const double t = k * dt;
-    const RelativeState truth = relative_state(leader, follower);
-    const Eigen::Vector2d measured_xy = relative_position(sensor.measure(leader.position_m), follower);
-    if (k == 0) {
-      controller.start(measured_xy, ic.follower_speed_mps, 0.0);
-      out.inputs.initial_measured_m = measured_xy;
-      out.inputs.initial_speed_mps = ic.follower_speed_mps;
-    }
-    const RelativeState measured(measured_xy.x(), measured_xy.y(), truth(2));
-    const double leader_speed = program.speed_at(t);
-    out.inputs.measured.push_back(measured);
-    out.inputs.leader_speed_mps.push_back(leader_speed);
-    const StepResult step = controller.step(k, measured, leader_speed);
-    out.speed_mps.push_back(step.speed_mps);
-    out.turn_rate_rps.push_back(step.turn_rate_rps);
-    follower = propagate_exact(follower, step.speed_mps, step.turn_rate_rps, dt);
-    leader = program.advance(leader, t, (k + 1) * dt);
-  }
+/// The controller of that name in the controller list (the benchmarks pick theirs by name).
+inline ControllerKind controller_named(const std::string& name) {
+  const std::optional<ControllerKind> kind = controller_kind_from_name(name);
+  if (!kind) throw std::invalid_argument("formation-bench: no controller named " + name);
+  return *kind;
 }
 
-/// Flies `scenario` with `kind`: SMPC, MMPC and AMPC through a recording active-set backend
-/// (every QP kept in `qps`); NMPC as make_controller builds it (its QPs unrecorded: `qps` empty).
+/// Flies `scenario` with `kind` through run_closed_loop. A controller with a QP backend flies
+/// the condensed QP path (mpc.qp_formulation = condensed at every N) on the active-set backend,
+/// every QP kept in `qps`; any other as the scenario configures it (`qps` empty).
+/// std::runtime_error when the run stops early.
 inline RecordedRun record_run(const Scenario& scenario, ControllerKind kind) {
   RecordedRun out;
-  if (kind == ControllerKind::kNmpc) {
-    const std::unique_ptr<FormationController> controller =
-        make_controller(controller_config(scenario, kind));
-    fly_recorded(scenario, *controller, out);
-    return out;
+  Scenario s = scenario;
+  RunControl control;
+  if (capabilities(kind).uses_qp_backend) {
+    s.mpc.qp_formulation = QpFormulation::kCondensed;
+    s.mpc.solver = SolverKind::kActiveSet;
+    out.qps.reserve(static_cast<std::size_t>(s.num_steps()));
+    control.wrap_qp_backend = [&out](std::unique_ptr<qp::QpSolver> inner) {
+      return std::unique_ptr<qp::QpSolver>(
+          std::make_unique<RecordingSolver>(std::move(inner), &out.qps));
+    };
   }
-  qp::QpSettings settings;
-  settings.max_iterations = scenario.mpc.qp_max_iterations;
-  // The recorded QPs are the condensed path's (mpc.qp_formulation = condensed at every N).
-  ControllerConfig config = controller_config(scenario, kind);
-  config.mpc.qp_formulation = QpFormulation::kCondensed;
-  const std::unique_ptr<FormationController> controller = make_controller(
-      config,
-      std::make_unique<RecordingSolver>(std::make_unique<qp::ActiveSetSolver>(settings), &out.qps));
-  out.qps.reserve(static_cast<std::size_t>(scenario.num_steps()));
-  fly_recorded(scenario, *controller, out);
+  out.inputs.initial_speed_mps = initial_conditions(s).follower_speed_mps;
+  control.after_step = [&out](const StepObservation& step) {
+    if (step.k == 0) out.inputs.initial_measured_m = step.measured.head<2>();
+    out.inputs.measured.push_back(step.measured);
+    out.inputs.leader_speed_mps.push_back(step.leader_speed_mps);
+    out.speed_mps.push_back(step.result.speed_mps);
+    out.turn_rate_rps.push_back(step.result.turn_rate_rps);
+  };
+  const ClosedLoopRun run = run_closed_loop(s, kind, control);
+  if (!run.completed) {
+    throw std::runtime_error(std::string("formation-bench: the recorded ") + to_string(kind) +
+                             " run stopped: " + run.status_text);
+  }
   return out;
 }
 
@@ -127,8 +111,8 @@ inline std::vector<qp::QpProblem> record_instances(const std::vector<Scenario>& 
   std::vector<qp::QpProblem> all;
   for (const Scenario& base : scenarios) {
     for (const std::uint64_t seed : seeds) {
-      for (const ControllerKind kind : {ControllerKind::kSmpc, ControllerKind::kMmpc}) {
-        RecordedRun run = record_run(with(base, horizon, noise_m, seed), kind);
+      for (const char* name : {"smpc", "mmpc"}) {
+        RecordedRun run = record_run(with(base, horizon, noise_m, seed), controller_named(name));
         for (auto& qp : run.qps) all.push_back(std::move(qp));
       }
     }

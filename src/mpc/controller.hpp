@@ -1,8 +1,9 @@
 #pragma once
 // What the closed loop needs from any controller of the follower (docs/model.md): SMPC and MMPC
 // (ModelSetController, the paper's local models and one QP), AMPC (AmpcController, one model
-// linearized each step and one QP) and NMPC (NmpcController, the nonlinear kinematics solved with
-// NLopt). One instance flies one follower; mpc/controller_factory.hpp builds them.
+// linearized each step and one QP) and NMPC (NmpcController, the nonlinear kinematics solved by
+// Gauss-Newton SQP on our QP by default, mpc.nmpc_solver). One instance flies one follower;
+// mpc/controller_kind.hpp lists them and mpc/controller_factory.hpp builds them.
 
 #include <Eigen/Core>
 #include <vector>

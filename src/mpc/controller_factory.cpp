@@ -1,10 +1,8 @@
 #include "formation/mpc/controller_factory.hpp"
 
 #include <stdexcept>
+#include <string>
 
-#include "formation/mpc/ampc_controller.hpp"
-#include "formation/mpc/model_set_controller.hpp"
-#include "formation/mpc/nmpc_controller.hpp"
 #include "formation/qp/active_set_solver.hpp"
 #include "formation/qp/nlopt_solver.hpp"
 
@@ -18,22 +16,19 @@ std::unique_ptr<qp::QpSolver> make_qp_solver(const MpcSettings& mpc) {
 }
 
 std::unique_ptr<FormationController> make_controller(const ControllerConfig& config) {
-  if (config.kind == ControllerKind::kNmpc) return std::make_unique<NmpcController>(config);
-  return make_controller(config, make_qp_solver(config.mpc));
+  const ControllerEntry& entry = controller_entry(config.kind);
+  if (!entry.capabilities.uses_qp_backend) return entry.make(config, nullptr);
+  return entry.make(config, make_qp_solver(config.mpc));
 }
 
 std::unique_ptr<FormationController> make_controller(const ControllerConfig& config,
                                                      std::unique_ptr<qp::QpSolver> solver) {
-  switch (config.kind) {
-    case ControllerKind::kSmpc:
-    case ControllerKind::kMmpc:
-      return std::make_unique<ModelSetController>(config, std::move(solver));
-    case ControllerKind::kAmpc:
-      return std::make_unique<AmpcController>(config, std::move(solver));
-    case ControllerKind::kNmpc: break;
+  const ControllerEntry& entry = controller_entry(config.kind);
+  if (!entry.capabilities.uses_qp_backend) {
+    throw std::invalid_argument(std::string("make_controller: ") + entry.name +
+                                " takes no QP backend (it builds its own)");
   }
-  throw std::invalid_argument(
-      "make_controller: NMPC takes no QP backend (its SQP builds its own, mpc/nmpc_sqp.hpp)");
+  return entry.make(config, std::move(solver));
 }
 
 }  // namespace formation

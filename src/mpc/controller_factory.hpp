@@ -1,6 +1,6 @@
 #pragma once
-// Building the controller a ControllerConfig names (docs/model.md): ModelSetController (SMPC,
-// MMPC), AmpcController (AMPC) or NmpcController (NMPC), and the QP backend `mpc.solver` names.
+// Building the controller a ControllerConfig names (docs/model.md) by its entry of the controller
+// list (mpc/controller_kind.hpp), and the QP backend `mpc.solver` names.
 
 #include <memory>
 
@@ -14,13 +14,13 @@ namespace formation {
 std::unique_ptr<qp::QpSolver> make_qp_solver(const MpcSettings& mpc);
 
 /// The controller `config.kind` for one follower, with the QP backend make_qp_solver(config.mpc)
-/// where it solves QPs.
+/// when its capabilities say uses_qp_backend.
 std::unique_ptr<FormationController> make_controller(const ControllerConfig& config);
 
-/// A QP controller (SMPC, MMPC or AMPC) with a QP backend of the caller's (fault injection in
-/// tests, recording backends); the backend serves the condensed QP path only (the structured
-/// path has its own solver). std::invalid_argument for NMPC, whose SQP (mpc/nmpc_sqp.hpp) builds
-/// its own backend and solves several QPs a step.
+/// A controller whose capabilities say uses_qp_backend, with a QP backend of the caller's (fault
+/// injection in tests, recording backends); the backend serves the condensed QP path only (the
+/// structured path has its own solver). std::invalid_argument for any other controller (NMPC's
+/// SQP, mpc/nmpc_sqp.hpp, builds its own backend and solves several QPs a step).
 std::unique_ptr<FormationController> make_controller(const ControllerConfig& config,
                                                      std::unique_ptr<qp::QpSolver> solver);
 

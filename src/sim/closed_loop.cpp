@@ -118,140 +118,209 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
   return run_closed_loop(scenario, kind, control, ClosedLoopRecord{});
 }
 
+namespace {
+
+/// What the follower has of the leader at one sample (docs/model.md, Sensors and wind).
+struct Observation {
+  RelativeState truth;          // the true relative state
+  Eigen::Vector2d measured_xy;  // the relative position from the noisy leader position
+  double leader_airspeed_mps;   // the leader program's airspeed
+  // What the follower receives of the leader's speed and heading: with wind, its GPS ground
+  // speed and course (the controllers' kinematics take them for airspeed and heading).
+  double leader_speed_mps;
+  double leader_heading_rad;
+};
+
+/// One run of the closed loop, phase by phase: observe, (start,) retarget, record the sample,
+/// step the controller, record the step, advance both aircraft.
+class ClosedLoop {
+ public:
+  ClosedLoop(const Scenario& scenario, const RunControl& control, ClosedLoopRun& run)
+      : scenario_(scenario), control_(control), run_(run), rec_(run.record),
+        num_steps_(scenario.num_steps()), dt_s_(scenario.dt_s), program_(scenario.leader),
+        sensor_(scenario.seed, scenario.sensors.leader_position_noise_m),
+        windy_(!scenario.plant.wind_mps.isZero(0.0)), ic_(initial_conditions(scenario)),
+        leader_(ic_.leader), follower_{ic_.follower, ic_.follower_speed_mps, 0.0},
+        target_m_(scenario.target_m) {}
+
+  /// Flies every step; throws on a failing controller, a non-finite state or an interruption.
+  void fly() {
+    const FaultPlan faults = fault_plan(run_.kind);
+    const std::unique_ptr<FormationController> controller = make_controller_with_faults(
+        controller_config(scenario_, run_.kind), faults, control_.wrap_qp_backend);
+    has_model_set_ = capabilities(run_.kind).has_model_set;
+    for (int k = 0; k <= num_steps_; ++k) {
+      const Observation seen = observe(k);
+      if (k == 0) start(*controller, seen.measured_xy);
+      apply_events_due(k, *controller, seen.measured_xy);
+      record_sample(k, seen, controller->reference_position(k * dt_s_));
+      if (k == num_steps_) break;
+      if (control_.stop_requested && control_.stop_requested->load(std::memory_order_relaxed)) {
+        throw std::runtime_error("interrupted");
+      }
+      // The follower knows its own pose exactly, and the leader's heading as received.
+      const double measured_psi =
+          windy_ ? wrap_angle(follower_.pose.heading_rad - seen.leader_heading_rad) : seen.truth(2);
+      const RelativeState measured(seen.measured_xy.x(), seen.measured_xy.y(), measured_psi);
+      const auto step_start = std::chrono::steady_clock::now();
+      StepResult step = controller->step(k, measured, seen.leader_speed_mps);
+      if (k == faults.nonfinite_step) step.speed_mps = std::numeric_limits<double>::quiet_NaN();
+      const auto step_end = std::chrono::steady_clock::now();
+      record_step(k, step, std::chrono::duration<double, std::micro>(step_end - step_start).count(),
+                  *controller);
+      if (control_.after_step) {
+        control_.after_step(StepObservation{k, measured, seen.leader_speed_mps, step, *controller});
+      }
+      advance_aircraft(k, step);
+      if (control_.progress) control_.progress(k + 1, num_steps_);
+    }
+    rec_.steps_done = num_steps_;
+  }
+
+  /// A stopped run keeps samples 0..n-1 and the n-1 steps between them: a step's command is
+  /// kept only when the sample it led to was recorded.
+  void cut_to_recorded() {
+    if (rec_.time_s.size() != static_cast<std::size_t>(num_steps_) + 1) {
+      size_record(rec_, num_steps_, run_.num_models);
+    }
+    rec_.steps_done = samples_recorded_ > 0 ? samples_recorded_ - 1 : 0;
+    truncate_record(rec_, samples_recorded_, rec_.steps_done, run_.num_models);
+  }
+
+ private:
+  Observation observe(int k) {
+    const double t = k * dt_s_;
+    Observation seen;
+    seen.truth = relative_state(leader_, follower_.pose);
+    const Eigen::Vector2d leader_measured = sensor_.measure(leader_.position_m);
+    seen.measured_xy = relative_position(leader_measured, follower_.pose);
+    seen.leader_airspeed_mps = program_.speed_at(t);
+    seen.leader_speed_mps = seen.leader_airspeed_mps;
+    seen.leader_heading_rad = leader_.heading_rad;
+    if (windy_) {
+      const Eigen::Vector2d& wind = scenario_.plant.wind_mps;
+      seen.leader_speed_mps = ground_speed(leader_, seen.leader_airspeed_mps, wind);
+      seen.leader_heading_rad = course(leader_, seen.leader_airspeed_mps, wind);
+    }
+    return seen;
+  }
+
+  void start(FormationController& controller, const Eigen::Vector2d& measured_xy) {
+    controller.start(measured_xy, ic_.follower_speed_mps, 0.0);
+    run_.model_points = controller.model_points();
+    run_.num_models = has_model_set_ ? static_cast<int>(run_.model_points.size()) : 1;
+    size_record(rec_, num_steps_, has_model_set_ ? run_.num_models : 0);
+  }
+
+  /// Retargeting events due at sample k, before the step that first uses them.
+  void apply_events_due(int k, FormationController& controller,
+                        const Eigen::Vector2d& measured_xy) {
+    while (next_event_ < scenario_.events.size() && scenario_.events[next_event_].step <= k) {
+      const FormationEvent& event = scenario_.events[next_event_++];
+      if (k == num_steps_) continue;  // no step left to fly it
+      target_m_ = event.target_m;
+      controller.retarget(k, measured_xy, target_m_);
+      if (has_model_set_) {
+        const std::vector<CharacteristicPoint>& added = controller.model_points();
+        const int old_cols = run_.num_models;
+        run_.model_points.insert(run_.model_points.end(), added.begin(), added.end());
+        run_.num_models = static_cast<int>(run_.model_points.size());
+        widen_weights(rec_, num_steps_, old_cols, run_.num_models);
+      }
+    }
+  }
+
+  void record_sample(int k, const Observation& seen, const Eigen::Vector2d& reference) {
+    rec_.time_s[k] = k * dt_s_;
+    rec_.leader_x_m[k] = leader_.position_m.x();
+    rec_.leader_y_m[k] = leader_.position_m.y();
+    rec_.leader_heading_rad[k] = leader_.heading_rad;
+    rec_.leader_speed_mps[k] = seen.leader_airspeed_mps;
+    rec_.follower_x_m[k] = follower_.pose.position_m.x();
+    rec_.follower_y_m[k] = follower_.pose.position_m.y();
+    rec_.follower_heading_rad[k] = follower_.pose.heading_rad;
+    rec_.follower_speed_mps[k] = follower_.speed_mps;
+    rec_.follower_turn_rate_rps[k] = follower_.turn_rate_rps;
+    rec_.relative_x_m[k] = seen.truth(0);
+    rec_.relative_y_m[k] = seen.truth(1);
+    rec_.heading_error_rad[k] = seen.truth(2);
+    rec_.measured_x_m[k] = seen.measured_xy.x();
+    rec_.measured_y_m[k] = seen.measured_xy.y();
+    rec_.reference_x_m[k] = reference.x();
+    rec_.reference_y_m[k] = reference.y();
+    rec_.target_x_m[k] = target_m_.x();
+    rec_.target_y_m[k] = target_m_.y();
+    samples_recorded_ = k + 1;
+  }
+
+  void record_step(int k, const StepResult& step, double solve_time_us,
+                   const FormationController& controller) {
+    rec_.command_speed_mps[k] = step.speed_mps;
+    rec_.command_turn_rate_rps[k] = step.turn_rate_rps;
+    rec_.solve_time_us[k] = solve_time_us;
+    rec_.qp_time_us[k] = step.qp_time_us;
+    rec_.iterations[k] = step.iterations;
+    rec_.status[k] = static_cast<double>(static_cast<int>(step.status));
+    rec_.objective[k] = step.objective;
+    rec_.correction_x_m[k] = step.correction_m.x();
+    rec_.correction_y_m[k] = step.correction_m.y();
+    if (has_model_set_) {
+      // The weights cover the set in force, the last controller.model_points().size() columns.
+      const Eigen::VectorXd& w = controller.first_transition_weights();
+      const int offset = run_.num_models - static_cast<int>(w.size());
+      for (int j = 0; j < w.size(); ++j) rec_.weights[k * run_.num_models + offset + j] = w(j);
+    }
+  }
+
+  /// Both aircraft over [t_k, t_k+1) under the command of step k (the exact plant).
+  void advance_aircraft(int k, const StepResult& step) {
+    if (!std::isfinite(step.speed_mps) || !std::isfinite(step.turn_rate_rps)) {
+      throw std::runtime_error("non-finite command at step " + std::to_string(k));
+    }
+    const PlantSettings& plant = scenario_.plant;
+    follower_ = advance_follower(follower_, step.speed_mps, step.turn_rate_rps, dt_s_, plant);
+    leader_ = program_.advance(leader_, k * dt_s_, (k + 1) * dt_s_);
+    if (windy_) leader_ = add_wind_drift(leader_, plant.wind_mps, dt_s_);  // it carries the leader too
+    if (!finite_pose(follower_.pose) || !finite_pose(leader_)) {
+      throw std::runtime_error("non-finite state at t = " + std::to_string((k + 1) * dt_s_) + " s");
+    }
+  }
+
+  const Scenario& scenario_;
+  const RunControl& control_;
+  ClosedLoopRun& run_;
+  ClosedLoopRecord& rec_;
+  const int num_steps_;
+  const double dt_s_;
+  const LeaderProgram program_;
+  LeaderPositionSensor sensor_;
+  const bool windy_;
+  const InitialConditions ic_;
+  Pose leader_;
+  FollowerPlantState follower_;
+  Eigen::Vector2d target_m_;
+  std::size_t next_event_ = 0;
+  bool has_model_set_ = false;
+  int samples_recorded_ = 0;
+};
+
+}  // namespace
+
 ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
                               const RunControl& control, ClosedLoopRecord&& storage) {
   ClosedLoopRun run;
   run.kind = kind;
   run.record = std::move(storage);
   run.record.steps_done = 0;
-  const int num_steps = scenario.num_steps();
-  const double dt = scenario.dt_s;
-  const LeaderProgram program(scenario.leader);
-  LeaderPositionSensor sensor(scenario.seed, scenario.sensors.leader_position_noise_m);
-  const PlantSettings& plant = scenario.plant;
-  const bool windy = !plant.wind_mps.isZero(0.0);
-  InitialConditions ic = initial_conditions(scenario);
-  Pose leader = ic.leader;
-  FollowerPlantState follower{ic.follower, ic.follower_speed_mps, 0.0};
-  Eigen::Vector2d target = scenario.target_m;
-  std::size_t next_event = 0;
-  ClosedLoopRecord& rec = run.record;
-  int samples_recorded = 0;
+  ClosedLoop loop(scenario, control, run);
   try {
-    const FaultPlan faults = fault_plan(kind);
-    const std::unique_ptr<FormationController> controller_owner =
-        make_controller_with_faults(controller_config(scenario, kind), faults);
-    FormationController& controller = *controller_owner;
-    const bool has_model_set = kind == ControllerKind::kMmpc;
-    for (int k = 0; k <= num_steps; ++k) {
-      const double t = k * dt;
-      const RelativeState truth = relative_state(leader, follower.pose);
-      const Eigen::Vector2d leader_measured = sensor.measure(leader.position_m);
-      const Eigen::Vector2d measured_xy = relative_position(leader_measured, follower.pose);
-      const double leader_airspeed = program.speed_at(t);
-      // What the follower receives of the leader's speed and heading: with wind, its GPS ground
-      // speed and course (the controllers' kinematics take them for airspeed and heading).
-      double leader_speed = leader_airspeed;
-      double leader_heading = leader.heading_rad;
-      if (windy) {
-        leader_speed = ground_speed(leader, leader_airspeed, plant.wind_mps);
-        leader_heading = course(leader, leader_airspeed, plant.wind_mps);
-      }
-      if (k == 0) {
-        controller.start(measured_xy, ic.follower_speed_mps, 0.0);
-        run.model_points = controller.model_points();
-        run.num_models = has_model_set ? static_cast<int>(run.model_points.size()) : 1;
-        size_record(rec, num_steps, has_model_set ? run.num_models : 0);
-      }
-      // Retargeting events due at this sample, before the step that first uses them.
-      while (next_event < scenario.events.size() && scenario.events[next_event].step <= k) {
-        const FormationEvent& event = scenario.events[next_event++];
-        if (k == num_steps) continue;  // no step left to fly it
-        target = event.target_m;
-        controller.retarget(k, measured_xy, target);
-        if (has_model_set) {
-          const std::vector<CharacteristicPoint>& added = controller.model_points();
-          const int old_cols = run.num_models;
-          run.model_points.insert(run.model_points.end(), added.begin(), added.end());
-          run.num_models = static_cast<int>(run.model_points.size());
-          widen_weights(rec, num_steps, old_cols, run.num_models);
-        }
-      }
-      const Eigen::Vector2d reference = controller.reference_position(t);
-      rec.time_s[k] = t;
-      rec.leader_x_m[k] = leader.position_m.x();
-      rec.leader_y_m[k] = leader.position_m.y();
-      rec.leader_heading_rad[k] = leader.heading_rad;
-      rec.leader_speed_mps[k] = leader_airspeed;
-      rec.follower_x_m[k] = follower.pose.position_m.x();
-      rec.follower_y_m[k] = follower.pose.position_m.y();
-      rec.follower_heading_rad[k] = follower.pose.heading_rad;
-      rec.follower_speed_mps[k] = follower.speed_mps;
-      rec.follower_turn_rate_rps[k] = follower.turn_rate_rps;
-      rec.relative_x_m[k] = truth(0);
-      rec.relative_y_m[k] = truth(1);
-      rec.heading_error_rad[k] = truth(2);
-      rec.measured_x_m[k] = measured_xy.x();
-      rec.measured_y_m[k] = measured_xy.y();
-      rec.reference_x_m[k] = reference.x();
-      rec.reference_y_m[k] = reference.y();
-      rec.target_x_m[k] = target.x();
-      rec.target_y_m[k] = target.y();
-      samples_recorded = k + 1;
-      if (k == num_steps) break;
-      if (control.stop_requested && control.stop_requested->load(std::memory_order_relaxed)) {
-        throw std::runtime_error("interrupted");
-      }
-
-      // The follower knows its own pose exactly, and the leader's heading as received.
-      const double measured_psi =
-          windy ? wrap_angle(follower.pose.heading_rad - leader_heading) : truth(2);
-      const RelativeState measured(measured_xy.x(), measured_xy.y(), measured_psi);
-      const auto step_start = std::chrono::steady_clock::now();
-      StepResult step = controller.step(k, measured, leader_speed);
-      if (k == faults.nonfinite_step) step.speed_mps = std::numeric_limits<double>::quiet_NaN();
-      const auto step_end = std::chrono::steady_clock::now();
-
-      rec.command_speed_mps[k] = step.speed_mps;
-      rec.command_turn_rate_rps[k] = step.turn_rate_rps;
-      rec.solve_time_us[k] = std::chrono::duration<double, std::micro>(step_end - step_start).count();
-      rec.qp_time_us[k] = step.qp_time_us;
-      rec.iterations[k] = step.iterations;
-      rec.status[k] = static_cast<double>(static_cast<int>(step.status));
-      rec.objective[k] = step.objective;
-      rec.correction_x_m[k] = step.correction_m.x();
-      rec.correction_y_m[k] = step.correction_m.y();
-      if (has_model_set) {
-        // The weights cover the set in force, the last controller.model_points().size() columns.
-        const Eigen::VectorXd& w = controller.first_transition_weights();
-        const int offset = run.num_models - static_cast<int>(w.size());
-        for (int j = 0; j < w.size(); ++j) rec.weights[k * run.num_models + offset + j] = w(j);
-      }
-
-      if (!std::isfinite(step.speed_mps) || !std::isfinite(step.turn_rate_rps)) {
-        throw std::runtime_error("non-finite command at step " + std::to_string(k));
-      }
-      follower = advance_follower(follower, step.speed_mps, step.turn_rate_rps, dt, plant);
-      leader = program.advance(leader, t, (k + 1) * dt);
-      if (windy) leader = add_wind_drift(leader, plant.wind_mps, dt);  // it carries the leader too
-      if (!finite_pose(follower.pose) || !finite_pose(leader)) {
-        throw std::runtime_error("non-finite state at t = " + std::to_string((k + 1) * dt) + " s");
-      }
-      if (control.progress) control.progress(k + 1, num_steps);
-    }
-    rec.steps_done = num_steps;
+    loop.fly();
     run.completed = true;
     run.status_text = "ok";
   } catch (const std::exception& e) {
     run.completed = false;
     run.status_text = e.what();
-    if (rec.time_s.size() != static_cast<std::size_t>(num_steps) + 1) {
-      size_record(rec, num_steps, run.num_models);
-    }
-    // Keep samples 0..n-1 and the n-1 steps between them: a step's command is kept only when
-    // the sample it led to was recorded.
-    rec.steps_done = samples_recorded > 0 ? samples_recorded - 1 : 0;
-    truncate_record(rec, samples_recorded, rec.steps_done, run.num_models);
+    loop.cut_to_recorded();
   }
   return run;
 }

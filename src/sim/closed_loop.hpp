@@ -7,11 +7,13 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "formation/model/unicycle.hpp"
 #include "formation/mpc/controller.hpp"
+#include "formation/qp/qp_problem.hpp"
 #include "formation/reference/model_set.hpp"
 #include "formation/scenario/scenario.hpp"
 
@@ -68,13 +70,34 @@ struct InitialConditions {
 };
 InitialConditions initial_conditions(const Scenario& scenario);
 
-/// Observation and interruption of a run from outside (progress bars, signal handlers).
+/// One control step as the loop flew it: what the controller was given and what it gave.
+struct StepObservation {
+  int k;                           // the step, at t_k = k dt
+  const RelativeState& measured;   // the measured (x, y, psi) it was given
+  double leader_speed_mps;         // the leader's speed it was given
+  const StepResult& result;        // what it returned (the command applied)
+  const FormationController& controller;
+};
+
+/// Wraps the QP backend of a controller with the uses_qp_backend capability (a recorder, for
+/// the benchmarks): takes the configured backend, returns the one the controller gets.
+using QpBackendWrapper =
+    std::function<std::unique_ptr<qp::QpSolver>(std::unique_ptr<qp::QpSolver>)>;
+
+/// Observation and interruption of a run from outside (progress bars, signal handlers, the
+/// benchmarks' recordings).
 struct RunControl {
   /// Called after every step with (steps done, total steps). Empty: not called.
   std::function<void(int, int)> progress;
   /// Polled before every step; once true, the run stops there with completed = false and the
   /// status text "interrupted" (what was recorded is kept).
   const std::atomic<bool>* stop_requested = nullptr;
+  /// Called after every control step, before the aircraft move. Empty: not called.
+  std::function<void(const StepObservation&)> after_step;
+  /// Applied to the controller's QP backend before the run (not to controllers that build
+  /// their own, nor on the structured path, which has its own solver). Empty: the backend as
+  /// configured.
+  QpBackendWrapper wrap_qp_backend;
 };
 
 /// Flies the whole run of scenario.follower (to scenario.target_m, within scenario.limits, with

@@ -65,14 +65,19 @@ FaultPlan fault_plan(ControllerKind kind) {
   return plan;
 }
 
-std::unique_ptr<FormationController> make_controller_with_faults(const ControllerConfig& config,
-                                                                const FaultPlan& faults) {
-  if (config.kind == ControllerKind::kNmpc || faults.infeasible_steps.empty()) {
-    // NMPC's SQP builds its own QP backend (several QPs a step): the QP fault does not reach it.
-    return make_controller(config);
+std::unique_ptr<FormationController> make_controller_with_faults(
+    const ControllerConfig& config, const FaultPlan& faults,
+    const std::function<std::unique_ptr<qp::QpSolver>(std::unique_ptr<qp::QpSolver>)>& wrap) {
+  // A controller that builds its own QP backend (NMPC's SQP, several QPs a step): neither the QP
+  // fault nor `wrap` reaches it.
+  if (!capabilities(config.kind).uses_qp_backend) return make_controller(config);
+  if (faults.infeasible_steps.empty() && !wrap) return make_controller(config);
+  std::unique_ptr<qp::QpSolver> backend = make_qp_solver(config.mpc);
+  if (!faults.infeasible_steps.empty()) {
+    backend = std::make_unique<InfeasibleOnStepsSolver>(std::move(backend), faults.infeasible_steps);
   }
-  return make_controller(config, std::make_unique<InfeasibleOnStepsSolver>(
-                                     make_qp_solver(config.mpc), faults.infeasible_steps));
+  if (wrap) backend = wrap(std::move(backend));
+  return make_controller(config, std::move(backend));
 }
 
 }  // namespace formation

@@ -6,6 +6,7 @@
 //   FORMATION_FAULT_NONFINITE_STEP=[CONTROLLER:]K  the command applied at step K becomes NaN
 // Without CONTROLLER the fault applies to every controller.
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -22,10 +23,12 @@ struct FaultPlan {
 FaultPlan fault_plan(ControllerKind kind);
 
 /// The controller of `config` (make_controller), its QP backend wrapped so the solves of
-/// faults.infeasible_steps report kInfeasible. The fault reaches the condensed QP path only: not
+/// faults.infeasible_steps report kInfeasible, and then by `wrap` when given. The fault reaches the condensed QP path only: not
 /// the stage-structured one (mpc.qp_formulation, N >= kStructuredCrossoverHorizon under auto),
-/// which has its own solver, nor NMPC, whose SQP builds its own backend.
-std::unique_ptr<FormationController> make_controller_with_faults(const ControllerConfig& config,
-                                                                const FaultPlan& faults);
+/// which has its own solver, nor a controller without the uses_qp_backend capability (NMPC, whose
+/// SQP builds its own backend).
+std::unique_ptr<FormationController> make_controller_with_faults(
+    const ControllerConfig& config, const FaultPlan& faults,
+    const std::function<std::unique_ptr<qp::QpSolver>(std::unique_ptr<qp::QpSolver>)>& wrap = {});
 
 }  // namespace formation

@@ -65,7 +65,7 @@ ControllerResult to_controller_result(const Scenario& scenario, const ClosedLoop
     add("follower/speed", r.follower_speed_mps);
     add("follower/turn_rate", r.follower_turn_rate_rps);
   }
-  if (run.kind == ControllerKind::kMmpc) {
+  if (capabilities(run.kind).has_model_set) {
     std::vector<double> time, x, y;
     for (const CharacteristicPoint& p : run.model_points) {
       time.push_back(p.time_s);

@@ -2,6 +2,9 @@
 
 #include <cstdio>
 #include <limits>
+#include <optional>
+
+#include "formation/mpc/controller_kind.hpp"
 
 namespace formation {
 namespace {
@@ -20,8 +23,10 @@ std::uint64_t series_bytes(const Scenario& scenario) {
   const std::uint64_t pairs = followers * (followers - (followers > 0 ? 1 : 0)) / 2;
   std::uint64_t total = 0;
   for (const std::string& controller : scenario.controllers) {
-    const std::uint64_t weights =
-        controller == "mmpc" ? static_cast<std::uint64_t>(scenario.mpc.max_models) : 0;
+    const std::optional<ControllerKind> kind = controller_kind_from_name(controller);
+    const std::uint64_t weights = kind && capabilities(*kind).has_model_set
+                                      ? static_cast<std::uint64_t>(scenario.mpc.max_models)
+                                      : 0;
     total += samples * 8 * (followers * (kSeries + weights) + pairs);
   }
   return total;
