@@ -85,8 +85,16 @@ Field<S> boolean(std::string name, bool S::*member, const char* member_name,
   return f;
 }
 
+/// T as it is, in a parameter that takes no part in template argument deduction.
+template <class T>
+struct NotDeduced {
+  using type = T;
+};
+
+/// E comes from `values` alone, so that `member` may be a member of a base of S (MpcSettings'
+/// parts, mpc/mpc_settings.hpp).
 template <class S, class E, std::size_t N>
-Field<S> choice(std::string name, E S::*member, const char* member_name,
+Field<S> choice(std::string name, typename NotDeduced<E S::*>::type member, const char* member_name,
                 const std::array<E, N>& values, std::string description) {
   std::string names;
   for (const E value : values) names += (names.empty() ? "" : ", ") + std::string(to_string(value));

@@ -65,28 +65,47 @@ struct LimitsSettings {
   }
 };
 
-struct MpcSettings {
+// The controllers' settings (the scenario's `mpc:` section, one flat set of keys) in three
+// parts, each validating its own fields: what every controller reads, what only the model-set
+// controllers (SMPC, MMPC) read, and what only NMPC reads. AMPC reads the common part alone.
+
+/// Every controller: the horizon, the cost (39), the QP backend and path.
+struct MpcCommonSettings {
   static constexpr NumberRange kHorizonRange = closed_range(1, 200);
   static constexpr NumberRange kLambdaRange = kNonNegative;
-  static constexpr NumberRange kEMaxRange = kPositive;
-  static constexpr NumberRange kMaxModelsRange = at_least(1);
-  static constexpr NumberRange kIterationsRange = at_least(1);  // either backend, and NMPC's
-  static constexpr NumberRange kNmpcMaxTimeRange = kNonNegative;
-  static constexpr NumberRange kNmpcToleranceRange = kPositive;
+  static constexpr NumberRange kIterationsRange = at_least(1);  // either backend
 
   int horizon = 5;              // N, samples
   double lambda_speed = 1.0;    // lambda_1 of (39)
   double lambda_turn = 1000.0;  // lambda_2 of (39)
-  double e_max_m = 5.0;         // E_max of (32), metres
-  ModelAxis model_axis = ModelAxis::kAuto;
-  SmpcPoint smpc_point = SmpcPoint::kTarget;
   SolverKind solver = SolverKind::kActiveSet;
-  int max_models = 64;
   int qp_max_iterations = 1000;  // iteration cap of either backend (a safety net)
   bool warm_start = true;  // mpc.warm_start: start each QP from the previous step's active set
-  Schedule schedule = Schedule::kTime;  // mpc.schedule (MMPC only)
   QpFormulation qp_formulation = QpFormulation::kAuto;  // mpc.qp_formulation
-  // NMPC on the nonlinear prediction, bounded by iterations and time.
+
+  std::optional<SettingsError> validate() const;
+};
+
+/// SMPC and MMPC: the linearization point(s) and MMPC's fuzzy weights (docs/model.md).
+struct ModelSetSettings {
+  static constexpr NumberRange kEMaxRange = kPositive;
+  static constexpr NumberRange kMaxModelsRange = at_least(1);
+
+  double e_max_m = 5.0;  // E_max of (32), metres
+  ModelAxis model_axis = ModelAxis::kAuto;
+  SmpcPoint smpc_point = SmpcPoint::kTarget;
+  int max_models = 64;
+  Schedule schedule = Schedule::kTime;  // mpc.schedule (MMPC only)
+
+  std::optional<SettingsError> validate() const;
+};
+
+/// NMPC on the nonlinear prediction, bounded by iterations and time (mpc.nmpc_*).
+struct NmpcSettings {
+  static constexpr NumberRange kNmpcIterationsRange = at_least(1);
+  static constexpr NumberRange kNmpcMaxTimeRange = kNonNegative;
+  static constexpr NumberRange kNmpcToleranceRange = kPositive;
+
   NmpcSolver nmpc_solver = NmpcSolver::kSqp;  // mpc.nmpc_solver
   int nmpc_max_iterations = 200;   // mpc.nmpc_max_iterations: SQP iterations (sqp) or cost
                                    // evaluations (slsqp) per step; rti does one iteration
@@ -96,6 +115,13 @@ struct MpcSettings {
   double nmpc_tolerance = 1e-10;   // mpc.nmpc_tolerance: relative tolerance on u (xtol_rel;
                                    // sqp: |step_i| <= tol (1 + |u_i|))
 
+  std::optional<SettingsError> validate() const;
+};
+
+/// The whole `mpc:` section: every part, under the keys' own names (mpc.horizon, mpc.e_max,
+/// mpc.nmpc_solver, ...). A controller's code may take the part it reads.
+struct MpcSettings : MpcCommonSettings, ModelSetSettings, NmpcSettings {
+  /// The parts in order: common, model set, NMPC; the first offending field.
   std::optional<SettingsError> validate() const;
 };
 
@@ -130,44 +156,61 @@ inline const char* to_string(SolverKind solver) {
   return solver == SolverKind::kNlopt ? "nlopt" : "active_set";
 }
 
-inline std::optional<SettingsError> MpcSettings::validate() const {
+namespace detail {
+/// An enum field outside its named values (a cast from a stray integer).
+inline SettingsError enum_error(const char* field, const char* names, int value) {
+  return SettingsError{field, std::string("one of ") + names, std::to_string(value), ""};
+}
+}  // namespace detail
+
+inline std::optional<SettingsError> MpcCommonSettings::validate() const {
   if (auto e = check_integer("horizon", horizon, kHorizonRange)) return e;
   if (auto e = check_number("lambda_speed", lambda_speed, kLambdaRange)) return e;
   if (auto e = check_number("lambda_turn", lambda_turn, kLambdaRange)) return e;
-  if (auto e = check_number("e_max_m", e_max_m, kEMaxRange)) return e;
-  // Enums: only their named values (a cast from a stray integer is refused).
-  const auto enum_error = [](const char* field, const char* names, int value) {
-    return SettingsError{field, std::string("one of ") + names, std::to_string(value), ""};
-  };
-  if (model_axis != ModelAxis::kAuto && model_axis != ModelAxis::kX &&
-      model_axis != ModelAxis::kY) {
-    return enum_error("model_axis", "auto, x, y", static_cast<int>(model_axis));
-  }
-  if (smpc_point != SmpcPoint::kTarget && smpc_point != SmpcPoint::kInitial) {
-    return enum_error("smpc_point", "target, initial", static_cast<int>(smpc_point));
-  }
   if (solver != SolverKind::kActiveSet && solver != SolverKind::kNlopt) {
-    return enum_error("solver", "active_set, nlopt", static_cast<int>(solver));
+    return detail::enum_error("solver", "active_set, nlopt", static_cast<int>(solver));
   }
-  if (auto e = check_integer("max_models", max_models, kMaxModelsRange)) return e;
   if (auto e = check_integer("qp_max_iterations", qp_max_iterations, kIterationsRange)) return e;
-  if (schedule != Schedule::kTime && schedule != Schedule::kState) {
-    return enum_error("schedule", "time, state", static_cast<int>(schedule));
-  }
   if (qp_formulation != QpFormulation::kAuto && qp_formulation != QpFormulation::kCondensed &&
       qp_formulation != QpFormulation::kStructured) {
-    return enum_error("qp_formulation", "auto, condensed, structured",
-                      static_cast<int>(qp_formulation));
+    return detail::enum_error("qp_formulation", "auto, condensed, structured",
+                              static_cast<int>(qp_formulation));
   }
+  return std::nullopt;
+}
+
+inline std::optional<SettingsError> ModelSetSettings::validate() const {
+  if (auto e = check_number("e_max_m", e_max_m, kEMaxRange)) return e;
+  if (model_axis != ModelAxis::kAuto && model_axis != ModelAxis::kX &&
+      model_axis != ModelAxis::kY) {
+    return detail::enum_error("model_axis", "auto, x, y", static_cast<int>(model_axis));
+  }
+  if (smpc_point != SmpcPoint::kTarget && smpc_point != SmpcPoint::kInitial) {
+    return detail::enum_error("smpc_point", "target, initial", static_cast<int>(smpc_point));
+  }
+  if (auto e = check_integer("max_models", max_models, kMaxModelsRange)) return e;
+  if (schedule != Schedule::kTime && schedule != Schedule::kState) {
+    return detail::enum_error("schedule", "time, state", static_cast<int>(schedule));
+  }
+  return std::nullopt;
+}
+
+inline std::optional<SettingsError> NmpcSettings::validate() const {
   if (nmpc_solver != NmpcSolver::kSqp && nmpc_solver != NmpcSolver::kRti &&
       nmpc_solver != NmpcSolver::kSlsqp) {
-    return enum_error("nmpc_solver", "sqp, rti, slsqp", static_cast<int>(nmpc_solver));
+    return detail::enum_error("nmpc_solver", "sqp, rti, slsqp", static_cast<int>(nmpc_solver));
   }
-  if (auto e = check_integer("nmpc_max_iterations", nmpc_max_iterations, kIterationsRange)) {
+  if (auto e = check_integer("nmpc_max_iterations", nmpc_max_iterations, kNmpcIterationsRange)) {
     return e;
   }
   if (auto e = check_number("nmpc_max_time_s", nmpc_max_time_s, kNmpcMaxTimeRange)) return e;
   return check_number("nmpc_tolerance", nmpc_tolerance, kNmpcToleranceRange);
+}
+
+inline std::optional<SettingsError> MpcSettings::validate() const {
+  if (auto e = MpcCommonSettings::validate()) return e;
+  if (auto e = ModelSetSettings::validate()) return e;
+  return NmpcSettings::validate();
 }
 
 }  // namespace formation
