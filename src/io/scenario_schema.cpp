@@ -9,6 +9,7 @@
 #include "formation/io/scenario_fields.hpp"
 #include "formation/io/scenario_schema.hpp"
 #include "formation/io/scenario_values.hpp"
+#include "formation/mpc/controller_kind.hpp"
 
 namespace formation::scenario_schema {
 
@@ -19,17 +20,6 @@ std::string SchemaKey::expected() const {
   if (number_range != nullptr) return expected_text(*number_range, integer);
   return type;
 }
-
-namespace {
-
-std::string controller_list() {
-  std::string names;
-  for (const std::string& name : known_controller_names())
-    names += (names.empty() ? "" : ", ") + name;
-  return names;
-}
-
-}  // namespace
 
 // --- The table -----------------------------------------------------------------------------------
 
@@ -212,7 +202,7 @@ const Fields<MpcSettings>& mpc_fields() {
       number<S>("lambda_speed", &S::lambda_speed, "lambda_speed", "", S::kLambdaRange,
                 "weight lambda_1 of the speed change in the cost (39)"),
       number<S>("lambda_turn", &S::lambda_turn, "lambda_turn", "", S::kLambdaRange,
-                "weight lambda_2 of the turn-rate change in the cost (39)"),
+                "weight lambda_2 of the squared turn rate in the cost (39)"),
       number<S>("e_max", &S::e_max_m, "e_max_m", "m", S::kEMaxRange,
                 "E_max of the fuzzy weights (32)"),
       choice<S>("model_axis", &S::model_axis, "model_axis",
@@ -241,7 +231,7 @@ const Fields<MpcSettings>& mpc_fields() {
                 std::array<NmpcSolver, 3>{NmpcSolver::kSqp, NmpcSolver::kRti, NmpcSolver::kSlsqp},
                 "NMPC: Gauss-Newton SQP to convergence, one SQP iteration per step, or NLopt SLSQP"),
       integer<S>("nmpc_max_iterations", &S::nmpc_max_iterations, "nmpc_max_iterations", "",
-                 S::kIterationsRange, "NMPC: SQP iterations (sqp) or cost evaluations (slsqp) per step"),
+                 S::kNmpcIterationsRange, "NMPC: SQP iterations (sqp) or cost evaluations (slsqp) per step"),
       number<S>("nmpc_max_time", &S::nmpc_max_time_s, "nmpc_max_time_s", "s", S::kNmpcMaxTimeRange,
                 "NMPC: wall-clock cap per step (0 = none)"),
       number<S>("nmpc_tolerance", &S::nmpc_tolerance, "nmpc_tolerance", "", S::kNmpcToleranceRange,
@@ -315,7 +305,7 @@ const Fields<Scenario>& top_fields() {
     };
     seed.print = [](const S& s) -> std::optional<std::string> { return std::to_string(s.seed); };
     Field<S> controllers = special<S>("controllers", "list of names", "", "[smpc, mmpc]",
-                                      "each once, of " + controller_list(),
+                                      "each once, of " + controller_name_list(),
                                       "the controllers flown, in order", {"controllers"});
     controllers.print = [](const S& s) -> std::optional<std::string> {
       std::string text = "[";
