@@ -32,4 +32,23 @@ function(formation_add_library name)
   get_filename_component(layer ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   set_property(GLOBAL APPEND PROPERTY FORMATION_LAYERS ${layer})
   set_property(GLOBAL APPEND PROPERTY FORMATION_PRIVATE_HEADERS_${layer} ${ARG_PRIVATE_HEADERS})
+  # The sources, absolute, for the tests that compile a library again with other flags
+  # (formation_library_sources below).
+  list(TRANSFORM ARG_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE sources)
+  set_property(GLOBAL PROPERTY FORMATION_SOURCES_${name} ${sources})
+endfunction()
+
+# formation_library_sources(OUT name ...): the sources (absolute paths) of the libraries
+# formation::name ..., in that order, as their formation_add_library lists them: a test that
+# compiles them itself (tests/mpc, the allocation guard) gets a new source file with no edit.
+function(formation_library_sources out)
+  set(all)
+  foreach(name IN LISTS ARGN)
+    get_property(sources GLOBAL PROPERTY FORMATION_SOURCES_${name})
+    if(NOT sources)
+      message(FATAL_ERROR "formation_library_sources: no library formation::${name}")
+    endif()
+    list(APPEND all ${sources})
+  endforeach()
+  set(${out} ${all} PARENT_SCOPE)
 endfunction()

@@ -1,4 +1,4 @@
-# expect: controllers: expected a non-empty list of controller names (smpc, mmpc, ampc, nmpc), found an empty list
+# expect: controllers: expected a non-empty list of controller names ({controllers}), found an empty list
 # at: 10:14
 duration: 10
 leader:

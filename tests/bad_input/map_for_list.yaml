@@ -1,4 +1,4 @@
-# expect: controllers: expected a non-empty list of controller names (smpc, mmpc, ampc, nmpc), found a map
+# expect: controllers: expected a non-empty list of controller names ({controllers}), found a map
 # at: 10:14
 duration: 10
 leader:

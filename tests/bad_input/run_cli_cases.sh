@@ -4,7 +4,8 @@
 # For each CASE.yaml directly in the corpus folder (helpers in includes/ are not cases), runs
 #   formation-sim run CASE.yaml -o TMP/out.h5
 # in a fresh temporary folder TMP and checks: exit code 2, stderr contains the case's
-# "# expect: ..." text, and no file at all was created in TMP. Then, when the corpus folder has
+# "# expect: ..." text ("{controllers}" standing for the controller list's names), and no file at
+# all was created in TMP. Then, when the corpus folder has
 # set_cases.txt (lines "--set ARGUMENT | EXPECTED MESSAGE TEXT"; '#' lines are comments), runs
 #   formation-sim run includes/set_base.yaml --set ARGUMENT -o TMP/out.h5
 # for each with the same checks. Every run gets TMPDIR=TMP too, so a temporary file written
@@ -47,9 +48,19 @@ if [[ ${#cases[@]} -eq 0 ]]; then
   exit 1
 fi
 
+# The controller list's names as `formation-sim help run` lists them ("smpc, mmpc, ..."):
+# "{controllers}" in an expected text stands for them.
+controllers=$("$exe" help run | sed -n '/^Controllers (/,/^[^ ]/s/^  \([a-z0-9_]*\)  .*/\1/p' |
+  paste -sd, - | sed 's/,/, /g')
+if [[ -z "$controllers" ]]; then
+  echo "$0: no controller list in '$exe help run'" >&2
+  exit 2
+fi
+
 # check_case NAME EXPECT ARGS...: runs formation-sim ARGS in a fresh folder and checks it.
 check_case() {
-  local name=$1 expect=$2
+  local name=$1 expect=$2 placeholder='{controllers}'
+  expect=${expect//"$placeholder"/$controllers}
   shift 2
   local work rc created
   local stdout_file="$logs/stdout" stderr_file="$logs/stderr"

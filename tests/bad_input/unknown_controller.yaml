@@ -1,4 +1,4 @@
-# expect: controllers[1]: expected a controller name (one of smpc, mmpc, ampc, nmpc), found "pid"
+# expect: controllers[1]: expected a controller name (one of {controllers}), found "pid"
 # at: 10:21
 duration: 10
 leader:

@@ -44,7 +44,11 @@ expect_exit 0 "run --controllers mmpc" -- "$exe" run "$src/scenarios/paper_strai
 if $check layout mmpc.h5 mmpc; then ok "only the mmpc group"; else bad "only the mmpc group"; fi
 expect_exit 2 "unknown controller" -- "$exe" run "$src/scenarios/paper_straight.yaml" -o nope.h5 --controllers foo
 [ ! -e nope.h5 ] && ok "no file for unknown controller" || bad "file written for unknown controller"
-grep -q "expected one of smpc, mmpc, ampc, nmpc, found 'foo'" err.txt && ok "controller message" || bad "controller message"
+# The controller list as `formation-sim help run` prints it, one "  NAME  description" a line.
+controllers=$("$exe" help run | sed -n '/^Controllers (/,/^[^ ]/s/^  \([a-z0-9_]*\)  .*/\1/p' |
+  paste -sd, - | sed 's/,/, /g')
+[[ -n "$controllers" ]] && ok "help run lists the controllers" || bad "help run lists the controllers"
+grep -qF "expected one of $controllers, found 'foo'" err.txt && ok "controller message" || bad "controller message"
 
 # 5. --summary-csv appends rows; the header is written once.
 "$exe" run "$src/scenarios/paper_straight.yaml" -o s1.h5 --quiet --summary-csv sweep.csv --set mpc.e_max=2

@@ -2,7 +2,8 @@
 //   # expect: <a substring of the message>
 //   # at: [FILE:]LINE:COLUMN     (FILE relative to tests/bad_input/, default the case itself)
 // and loading it must throw one InputError whose message starts with "FILE:LINE:COLUMN: " and
-// contains the expected text. Files under tests/bad_input/includes/ are helpers, not cases.
+// contains the expected text ("{controllers}" in it stands for the controller list's names,
+// "smpc, mmpc, ..."). Files under tests/bad_input/includes/ are helpers, not cases.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "formation/io/scenario_loader.hpp"
+#include "formation/mpc/controller_kind.hpp"
 
 namespace formation {
 namespace {
@@ -30,6 +32,14 @@ struct BadCase {
   std::string at;      // "LINE:COLUMN" or "FILE:LINE:COLUMN"
 };
 
+/// `text` with "{controllers}" replaced by the controller list's names, "smpc, mmpc, ...".
+std::string with_controller_list(std::string text) {
+  const std::string placeholder = "{controllers}";
+  const std::size_t at = text.find(placeholder);
+  if (at != std::string::npos) text.replace(at, placeholder.size(), controller_name_list());
+  return text;
+}
+
 std::vector<BadCase> LoadCorpus() {
   std::vector<BadCase> cases;
   std::error_code ec;
@@ -40,7 +50,7 @@ std::vector<BadCase> LoadCorpus() {
     std::ifstream in(entry.path(), std::ios::binary);
     std::string line;
     for (int i = 0; i < 2 && std::getline(in, line); ++i) {
-      if (line.rfind("# expect: ", 0) == 0) c.expect = line.substr(10);
+      if (line.rfind("# expect: ", 0) == 0) c.expect = with_controller_list(line.substr(10));
       if (line.rfind("# at: ", 0) == 0) c.at = line.substr(6);
     }
     cases.push_back(c);

@@ -15,6 +15,7 @@
 #include "formation/io/scenario_loader.hpp"
 #include "formation/io/scenario_schema.hpp"
 #include "formation/io/yaml_tree.hpp"
+#include "formation/mpc/controller_kind.hpp"
 
 namespace formation {
 namespace {
@@ -646,8 +647,8 @@ TEST(ScenarioLoaderErrors, ExactLocationsAndText) {
             "test.yaml:3:3: leader.speed: expected a number > 0, found nothing (a required key is missing)");
   EXPECT_EQ(LoadError("name: 5\n"), "test.yaml:1:7: name: expected a string, found 5");
   EXPECT_EQ(LoadError(std::string(kMinimal) + "controllers: {smpc: 1}\n"),
-            "test.yaml:9:14: controllers: expected a non-empty list of controller names (smpc, mmpc, ampc, nmpc), "
-            "found a map");
+            "test.yaml:9:14: controllers: expected a non-empty list of controller names (" +
+                controller_name_list() + "), found a map");
   EXPECT_EQ(LoadError("leader: [1, 2\n"),
             "test.yaml:2:1: invalid YAML: end of sequence flow not found");
   EXPECT_EQ(LoadError("- a\n- b\n"),
@@ -667,8 +668,8 @@ TEST(ScenarioLoaderErrors, ExactLocationsAndText) {
   EXPECT_EQ(LoadError(std::string(kMinimal) + "controllers: [smpc, smpc]\n"),
             "test.yaml:9:21: controllers[1]: expected each controller once, found \"smpc\" again");
   EXPECT_EQ(LoadError(std::string(kMinimal) + "controllers: []\n"),
-            "test.yaml:9:14: controllers: expected a non-empty list of controller names (smpc, mmpc, ampc, nmpc), "
-            "found an empty list");
+            "test.yaml:9:14: controllers: expected a non-empty list of controller names (" +
+                controller_name_list() + "), found an empty list");
   EXPECT_EQ(LoadError(std::string(kMinimal) + "zzzzzz: 1\n"),
             "test.yaml:9:1: zzzzzz: expected a scenario key, found unknown key 'zzzzzz' (valid keys: "
             "name, description, include, duration, dt, seed, leader, follower, followers, formation, "

@@ -4,16 +4,15 @@ formation_add_test(test_qp
           paths_test.cpp
   LIBS formation::qp)
 
-# Allocation test: its own binary, compiling the active-set solver's sources itself with
-# EIGEN_RUNTIME_NO_MALLOC and assertions enabled (-UNDEBUG: Eigen's guard is an eigen_assert), so
-# every Eigen function in the binary carries the same check (no ODR mix with the library build),
-# and a counting replacement of operator new that must not leak into other test binaries.
+# Allocation test: its own binary, compiling formation::qp's sources itself (the library's own
+# list, formation_library_sources) with EIGEN_RUNTIME_NO_MALLOC and assertions enabled (-UNDEBUG:
+# Eigen's guard is an eigen_assert), so every Eigen function in the binary carries the same check
+# (no ODR mix with the library build), and a counting replacement of operator new that must not
+# leak into other test binaries.
+formation_library_sources(qp_sources qp)
 formation_add_test(test_qp_no_malloc
-  SOURCES no_malloc_test.cpp
-          ${PROJECT_SOURCE_DIR}/src/qp/active_set_solver.cpp
-          ${PROJECT_SOURCE_DIR}/src/qp/active_set_warm_start.cpp
-          ${PROJECT_SOURCE_DIR}/src/qp/qp_problem.cpp
-  LIBS Eigen3::Eigen)
+  SOURCES no_malloc_test.cpp ${qp_sources}
+  LIBS Eigen3::Eigen NLopt::nlopt)
 target_include_directories(test_qp_no_malloc PRIVATE ${FORMATION_INCLUDE_ROOT})
 target_compile_definitions(test_qp_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(test_qp_no_malloc PRIVATE -UNDEBUG)
