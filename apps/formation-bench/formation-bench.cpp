@@ -79,19 +79,19 @@ struct Variant {
   QpFormulation formulation = QpFormulation::kCondensed;  // mpc.qp_formulation of the replay
   NmpcSolver nmpc_solver = NmpcSolver::kSqp;               // mpc.nmpc_solver (NMPC)
 };
-constexpr Variant kSmpc{"smpc", "smpc", Schedule::kTime};
-constexpr Variant kMmpc{"mmpc", "mmpc", Schedule::kTime};  // the paper's (32)
-constexpr Variant kMmpcState{"mmpc_state", "mmpc", Schedule::kState};
-constexpr Variant kAmpc{"ampc", "ampc", Schedule::kTime};
-constexpr Variant kNmpc{"nmpc", "nmpc", Schedule::kTime};
+constexpr Variant kVariantSmpc{"smpc", "smpc", Schedule::kTime};
+constexpr Variant kVariantMmpc{"mmpc", "mmpc", Schedule::kTime};  // the paper's (32)
+constexpr Variant kVariantMmpcState{"mmpc_state", "mmpc", Schedule::kState};
+constexpr Variant kVariantAmpc{"ampc", "ampc", Schedule::kTime};
+constexpr Variant kVariantNmpc{"nmpc", "nmpc", Schedule::kTime};
 // NMPC's solvers (mpc.nmpc_solver) on the default QP path (mpc.qp_formulation auto).
-constexpr Variant kNmpcSqp{"nmpc_sqp", "nmpc", Schedule::kTime,
+constexpr Variant kVariantNmpcSqp{"nmpc_sqp", "nmpc", Schedule::kTime,
                            QpFormulation::kAuto, NmpcSolver::kSqp};
-constexpr Variant kNmpcRti{"nmpc_rti", "nmpc", Schedule::kTime,
+constexpr Variant kVariantNmpcRti{"nmpc_rti", "nmpc", Schedule::kTime,
                            QpFormulation::kAuto, NmpcSolver::kRti};
-constexpr Variant kNmpcSlsqp{"nmpc_slsqp", "nmpc", Schedule::kTime,
+constexpr Variant kVariantNmpcSlsqp{"nmpc_slsqp", "nmpc", Schedule::kTime,
                              QpFormulation::kAuto, NmpcSolver::kSlsqp};
-constexpr Variant kMmpcStructured{"mmpc_structured", "mmpc", Schedule::kTime,
+constexpr Variant kVariantMmpcStructured{"mmpc_structured", "mmpc", Schedule::kTime,
                                   QpFormulation::kStructured};
 
 /// The paper-turn scenario (seed 1, noise 0.5 m, horizon N) as `variant` flies it. NMPC's
@@ -321,7 +321,7 @@ double thread_cpu_s() {
 void BM_ControlStep(benchmark::State& state, Variant variant) {
   const int horizon = static_cast<int>(state.range(0));
   Replay replay(variant, horizon);
-  Replay baseline(kSmpc, horizon);
+  Replay baseline(kVariantSmpc, horizon);
   double variant_cpu_s = 0.0, smpc_cpu_s = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -352,8 +352,8 @@ void BM_ControlStep(benchmark::State& state, Variant variant) {
 // (condensed) run: structured_max_speed_diff is the largest command difference of the paths.
 void BM_Horizon(benchmark::State& state) {
   const int horizon = static_cast<int>(state.range(0));
-  Replay condensed(kMmpc, horizon);
-  Replay structured(kMmpcStructured, horizon);
+  Replay condensed(kVariantMmpc, horizon);
+  Replay structured(kVariantMmpcStructured, horizon);
   double condensed_s = 0.0, structured_s = 0.0;
   long passes = 0;
   for (auto _ : state) {
@@ -385,10 +385,10 @@ void BM_Horizon(benchmark::State& state) {
 // share of optimal steps; the replays' largest command difference from their recorded runs.
 void BM_Nmpc(benchmark::State& state) {
   const int horizon = static_cast<int>(state.range(0));
-  Replay smpc(kSmpc, horizon);
-  Replay sqp(kNmpcSqp, horizon);
-  Replay rti(kNmpcRti, horizon);
-  Replay slsqp(kNmpcSlsqp, horizon);
+  Replay smpc(kVariantSmpc, horizon);
+  Replay sqp(kVariantNmpcSqp, horizon);
+  Replay rti(kVariantNmpcRti, horizon);
+  Replay slsqp(kVariantNmpcSlsqp, horizon);
   Replay* replays[] = {&smpc, &sqp, &rti, &slsqp};
   double cpu_s[4] = {0.0, 0.0, 0.0, 0.0};
   long passes = 0;
@@ -484,25 +484,25 @@ BENCHMARK(BM_Cholesky)->Apply(horizons)->Unit(benchmark::kMillisecond)->ArgName(
 BENCHMARK_CAPTURE(BM_Condense, structured, false)->Apply(horizons)->ArgName("N");
 BENCHMARK_CAPTURE(BM_Condense, dense, true)->Apply(horizons)->ArgName("N");
 // The control step of every controller; SMPC's (at every N used) is the baseline of the ratios.
-BENCHMARK_CAPTURE(BM_ControlStep, smpc, kSmpc)->Arg(5)->Arg(20)->Arg(40)
+BENCHMARK_CAPTURE(BM_ControlStep, smpc, kVariantSmpc)->Arg(5)->Arg(20)->Arg(40)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_ControlStep, mmpc, kMmpc)->Arg(5)->Arg(20)->Arg(40)
+BENCHMARK_CAPTURE(BM_ControlStep, mmpc, kVariantMmpc)->Arg(5)->Arg(20)->Arg(40)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_ControlStep, mmpc_state, kMmpcState)->Arg(5)->Arg(20)->Arg(40)
+BENCHMARK_CAPTURE(BM_ControlStep, mmpc_state, kVariantMmpcState)->Arg(5)->Arg(20)->Arg(40)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_ControlStep, ampc, kAmpc)->Arg(5)->Arg(20)->Arg(40)
+BENCHMARK_CAPTURE(BM_ControlStep, ampc, kVariantAmpc)->Arg(5)->Arg(20)->Arg(40)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 // NMPC at N = 40 (66-80 ms a step, more than a minute a pass on the 2-core box) only on request:
-// see kNmpc40Variable and main() below.
-BENCHMARK_CAPTURE(BM_ControlStep, nmpc, kNmpc)->Arg(5)->Arg(20)
+// see kEnvNmpcAt40 and main() below.
+BENCHMARK_CAPTURE(BM_ControlStep, nmpc, kVariantNmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_QpReplay, smpc, kSmpc)->Arg(5)->Arg(20)
+BENCHMARK_CAPTURE(BM_QpReplay, smpc, kVariantSmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_QpReplay, mmpc, kMmpc)->Arg(5)->Arg(20)
+BENCHMARK_CAPTURE(BM_QpReplay, mmpc, kVariantMmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_QpReplay, mmpc_state, kMmpcState)->Arg(5)->Arg(20)
+BENCHMARK_CAPTURE(BM_QpReplay, mmpc_state, kVariantMmpcState)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
-BENCHMARK_CAPTURE(BM_QpReplay, ampc, kAmpc)->Arg(5)->Arg(20)
+BENCHMARK_CAPTURE(BM_QpReplay, ampc, kVariantAmpc)->Arg(5)->Arg(20)
     ->Unit(benchmark::kMillisecond)->ArgName("N");
 // N = 12-19 around the crossover of mpc.qp_formulation: auto (kStructuredCrossoverHorizon).
 BENCHMARK(BM_Horizon)->Arg(5)->Arg(6)->Arg(7)->Arg(8)->Arg(10)->Arg(12)->Arg(14)->Arg(16)
@@ -513,16 +513,16 @@ BENCHMARK(BM_PaperTurnRun)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Set to 1, registers BM_ControlStep/nmpc/N:40 too (the recording plus 5 repetitions: about
 /// 7-8 minutes on the 2-core box).
-constexpr const char* kNmpc40Variable = "FORMATION_BENCH_NMPC40";
+constexpr const char* kEnvNmpcAt40 = "FORMATION_BENCH_NMPC40";
 
 }  // namespace
 }  // namespace formation::bench
 
 int main(int argc, char** argv) {
   using namespace formation::bench;
-  const char* nmpc40 = std::getenv(kNmpc40Variable);
+  const char* nmpc40 = std::getenv(kEnvNmpcAt40);
   if (nmpc40 != nullptr && std::string(nmpc40) == "1") {
-    benchmark::RegisterBenchmark("BM_ControlStep/nmpc", BM_ControlStep, kNmpc)
+    benchmark::RegisterBenchmark("BM_ControlStep/nmpc", BM_ControlStep, kVariantNmpc)
         ->Arg(40)
         ->Unit(benchmark::kMillisecond)
         ->ArgName("N");

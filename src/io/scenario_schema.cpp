@@ -231,10 +231,10 @@ const Fields<MpcSettings>& mpc_fields() {
                 std::array<NmpcSolver, 3>{NmpcSolver::kSqp, NmpcSolver::kRti, NmpcSolver::kSlsqp},
                 "NMPC: Gauss-Newton SQP to convergence, one SQP iteration per step, or NLopt SLSQP"),
       integer<S>("nmpc_max_iterations", &S::nmpc_max_iterations, "nmpc_max_iterations", "",
-                 S::kNmpcIterationsRange, "NMPC: SQP iterations (sqp) or cost evaluations (slsqp) per step"),
-      number<S>("nmpc_max_time", &S::nmpc_max_time_s, "nmpc_max_time_s", "s", S::kNmpcMaxTimeRange,
+                 S::kMaxIterationsRange, "NMPC: SQP iterations (sqp) or cost evaluations (slsqp) per step"),
+      number<S>("nmpc_max_time", &S::nmpc_max_time_s, "nmpc_max_time_s", "s", S::kMaxTimeRange,
                 "NMPC: wall-clock cap per step (0 = none)"),
-      number<S>("nmpc_tolerance", &S::nmpc_tolerance, "nmpc_tolerance", "", S::kNmpcToleranceRange,
+      number<S>("nmpc_tolerance", &S::nmpc_tolerance, "nmpc_tolerance", "", S::kToleranceRange,
                 "NMPC: relative tolerance on the inputs (xtol_rel)"),
   });
   return fields;

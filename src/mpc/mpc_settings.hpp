@@ -102,9 +102,9 @@ struct ModelSetSettings {
 
 /// NMPC on the nonlinear prediction, bounded by iterations and time (mpc.nmpc_*).
 struct NmpcSettings {
-  static constexpr NumberRange kNmpcIterationsRange = at_least(1);
-  static constexpr NumberRange kNmpcMaxTimeRange = kNonNegative;
-  static constexpr NumberRange kNmpcToleranceRange = kPositive;
+  static constexpr NumberRange kMaxIterationsRange = at_least(1);
+  static constexpr NumberRange kMaxTimeRange = kNonNegative;
+  static constexpr NumberRange kToleranceRange = kPositive;
 
   NmpcSolver nmpc_solver = NmpcSolver::kSqp;  // mpc.nmpc_solver
   int nmpc_max_iterations = 200;   // mpc.nmpc_max_iterations: SQP iterations (sqp) or cost
@@ -200,11 +200,11 @@ inline std::optional<SettingsError> NmpcSettings::validate() const {
       nmpc_solver != NmpcSolver::kSlsqp) {
     return detail::enum_error("nmpc_solver", "sqp, rti, slsqp", static_cast<int>(nmpc_solver));
   }
-  if (auto e = check_integer("nmpc_max_iterations", nmpc_max_iterations, kNmpcIterationsRange)) {
+  if (auto e = check_integer("nmpc_max_iterations", nmpc_max_iterations, kMaxIterationsRange)) {
     return e;
   }
-  if (auto e = check_number("nmpc_max_time_s", nmpc_max_time_s, kNmpcMaxTimeRange)) return e;
-  return check_number("nmpc_tolerance", nmpc_tolerance, kNmpcToleranceRange);
+  if (auto e = check_number("nmpc_max_time_s", nmpc_max_time_s, kMaxTimeRange)) return e;
+  return check_number("nmpc_tolerance", nmpc_tolerance, kToleranceRange);
 }
 
 inline std::optional<SettingsError> MpcSettings::validate() const {

@@ -38,7 +38,7 @@ struct ClosedLoopRecord {
 };
 
 struct ClosedLoopRun {
-  ControllerKind kind = ControllerKind::kMmpc;
+  ControllerKind kind{};  // set by run_closed_loop / run_formation
   bool completed = false;
   std::string status_text;
   int num_models = 1;
@@ -49,7 +49,7 @@ struct ClosedLoopRun {
 
 /// Every follower of a formation under one controller, in the scenario's order.
 struct FormationRun {
-  ControllerKind kind = ControllerKind::kMmpc;
+  ControllerKind kind{};  // set by run_closed_loop / run_formation
   std::vector<std::string> follower_names;
   std::vector<ClosedLoopRun> followers;
   bool completed() const;
