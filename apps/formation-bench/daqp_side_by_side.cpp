@@ -92,115 +92,188 @@ void to_daqp(const qp::QpProblem& q, DaqpData& d) {
 enum Solver { kOursCold, kOursWarm, kDaqpCold, kDaqpWarm, kCholesky, kNumSolvers };
 const char* const kNames[kNumSolvers] = {"ours cold", "ours warm", "DAQP cold", "DAQP warm",
                                          "Cholesky"};
+// Warm DAQP's update per instance: the new H, f, A and bounds (daqp_update_ldp).
+const int kDaqpUpdateMask = DAQP_UPDATE_Rinv | DAQP_UPDATE_M | DAQP_UPDATE_v | DAQP_UPDATE_d;
 
-void run_n(int horizon, int rounds) {
+// The instances of one horizon, in our form and in DAQP's.
+struct Instances {
+  std::vector<qp::QpProblem> qps;
+  std::vector<DaqpData> daqp;
+  int n = 0, m = 0;
+  std::size_t count() const { return qps.size(); }
+};
+
+Instances record_horizon(int horizon) {
   const std::vector<Scenario> scenarios = {
       load_scenario(std::string(FORMATION_SOURCE_DIR) + "/scenarios/paper_turn.yaml").scenario,
       load_scenario(std::string(FORMATION_SOURCE_DIR) + "/scenarios/paper_straight.yaml").scenario};
   const std::vector<std::uint64_t> seeds =
       horizon >= 40 ? std::vector<std::uint64_t>{1} : std::vector<std::uint64_t>{1, 2, 3};
-  const std::vector<qp::QpProblem> qps = bench::record_instances(scenarios, horizon, 0.5, seeds);
-  const std::size_t count = qps.size();
-  const int n = 2 * horizon, m = qps.front().num_rows();
-  std::vector<DaqpData> daqp(count);
-  for (std::size_t k = 0; k < count; ++k) to_daqp(qps[k], daqp[k]);
+  Instances in;
+  in.qps = bench::record_instances(scenarios, horizon, 0.5, seeds);
+  in.n = 2 * horizon;
+  in.m = in.qps.front().num_rows();
+  in.daqp.resize(in.count());
+  for (std::size_t k = 0; k < in.count(); ++k) to_daqp(in.qps[k], in.daqp[k]);
+  return in;
+}
 
-  // Which instances have something active (our cold solve's iterations), and the agreement.
-  qp::ActiveSetSolver cold;
-  cold.setup(n, m);
-  qp::QpSolution sol;
-  sol.resize(n, m);
-  std::vector<char> active(count, 0);
-  double sides = 0.0, max_dx = 0.0;
-  std::vector<double> x(n), lam(n + m);
-  DAQPSettings settings;
-  daqp_default_settings(&settings);
-  for (std::size_t k = 0; k < count; ++k) {
-    cold.solve(qps[k], sol);
-    active[k] = sol.iterations > 0;
-    for (int i = 0; i < n; ++i) sides += sol.y_bounds(i) != 0.0;
-    for (int r = 0; r < m; ++r) sides += sol.y_rows(r) != 0.0;
-    DAQPResult res{};
-    res.x = x.data();
-    res.lam = lam.data();
-    daqp_quadprog(&res, &daqp[k].problem, &settings);
-    if (res.exitflag < 1) std::printf("N=%d instance %zu: DAQP exit %d\n", horizon, k, res.exitflag);
-    for (int i = 0; i < n; ++i) max_dx = std::max(max_dx, std::abs(x[i] - sol.x(i)));
+// Every solver's workspace for one horizon, allocated once; the warm DAQP workspace only by
+// setup_warm_daqp().
+struct Solvers {
+  explicit Solvers(const Instances& in)
+      : x(in.n), lam(in.n + in.m), llt(in.n), xc(in.n) {
+    cold.setup(in.n, in.m);
+    warm.setup(in.n, in.m);
+    sol.resize(in.n, in.m);
+    found.resize(in.n, in.m);
+    guess.resize(in.n, in.m);
+    daqp_default_settings(&settings);
+  }
+  Solvers(const Solvers&) = delete;
+  Solvers& operator=(const Solvers&) = delete;
+  ~Solvers() {
+    free_daqp_workspace(&work);
+    free_daqp_ldp(&work);
   }
 
-  // Warm DAQP: one workspace, set up on the first instance; then per instance the new H, f, A,
-  // bounds (daqp_update_ldp) keeping the working set of the previous solve (DAQP's hot start).
-  DAQPWorkspace work{};
-  DAQPProblem first = daqp[0].problem;
-  if (setup_daqp(&first, &work, nullptr) < 0) std::printf("DAQP setup failed\n");
-  const int mask = DAQP_UPDATE_Rinv | DAQP_UPDATE_M | DAQP_UPDATE_v | DAQP_UPDATE_d;
+  // Warm DAQP: one workspace, set up on the first instance; then per instance the new data
+  // keeping the working set of the previous solve (DAQP's hot start).
+  void setup_warm_daqp(const Instances& in) {
+    first = in.daqp[0].problem;
+    if (setup_daqp(&first, &work, nullptr) < 0) std::printf("DAQP setup failed\n");
+  }
 
-  std::vector<std::vector<double>> mean(kNumSolvers), per(kNumSolvers * 2);
-  std::vector<std::vector<double>> ratio(kNumSolvers);
-  qp::ActiveSetSolver warm;
-  warm.setup(n, m);
+  qp::ActiveSetSolver cold, warm;
+  qp::QpSolution sol;
   qp::QpActiveSet found, guess;
-  found.resize(n, m);
-  guess.resize(n, m);
-  Eigen::LLT<Eigen::MatrixXd> llt(n);
-  Eigen::VectorXd xc(n);
+  std::vector<double> x, lam;  // DAQP's solution and multipliers
+  DAQPSettings settings;
+  DAQPProblem first{};
+  DAQPWorkspace work{};
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::VectorXd xc;
+};
+
+// Which instances have something active (our cold solve's iterations), the active sides, and
+// the agreement of DAQP's solution with ours.
+struct Agreement {
+  std::vector<char> active;
+  double sides = 0.0, max_dx = 0.0;
+};
+
+Agreement check_agreement(Instances& in, Solvers& sv, int horizon) {
+  Agreement a;
+  a.active.assign(in.count(), 0);
+  for (std::size_t k = 0; k < in.count(); ++k) {
+    sv.cold.solve(in.qps[k], sv.sol);
+    a.active[k] = sv.sol.iterations > 0;
+    for (int i = 0; i < in.n; ++i) a.sides += sv.sol.y_bounds(i) != 0.0;
+    for (int r = 0; r < in.m; ++r) a.sides += sv.sol.y_rows(r) != 0.0;
+    DAQPResult res{};
+    res.x = sv.x.data();
+    res.lam = sv.lam.data();
+    daqp_quadprog(&res, &in.daqp[k].problem, &sv.settings);
+    if (res.exitflag < 1) {
+      std::printf("N=%d instance %zu: DAQP exit %d\n", horizon, k, res.exitflag);
+    }
+    for (int i = 0; i < in.n; ++i) {
+      a.max_dx = std::max(a.max_dx, std::abs(sv.x[i] - sv.sol.x(i)));
+    }
+  }
+  return a;
+}
+
+// Solver s on instance k (setup + solve), timed on the thread's CPU clock, in us.
+double time_solve(Solver s, Instances& in, std::size_t k, Solvers& sv) {
+  DAQPResult res{};
+  res.x = sv.x.data();
+  res.lam = sv.lam.data();
+  const double t0 = now_us();
+  switch (s) {
+    case kOursCold:
+      sv.cold.solve(in.qps[k], sv.sol);
+      break;
+    case kOursWarm:
+      if (qp::is_optimal(sv.warm.solve(in.qps[k], sv.sol)) && sv.warm.active_set(sv.found)) {
+        shift_active_set(sv.found, sv.guess);
+        sv.warm.set_warm_start(sv.guess);
+      }
+      break;
+    case kDaqpCold:
+      daqp_quadprog(&res, &in.daqp[k].problem, &sv.settings);
+      break;
+    case kDaqpWarm:
+      sv.work.qp = &in.daqp[k].problem;
+      if (daqp_update_ldp(kDaqpUpdateMask, &sv.work, &in.daqp[k].problem) >= 0) {
+        daqp_solve(&res, &sv.work);
+      }
+      break;
+    case kCholesky:
+      sv.llt.compute(in.qps[k].H);
+      sv.xc = sv.llt.solve(in.qps[k].g);
+      break;
+    case kNumSolvers:
+      break;
+  }
+  return now_us() - t0;
+}
+
+// Per solver: the mean per instance of each round, its ratio to ours cold in that round, and the
+// last round's times split by nothing active (per[2 s]) / something active (per[2 s + 1]).
+struct Timings {
+  std::vector<std::vector<double>> mean, ratio, per;
+};
+
+Timings time_rounds(Instances& in, const std::vector<char>& active, int rounds, Solvers& sv) {
+  Timings t{std::vector<std::vector<double>>(kNumSolvers),
+            std::vector<std::vector<double>>(kNumSolvers),
+            std::vector<std::vector<double>>(kNumSolvers * 2)};
   for (int round = 0; round < rounds; ++round) {
     double total[kNumSolvers] = {};
     for (int j = 0; j < kNumSolvers; ++j) {
-      const int s = (j + round) % kNumSolvers;
-      warm.clear_warm_start();
-      for (std::size_t k = 0; k < count; ++k) {
-        DAQPResult res{};
-        res.x = x.data();
-        res.lam = lam.data();
-        const double t0 = now_us();
-        switch (s) {
-          case kOursCold:
-            cold.solve(qps[k], sol);
-            break;
-          case kOursWarm:
-            if (qp::is_optimal(warm.solve(qps[k], sol)) && warm.active_set(found)) {
-              shift_active_set(found, guess);
-              warm.set_warm_start(guess);
-            }
-            break;
-          case kDaqpCold:
-            daqp_quadprog(&res, &daqp[k].problem, &settings);
-            break;
-          case kDaqpWarm:
-            work.qp = &daqp[k].problem;
-            if (daqp_update_ldp(mask, &work, &daqp[k].problem) >= 0) daqp_solve(&res, &work);
-            break;
-          case kCholesky:
-            llt.compute(qps[k].H);
-            xc = llt.solve(qps[k].g);
-            break;
-        }
-        const double dt = now_us() - t0;
+      const auto s = static_cast<Solver>((j + round) % kNumSolvers);  // rotated order
+      sv.warm.clear_warm_start();
+      for (std::size_t k = 0; k < in.count(); ++k) {
+        const double dt = time_solve(s, in, k, sv);
         total[s] += dt;
-        if (round == rounds - 1) per[2 * s + active[k]].push_back(dt);
+        if (round == rounds - 1) t.per[2 * s + active[k]].push_back(dt);
       }
     }
     for (int s = 0; s < kNumSolvers; ++s) {
-      mean[s].push_back(total[s] / count);
-      ratio[s].push_back(total[s] / total[kOursCold]);
+      t.mean[s].push_back(total[s] / in.count());
+      t.ratio[s].push_back(total[s] / total[kOursCold]);
     }
   }
+  return t;
+}
+
+void print_horizon(int horizon, std::size_t count, const Agreement& a, const Timings& t,
+                   int rounds) {
   std::size_t none = 0;
-  for (char a : active) none += a ? 0 : 1;
+  for (char act : a.active) none += act ? 0 : 1;
   std::printf("\nN = %d: %zu instances, active sides (mean) %.2f, nothing active %.0f%%, "
               "max |x_DAQP - x_ours| %.1e\n",
-              horizon, count, sides / count, 100.0 * none / count, max_dx);
-  std::printf("| solver | mean us | / ours cold (paired) | / ours warm | nothing active | some active |\n");
+              horizon, count, a.sides / count, 100.0 * none / count, a.max_dx);
+  std::printf("| solver | mean us | / ours cold (paired) | / ours warm | nothing active |"
+              " some active |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (int s = 0; s < kNumSolvers; ++s) {
     std::vector<double> to_warm;
-    for (int r = 0; r < rounds; ++r) to_warm.push_back(ratio[s][r] / ratio[kOursWarm][r]);
-    std::printf("| %s | %.3f | %.2f | %.2f | %.3f | %.3f |\n", kNames[s], median(mean[s]),
-                median(ratio[s]), median(to_warm), median(per[2 * s]), median(per[2 * s + 1]));
+    for (int r = 0; r < rounds; ++r) to_warm.push_back(t.ratio[s][r] / t.ratio[kOursWarm][r]);
+    std::printf("| %s | %.3f | %.2f | %.2f | %.3f | %.3f |\n", kNames[s], median(t.mean[s]),
+                median(t.ratio[s]), median(to_warm), median(t.per[2 * s]),
+                median(t.per[2 * s + 1]));
   }
-  free_daqp_workspace(&work);
-  free_daqp_ldp(&work);
+}
+
+void run_n(int horizon, int rounds) {
+  Instances in = record_horizon(horizon);
+  Solvers sv(in);
+  const Agreement agreement = check_agreement(in, sv, horizon);
+  sv.setup_warm_daqp(in);
+  const Timings timings = time_rounds(in, agreement.active, rounds, sv);
+  print_horizon(horizon, in.count(), agreement, timings, rounds);
 }
 
 }  // namespace
