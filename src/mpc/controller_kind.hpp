@@ -29,7 +29,8 @@ struct ControllerCapabilities {
   /// It flies a set of characteristic points (model_points(), first_transition_weights()): the
   /// result's model_set/* datasets and the run budget's models.
   bool has_model_set = false;
-  /// mpc.schedule (time or state) decides its weights.
+  /// mpc.schedule (time or state) decides the weights of its model set, so only with
+  /// has_model_set (mpc/model_set_controller.hpp).
   bool has_schedule = false;
 };
 

@@ -29,6 +29,12 @@ ModelSetController::ModelSetController(const ControllerConfig& config,
         std::string("ModelSetController: config.kind must be smpc or mmpc, got ") +
         to_string(config.kind));
   }
+  has_model_set_ = capabilities(config.kind).has_model_set;
+  has_schedule_ = capabilities(config.kind).has_schedule;
+  if (has_schedule_ && !has_model_set_) {
+    throw std::logic_error("ModelSetController: a schedule weights a model set; the list's entry "
+                           "for " + std::string(to_string(config.kind)) + " has none");
+  }
   const int n = config.mpc.horizon;
   structured_ = uses_structured_qp(config.mpc);
   if (structured_) {
@@ -49,7 +55,7 @@ ModelSetController::ModelSetController(const ControllerConfig& config,
 void ModelSetController::begin_leg(int k, const Eigen::Vector2d& measured_position_m,
                                    const Eigen::Vector2d& target_m) {
   ControllerBase::begin_leg(k, measured_position_m, target_m);
-  if (config_.kind == ControllerKind::kMmpc) {
+  if (has_model_set_) {
     const int axis = choose_model_axis(config_.mpc.model_axis, measured_position_m, target_m);
     const int last_grid_index = config_.num_steps + config_.mpc.horizon;
     model_set_ = ModelSet(reference_, axis, config_.dt_s, k, last_grid_index, config_.mpc.e_max_m,
@@ -62,13 +68,12 @@ void ModelSetController::begin_leg(int k, const Eigen::Vector2d& measured_positi
 }
 
 const std::vector<CharacteristicPoint>& ModelSetController::model_points() const {
-  return config_.kind == ControllerKind::kMmpc ? model_set_.points()
-                                               : ControllerBase::model_points();  // SMPC: none
+  return has_model_set_ ? model_set_.points() : ControllerBase::model_points();  // SMPC: none
 }
 
 Eigen::Vector2d ModelSetController::linearization_point(int grid_index,
                                                         Eigen::Ref<Eigen::VectorXd> weights) const {
-  if (config_.kind == ControllerKind::kSmpc) return smpc_point_m_;
+  if (!has_model_set_) return smpc_point_m_;
   return model_set_.blend(grid_index, weights);  // (32)-(35) at tau = grid_index dt
 }
 
@@ -106,8 +111,7 @@ StepResult ModelSetController::step(int k, const RelativeState& measured,
   prediction_.correction_m = result.correction_m;
   prediction_.leader_speed_mps = leader_speed_mps;
   prediction_.previous_speed_mps = memory_.previous_speed_mps;
-  const bool by_state =
-      config_.kind == ControllerKind::kMmpc && config_.mpc.schedule == Schedule::kState;
+  const bool by_state = has_schedule_ && config_.mpc.schedule == Schedule::kState;
   if (by_state) predict_positions_for_schedule(measured, leader_speed_mps);
   for (int m = 0; m < n; ++m) {
     const int grid_index = k + m + 1;  // transition m produces prediction m+1, at t_k + (m+1) dt

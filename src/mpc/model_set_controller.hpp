@@ -37,8 +37,8 @@ class ModelSetController final : public ControllerBase {
   StepResult step(int k, const RelativeState& measured, double leader_speed_mps) override;
 
   const std::vector<CharacteristicPoint>& model_points() const override;
-  const ModelSet& model_set() const { return model_set_; }  // MMPC only
-  int num_models() const { return config_.kind == ControllerKind::kMmpc ? model_set_.size() : 1; }
+  const ModelSet& model_set() const { return model_set_; }  // with a model set only
+  int num_models() const { return has_model_set_ ? model_set_.size() : 1; }
   /// Normalized weights of the first transition of the last step (size num_models()).
   const Eigen::VectorXd& first_transition_weights() const override { return first_weights_; }
   /// The last step's stage problem on the structured path (for the benchmarks; empty otherwise).
@@ -59,6 +59,10 @@ class ModelSetController final : public ControllerBase {
   /// previous input held where there is none), by the exact one-sample map.
   void predict_positions_for_schedule(const RelativeState& measured, double leader_speed_mps);
 
+  // The entry's capabilities (mpc/controller_kind.hpp): MMPC's characteristic points and its
+  // weights' schedule; without a model set, SMPC's one point.
+  bool has_model_set_ = false;
+  bool has_schedule_ = false;
   ModelSet model_set_;
   Eigen::Vector2d smpc_point_m_ = Eigen::Vector2d::Zero();
   CondensedQp condensed_;
