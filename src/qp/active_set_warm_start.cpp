@@ -71,7 +71,9 @@ void ActiveSetSolver::record_active_set() {
 // satisfy the KKT conditions and x is the unique optimum. Otherwise the set is corrected as in a
 // primal-dual active-set method (violated sides added, wrong-sign multipliers dropped, all at
 // once) and solved again, at most kMaxGuessRounds times; then the cold method takes over.
-ActiveSetSolver::GuessResult ActiveSetSolver::try_guess(const QpProblem& problem,
+// flatten: the phases below are functions for the reader; inlined back here they cost nothing
+// (called out of line they made the N = 5 warm solve 6% slower, formation-bench BM_QpWarm).
+[[gnu::flatten]] ActiveSetSolver::GuessResult ActiveSetSolver::try_guess(const QpProblem& problem,
                                                         QpSolution& solution,
                                                         bool inputs_checked) {
   trial_.bounds = guess_.bounds;
