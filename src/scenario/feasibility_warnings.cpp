@@ -74,17 +74,6 @@ std::vector<FeasibilityWarning> feasibility_warnings(const Scenario& s) {
                        " s is longer than duration " + format_value(s.duration_s) +
                        " s: no controller can count as settled (settle_time_s NaN)"});
   }
-  // The blocks are read and checked; the closed loop does not call sim/leader_link yet.
-  if (s.estimator.kind != EstimatorKind::kNone) {
-    out.push_back({"estimator.kind",
-                   "estimator.kind kalman is not yet used by the closed loop: every run flies the "
-                   "raw measurement"});
-  }
-  if (!s.datalink.is_ideal()) {
-    out.push_back({s.datalink.delay_s > 0.0 ? "datalink.delay" : "datalink.loss_probability",
-                   "the datalink is not yet used by the closed loop: every run gets every sample "
-                   "at once"});
-  }
   return out;
 }
 

@@ -10,6 +10,6 @@ formation_add_library(sim
           monte_carlo.cpp rank_select.cpp
   PUBLIC formation::scenario formation::mpc formation::reference formation::model Eigen3::Eigen
   PRIVATE formation::qp Threads::Threads)  # Monte Carlo's worker threads
-# Library pieces not yet wired into the loop (docs/model.md): the leader estimator, the datalink.
+# The follower's view of the leader (docs/model.md): the leader estimator, the datalink.
 target_sources(formation_sim PRIVATE leader_estimator.cpp datalink.cpp linked_estimator.cpp
                                      leader_link.cpp)

@@ -13,8 +13,8 @@
 #include "formation/model/plant.hpp"
 #include "formation/model/relative.hpp"
 #include "formation/sim/fault_injection.hpp"
+#include "formation/sim/leader_link.hpp"
 #include "formation/sim/leader_program.hpp"
-#include "formation/sim/sensors.hpp"
 
 namespace formation {
 
@@ -38,7 +38,8 @@ std::vector<std::vector<double>*> sample_series(ClosedLoopRecord& r) {
           &r.leader_speed_mps, &r.follower_x_m,   &r.follower_y_m,   &r.follower_heading_rad,
           &r.relative_x_m,     &r.relative_y_m,   &r.heading_error_rad, &r.measured_x_m,
           &r.measured_y_m,     &r.reference_x_m,  &r.reference_y_m,  &r.target_x_m,
-          &r.target_y_m,       &r.follower_speed_mps, &r.follower_turn_rate_rps};
+          &r.target_y_m,       &r.follower_speed_mps, &r.follower_turn_rate_rps,
+          &r.packet_arrived,   &r.leader_state_age_s};
 }
 std::vector<std::vector<double>*> step_series(ClosedLoopRecord& r) {
   return {&r.command_speed_mps, &r.command_turn_rate_rps, &r.solve_time_us, &r.qp_time_us,
@@ -72,6 +73,17 @@ void widen_weights(ClosedLoopRecord& r, int num_steps, int old_cols, int new_col
 }
 
 bool finite_pose(const Pose& p) { return p.position_m.allFinite() && std::isfinite(p.heading_rad); }
+
+LeaderLinkSettings leader_link_settings(const Scenario& s, int follower_index) {
+  LeaderLinkSettings out;
+  out.dt_s = s.dt_s;
+  out.position_noise_m = s.sensors.leader_position_noise_m;
+  out.run_seed = s.seed;
+  out.follower_index = follower_index;
+  out.estimator = s.estimator;
+  out.datalink = s.datalink;
+  return out;
+}
 
 }  // namespace
 
@@ -123,10 +135,11 @@ namespace {
 /// What the follower has of the leader at one sample (docs/model.md, Sensors and wind).
 struct Observation {
   RelativeState truth;          // the true relative state
-  Eigen::Vector2d measured_xy;  // the relative position from the noisy leader position
+  Eigen::Vector2d measured_xy;  // the relative position of the leader the follower sees
   double leader_airspeed_mps;   // the leader program's airspeed
-  // What the follower receives of the leader's speed and heading: with wind, its GPS ground
-  // speed and course (the controllers' kinematics take them for airspeed and heading).
+  // What the follower sees of the leader's speed and heading (docs/model.md, The follower's
+  // view of the leader): with wind its GPS ground speed and course (the controllers' kinematics
+  // take them for airspeed and heading), through the datalink and the estimator when set.
   double leader_speed_mps;
   double leader_heading_rad;
 };
@@ -138,7 +151,7 @@ class ClosedLoop {
   ClosedLoop(const Scenario& scenario, const RunControl& control, ClosedLoopRun& run)
       : scenario_(scenario), control_(control), run_(run), rec_(run.record),
         num_steps_(scenario.num_steps()), dt_s_(scenario.dt_s), program_(scenario.leader),
-        sensor_(scenario.seed, scenario.sensors.leader_position_noise_m),
+        link_(leader_link_settings(scenario, control.follower_index)),
         windy_(!scenario.plant.wind_mps.isZero(0.0)), ic_(initial_conditions(scenario)),
         leader_(ic_.leader), follower_{ic_.follower, ic_.follower_speed_mps, 0.0},
         target_m_(scenario.target_m) {}
@@ -158,9 +171,9 @@ class ClosedLoop {
       if (control_.stop_requested && control_.stop_requested->load(std::memory_order_relaxed)) {
         throw std::runtime_error("interrupted");
       }
-      // The follower knows its own pose exactly, and the leader's heading as received.
-      const double measured_psi =
-          windy_ ? wrap_angle(follower_.pose.heading_rad - seen.leader_heading_rad) : seen.truth(2);
+      // The follower knows its own pose exactly, and the leader's heading as it sees it
+      // (relative_state's expression: without wind and a link, the true psi bit for bit).
+      const double measured_psi = wrap_angle(follower_.pose.heading_rad - seen.leader_heading_rad);
       const RelativeState measured(seen.measured_xy.x(), seen.measured_xy.y(), measured_psi);
       const auto step_start = std::chrono::steady_clock::now();
       StepResult step = controller->step(k, measured, seen.leader_speed_mps);
@@ -192,16 +205,22 @@ class ClosedLoop {
     const double t = k * dt_s_;
     Observation seen;
     seen.truth = relative_state(leader_, follower_.pose);
-    const Eigen::Vector2d leader_measured = sensor_.measure(leader_.position_m);
-    seen.measured_xy = relative_position(leader_measured, follower_.pose);
     seen.leader_airspeed_mps = program_.speed_at(t);
-    seen.leader_speed_mps = seen.leader_airspeed_mps;
-    seen.leader_heading_rad = leader_.heading_rad;
+    // The leader's broadcast: its pose and the inputs of (4) it flies; with wind, its GPS
+    // ground speed and course (the turn rate stays the program's).
+    LeaderBroadcast truth;
+    truth.pose = leader_;
+    truth.speed_mps = seen.leader_airspeed_mps;
+    truth.turn_rate_rps = program_.turn_rate_at(t);
     if (windy_) {
       const Eigen::Vector2d& wind = scenario_.plant.wind_mps;
-      seen.leader_speed_mps = ground_speed(leader_, seen.leader_airspeed_mps, wind);
-      seen.leader_heading_rad = course(leader_, seen.leader_airspeed_mps, wind);
+      truth.speed_mps = ground_speed(leader_, seen.leader_airspeed_mps, wind);
+      truth.pose.heading_rad = course(leader_, seen.leader_airspeed_mps, wind);
     }
+    const LeaderBroadcast& view = link_.step(truth);
+    seen.measured_xy = relative_position(view.pose.position_m, follower_.pose);
+    seen.leader_speed_mps = view.speed_mps;
+    seen.leader_heading_rad = view.pose.heading_rad;
     return seen;
   }
 
@@ -250,6 +269,8 @@ class ClosedLoop {
     rec_.reference_y_m[k] = reference.y();
     rec_.target_x_m[k] = target_m_.x();
     rec_.target_y_m[k] = target_m_.y();
+    rec_.packet_arrived[k] = link_.record().packet_arrived ? 1.0 : 0.0;
+    rec_.leader_state_age_s[k] = link_.record().age_s;
     samples_recorded_ = k + 1;
   }
 
@@ -293,7 +314,7 @@ class ClosedLoop {
   const int num_steps_;
   const double dt_s_;
   const LeaderProgram program_;
-  LeaderPositionSensor sensor_;
+  LeaderLink link_;
   const bool windy_;
   const InitialConditions ic_;
   Pose leader_;
@@ -337,6 +358,7 @@ FormationRun run_formation(const Scenario& scenario, ControllerKind kind,
   const int count = static_cast<int>(scenario.followers.size());
   for (int i = 0; i < count; ++i) {
     RunControl each = control;
+    each.follower_index = i;
     if (control.progress) {
       each.progress = [&control, i, count](int done, int total) {
         control.progress(i * total + done, count * total);

@@ -35,6 +35,9 @@ struct ClosedLoopRecord {
   std::vector<double> solve_time_us, qp_time_us, iterations, status, objective;
   std::vector<double> correction_x_m, correction_y_m;
   std::vector<double> weights;  // K x S row-major (MMPC), S = every model set's points
+  // The datalink at each sample (docs/model.md, Datalink): 1 when a packet arrived (always on
+  // an ideal link), and the age of the leader state held [s] (0 on an ideal link).
+  std::vector<double> packet_arrived, leader_state_age_s;
 };
 
 struct ClosedLoopRun {
@@ -98,6 +101,9 @@ struct RunControl {
   /// their own, nor on the structured path, which has its own solver). Empty: the backend as
   /// configured.
   QpBackendWrapper wrap_qp_backend;
+  /// Which follower of a `followers:` scenario the run flies (0 for the single follower): it
+  /// picks the follower's datalink stream (follower_datalink_seed). run_formation sets it.
+  int follower_index = 0;
 };
 
 /// Flies the whole run of scenario.follower (to scenario.target_m, within scenario.limits, with

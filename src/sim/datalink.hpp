@@ -2,8 +2,8 @@
 // The leader-to-follower datalink (docs/model.md, Datalink): a delay of whole samples and packet
 // losses in bursts from a two-state Gilbert-Elliott chain; per step it says whether a packet
 // arrived and how old the state the follower holds is, and what the follower makes of it (the
-// last received state held, or flown forward). Library piece: not yet wired into the closed loop
-// or the scenario file.
+// last received state held, or flown forward). The closed loop uses it through leader_link.hpp
+// (the scenario's `datalink:` block).
 //
 // Its draws come from its own std::mt19937_64, seeded with datalink_seed(run seed): apart from
 // the sensor noise (seeded with the run seed) and the Monte Carlo variation (variation_seed), so

@@ -1,6 +1,6 @@
 #pragma once
-// A Kalman filter on the leader's broadcast (docs/model.md, Leader-state estimator). Library
-// piece: not yet wired into the closed loop or the scenario file.
+// A Kalman filter on the leader's broadcast (docs/model.md, Leader-state estimator). The closed
+// loop uses it through leader_link.hpp (the scenario's `estimator:` block).
 //
 // Two models, the first the default:
 //   coordinated_turn   state (x, y, phi, v, omega), an extended Kalman filter: the leader flies

@@ -1,7 +1,7 @@
 #pragma once
 // The leader estimator fed by the datalink (docs/model.md, Datalink): the other way the follower
-// bridges a lost or late sample, with the filter instead of the raw last packet. Library piece:
-// not yet wired into the closed loop.
+// bridges a lost or late sample, with the filter instead of the raw last packet. The closed loop
+// uses it through leader_link.hpp.
 //
 // The filter's estimate belongs to the send step of the newest packet received. On each arrival
 // it predicts from the previous packet's send step to this one's, one dt at a time (a lost

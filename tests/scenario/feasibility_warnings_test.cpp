@@ -88,19 +88,5 @@ TEST(FeasibilityWarnings, SettleHoldLongerThanTheRun) {
   EXPECT_EQ(w[0].key, "metrics.settle_hold");
 }
 
-TEST(FeasibilityWarnings, EstimatorAndDatalinkNotYetInTheLoop) {
-  Scenario s = SingleFollower();
-  s.datalink.on_loss = OnLoss::kPredict;  // moot on an ideal link: no warning
-  EXPECT_TRUE(feasibility_warnings(s).empty());
-  s.estimator.kind = EstimatorKind::kKalman;
-  s.datalink.loss_probability = 0.1;
-  const auto w = feasibility_warnings(s);
-  ASSERT_EQ(w.size(), 2u);
-  EXPECT_EQ(w[0].key, "estimator.kind");
-  EXPECT_EQ(w[1].key, "datalink.loss_probability");
-  s.datalink.delay_s = 0.4;
-  EXPECT_EQ(feasibility_warnings(s)[1].key, "datalink.delay");
-}
-
 }  // namespace
 }  // namespace formation

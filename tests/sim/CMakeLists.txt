@@ -2,7 +2,7 @@
 formation_add_test(test_sim
   SOURCES leader_program_test.cpp metrics_test.cpp closed_loop_test.cpp formation_test.cpp
           record_reuse_test.cpp rank_select_test.cpp result_datasets_test.cpp run_budget_test.cpp
-          metric_table_test.cpp
+          metric_table_test.cpp closed_loop_link_test.cpp
   LIBS formation::sim formation::scenario_io)
 # The leader-state estimator and the datalink (library pieces; fixtures by make_kalman_fixtures.py).
 formation_add_test(test_leader_link
