@@ -92,6 +92,11 @@ const std::vector<DatasetSpec>& dataset_table() {
        "Whole cost J of (39) at the solution, constants included; NaN on a failed solve."},
       {kC, "correction/x", "m", kF64, "Feedback correction e(k) of (37), x."},
       {kC, "correction/y", "m", kF64, "Feedback correction e(k) of (37), y."},
+      {kC, "datalink/packet_arrived", "1", kI64,
+       "1 when a packet from the leader arrived at sample t_k, else 0 (a datalink only)."},
+      {kC, "datalink/age", "s", kF64,
+       "Age at t_k of the leader state the follower holds: t_k minus its send time (a datalink "
+       "only)."},
       {kC, "model_set/time", "s", kF64, "Time of each characteristic point (MMPC)."},
       {kC, "model_set/x", "m", kF64, "Relative x of each characteristic point (MMPC)."},
       {kC, "model_set/y", "m", kF64, "Relative y of each characteristic point (MMPC)."},

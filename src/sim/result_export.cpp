@@ -65,6 +65,10 @@ ControllerResult to_controller_result(const Scenario& scenario, const ClosedLoop
     add("follower/speed", r.follower_speed_mps);
     add("follower/turn_rate", r.follower_turn_rate_rps);
   }
+  if (!scenario.datalink.is_ideal()) {
+    add("datalink/packet_arrived", r.packet_arrived);
+    add("datalink/age", r.leader_state_age_s);
+  }
   if (capabilities(run.kind).has_model_set) {
     std::vector<double> time, x, y;
     for (const CharacteristicPoint& p : run.model_points) {
