@@ -81,6 +81,18 @@ const MetricSpec kMetrics[] = {
     {"qp_iterations_max", "", kI64, kLower, "Most solver iterations of a step.",
      [](const MetricInputs& in) { return double(in.metrics.qp_iterations_max); }, true, 0,
      true, {}},
+    {"speed_command_rms_rate_mps2", "m/s^2", kF64, kLower,
+     "RMS of the speed command's change per sample, over dt, of each run.",
+     [](const MetricInputs& in) { return in.metrics.speed_command_rms_rate_mps2; }, true, 15,
+     true, {}},
+    {"turn_rate_command_rms_rate_rps2", "rad/s^2", kF64, kLower,
+     "RMS of the turn-rate command's change per sample, over dt, of each run.",
+     [](const MetricInputs& in) { return in.metrics.turn_rate_command_rms_rate_rps2; }, true,
+     16, true, {}},
+    {"packets_lost", "", kI64, kLower,
+     "Leader packets due by the last sample that never arrived, of each run (0: ideal link).",
+     [](const MetricInputs& in) { return double(in.metrics.packets_lost); }, true, 17, false,
+     {}},
       // Monte Carlo only: the run's outcome, and the pairing checks (equal for every controller
       // of one run: the same scenario and noise, docs/monte-carlo.md).
     {"completed", "", kI64, kHigher, "1 when the run reached its duration, else 0.",

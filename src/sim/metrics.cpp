@@ -115,7 +115,26 @@ Metrics compute_metrics(const Scenario& scenario, const ClosedLoopRun& run) {
     m.qp_iterations_max = std::max(m.qp_iterations_max, static_cast<int>(r.iterations[k]));
   }
   m.qp_iterations_mean = r.iterations.empty() ? kNaN : iteration_sum / r.iterations.size();
+  m.speed_command_rms_rate_mps2 = rms_rate(r.command_speed_mps, dt);
+  m.turn_rate_command_rms_rate_rps2 = rms_rate(r.command_turn_rate_rps, dt);
+  // A sample k >= delay without an arrival: the packet sent at k - delay was lost.
+  if (!scenario.datalink.is_ideal()) {
+    const std::size_t delay = static_cast<std::size_t>(scenario.datalink.delay_samples(dt));
+    for (std::size_t k = delay; k < r.packet_arrived.size(); ++k) {
+      if (r.packet_arrived[k] == 0.0) ++m.packets_lost;
+    }
+  }
   return m;
+}
+
+double rms_rate(const std::vector<double>& commands, double dt_s) {
+  if (commands.size() < 2) return kNaN;
+  double sum_sq = 0.0;
+  for (std::size_t k = 1; k < commands.size(); ++k) {
+    const double rate = (commands[k] - commands[k - 1]) / dt_s;
+    sum_sq += rate * rate;
+  }
+  return std::sqrt(sum_sq / static_cast<double>(commands.size() - 1));
 }
 
 std::vector<Attribute> metric_attributes(const Metrics& m) {

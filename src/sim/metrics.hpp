@@ -32,7 +32,15 @@ struct Metrics {
   double qp_iterations_mean = 0.0;
   int qp_iterations_max = 0;
   int num_models = 1;
+  // Command smoothness: RMS of (u_k - u_{k-1}) / dt over the applied commands k = 1..K-1; NaN
+  // with fewer than two commands.
+  double speed_command_rms_rate_mps2 = 0.0;
+  double turn_rate_command_rms_rate_rps2 = 0.0;
+  int packets_lost = 0;  // packets due by the last sample that never arrived (0: ideal link)
 };
+
+/// RMS of (u_k - u_{k-1}) / dt_s over k = 1..n-1; NaN when n < 2.
+double rms_rate(const std::vector<double>& commands, double dt_s);
 
 /// Formation error e_k = ||(x_k - x_c, y_k - y_c)|| at every recorded sample, against the target
 /// in force at that sample (it changes at retargeting events).

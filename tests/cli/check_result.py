@@ -26,13 +26,15 @@ STEP_SERIES = ["command/speed", "command/turn_rate", "solver/solve_time_us", "so
                "solver/iterations", "solver/status", "solver/objective", "correction/x",
                "correction/y"]
 # The suffix of a metric's name gives its units (docs/result-format.md, "Metrics").
-UNIT_SUFFIXES = [("_m_s", "m s"), ("_us", "us"), ("_m", "m"), ("_s", "s")]
+UNIT_SUFFIXES = [("_m_s", "m s"), ("_us", "us"), ("_mps2", "m/s^2"), ("_rps2", "rad/s^2"),
+                 ("_m", "m"), ("_s", "s")]
 BETTER = {"lower", "higher", "none"}
 ROOT_ATTRS = ["format", "scenario_name", "scenario_yaml", "resolved_yaml", "version",
               "dependencies", "created_utc", "seed", "dt", "command_line", "included_files",
               "included_yaml"]
 INTEGER_SERIES = {"solver/iterations", "solver/status"}     # int64 (counts, codes)
-INTEGER_METRICS = {"qp_failures", "qp_iterations_max", "num_models", "completed"}
+INTEGER_METRICS = {"qp_failures", "qp_iterations_max", "num_models", "completed",
+                   "packets_lost"}
 TIMING = {"solver/solve_time_us", "solver/qp_time_us"}
 
 

@@ -123,14 +123,14 @@ SECONDS=0
 expect_exit 2 "--runs 10^7, four controllers" -- timeout 60 "$exe" run s.yaml --quiet \
   --runs 10000000 --controllers smpc,mmpc,ampc,nmpc -o mem.h5
 expect_grep err.txt "--runs: expected a Monte Carlo run of at most 4 GiB estimated memory, found about" "--runs 10^7: the limit"
-expect_grep err.txt "10000000 runs x 1393 bytes of summaries" "--runs 10^7: the estimate's parts"
+expect_grep err.txt "10000000 runs x 1681 bytes of summaries" "--runs 10^7: the estimate's parts"
 ((SECONDS < 20)) && ok "--runs 10^7: refused in ${SECONDS} s" || bad "--runs 10^7: took ${SECONDS} s"
 no_file mem.h5 "--runs 10^7"
 # With vary: refused before the ten million draws, not after them.
 SECONDS=0
 expect_exit 2 "--runs 10^7 with vary" -- timeout 60 "$exe" run drawn.yaml --quiet \
   --runs 10000000 --controllers smpc,mmpc,ampc,nmpc -o mem.h5
-expect_grep err.txt "10000000 runs x 1441 bytes of summaries" "--runs 10^7 with vary: the drawn values counted"
+expect_grep err.txt "10000000 runs x 1729 bytes of summaries" "--runs 10^7 with vary: the drawn values counted"
 ((SECONDS < 20)) && ok "--runs 10^7 with vary: refused in ${SECONDS} s" || bad "--runs 10^7 with vary: took ${SECONDS} s"
 printf 'include: s.yaml\ncontrollers: [smpc, mmpc, ampc, nmpc]\nmonte_carlo: {runs: 10000000}\n' >mem.yaml
 expect_exit 2 "monte_carlo.runs 10^7 (check)" -- timeout 60 "$exe" check mem.yaml

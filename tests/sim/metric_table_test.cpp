@@ -31,8 +31,11 @@ TEST(MetricTable, NamesAreUniqueAndCarryTheirUnits) {
     EXPECT_TRUE(seen.insert(m.name).second) << "twice";
     const std::string units = m.units;
     const std::string name = m.name;
-    // The suffix names the units (docs/result-format.md): _m_s m s, _us us, _m m, _s s.
+    // The suffix names the units (docs/result-format.md): _m_s m s, _us us, _m m, _s s,
+    // _mps2 m/s^2, _rps2 rad/s^2.
     if (units == "m s") EXPECT_TRUE(ends_with(name, "_m_s"));
+    else if (units == "m/s^2") EXPECT_TRUE(ends_with(name, "_mps2"));
+    else if (units == "rad/s^2") EXPECT_TRUE(ends_with(name, "_rps2"));
     else if (units == "us") EXPECT_TRUE(ends_with(name, "_us"));
     else if (units == "m") EXPECT_TRUE(ends_with(name, "_m"));
     else if (units == "s") EXPECT_TRUE(ends_with(name, "_s"));
@@ -98,12 +101,14 @@ TEST(MetricTable, AttributesAreTheirMetricsFields) {
                         &m.solve_time_us.mean, &m.solve_time_us.p50, &m.solve_time_us.p95,
                         &m.solve_time_us.p99, &m.solve_time_us.max, &m.qp_time_us.mean,
                         &m.qp_time_us.p50, &m.qp_time_us.p95, &m.qp_time_us.p99,
-                        &m.qp_time_us.max, &m.qp_iterations_mean}) {
+                        &m.qp_time_us.max, &m.qp_iterations_mean, &m.speed_command_rms_rate_mps2,
+                        &m.turn_rate_command_rms_rate_rps2}) {
     *field = next++;
   }
   m.qp_failures = 101;
   m.qp_iterations_max = 102;
   m.num_models = 103;
+  m.packets_lost = 104;
   const std::map<std::string, double> want = {
       {"settle_time_s", 1},       {"iae_m_s", 2},           {"final_error_m", 3},
       {"rms_steady_m", 4},        {"overshoot_x_m", 5},     {"overshoot_y_m", 6},
@@ -111,7 +116,9 @@ TEST(MetricTable, AttributesAreTheirMetricsFields) {
       {"solve_time_p95_us", 10},  {"solve_time_p99_us", 11}, {"solve_time_max_us", 12},
       {"qp_time_mean_us", 13},    {"qp_time_p50_us", 14},   {"qp_time_p95_us", 15},
       {"qp_time_p99_us", 16},     {"qp_time_max_us", 17},   {"qp_iterations_mean", 18},
-      {"qp_failures", 101},       {"qp_iterations_max", 102}, {"num_models", 103}};
+      {"speed_command_rms_rate_mps2", 19}, {"turn_rate_command_rms_rate_rps2", 20},
+      {"qp_failures", 101},       {"qp_iterations_max", 102}, {"num_models", 103},
+      {"packets_lost", 104}};
   std::map<std::string, double> got;
   for (const Attribute& a : metric_attributes(m)) got[a.first] = a.second;
   EXPECT_EQ(got, want);

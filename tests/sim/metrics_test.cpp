@@ -70,6 +70,31 @@ TEST(Metrics, SettleIaeOvershootSeparation) {
   EXPECT_EQ(compute_metrics(s, run_with_errors({-51, -50, -49.5})).settle_time_s, 0.0);
 }
 
+// Command smoothness over dt = 0.5 s: speeds 20, 21, 23, 23 change by 1, 2, 0 m/s, rates 2, 4,
+// 0 m/s^2, RMS sqrt(20/3); turn rates 0, 0.1, -0.1, 0.1 rad/s: rates 0.2, -0.4, 0.4 rad/s^2, RMS
+// sqrt(0.36/3) = sqrt(0.12). Packets: a delay of 1 sample, arrivals 0 (in flight), 1, 0, 0, 1:
+// 2 lost.
+TEST(Metrics, CommandSmoothnessAndPacketsLost) {
+  Scenario s;
+  s.dt_s = 0.5;
+  s.duration_s = 2.0;
+  s.target_m = {-50.0, 0.0};
+  ClosedLoopRun run = run_with_errors({-50, -50, -50, -50, -50});
+  run.record.command_speed_mps = {20.0, 21.0, 23.0, 23.0};
+  run.record.command_turn_rate_rps = {0.0, 0.1, -0.1, 0.1};
+  run.record.packet_arrived = {0.0, 1.0, 0.0, 0.0, 1.0};
+  Metrics m = compute_metrics(s, run);
+  EXPECT_DOUBLE_EQ(m.speed_command_rms_rate_mps2, std::sqrt(20.0 / 3.0));
+  EXPECT_NEAR(m.turn_rate_command_rms_rate_rps2, std::sqrt(0.12), 1e-15);
+  EXPECT_EQ(m.packets_lost, 0);  // an ideal link loses nothing (the record is not read)
+  s.datalink.delay_s = 0.5;
+  m = compute_metrics(s, run);
+  EXPECT_EQ(m.packets_lost, 2);
+  // One command: no change to measure.
+  EXPECT_TRUE(std::isnan(rms_rate({20.0}, 0.5)));
+  EXPECT_TRUE(std::isnan(rms_rate({}, 0.5)));
+}
+
 // A retargeting event: errors against the target in force at each sample; overshoot on
 // the last leg only, from the true position where it began.
 TEST(Metrics, ErrorsFollowTheTargetInForceAndOvershootTheLastLeg) {
