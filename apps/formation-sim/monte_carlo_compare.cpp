@@ -76,12 +76,15 @@ Json pair_json(const PairComparison& p) {
 }
 
 void print_pair(const PairComparison& p) {
-  std::printf("%-18s %11s %11s %25s %10s %6s %6s %6s %s\n", "metric", "mean", "median",
+  // The metric column as wide as its longest name, at least 18.
+  int width = 18;
+  for (const PairedMetric& m : p.metrics) width = std::max(width, static_cast<int>(m.metric.size()));
+  std::printf("%-*s %11s %11s %25s %10s %6s %6s %6s %s\n", width, "metric", "mean", "median",
               "95% CI of the mean", "p", "wins", "losses", "ties",
               ("left out (" + p.a + ", " + p.b + ")").c_str());
   for (const PairedMetric& m : p.metrics) {
     const std::string ci = "[" + text(m.ci95.lo) + ", " + text(m.ci95.hi) + "]";
-    std::printf("%-18s %11s %11s %25s %10s %6d %6d %6d %d, %d\n", m.metric.c_str(),
+    std::printf("%-*s %11s %11s %25s %10s %6d %6d %6d %d, %d\n", width, m.metric.c_str(),
                 text(m.mean_diff).c_str(), text(m.median_diff).c_str(), ci.c_str(),
                 text(m.p_value, "%.3g").c_str(), m.wins, m.losses, m.ties, m.left_out_a,
                 m.left_out_b);
