@@ -61,3 +61,28 @@ target_include_directories(formation-structured-warm PRIVATE ${CMAKE_CURRENT_SOU
 target_compile_definitions(formation-structured-warm PRIVATE
                            FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_features(formation-structured-warm PRIVATE cxx_std_17)
+
+# formation-hpipm-bench: the stage-structured QP beside HPIPM on the same instances
+# (docs/performance.md). Only with -DFORMATION_HPIPM_DIR=<HPIPM install prefix> and
+# -DFORMATION_BLASFEO_DIR=<BLASFEO install prefix> (scripts/hpipm_bench.sh builds both outside
+# the repository); off by default and never needed to build or test.
+set(FORMATION_HPIPM_DIR "" CACHE PATH "HPIPM install prefix (optional benchmark)")
+set(FORMATION_BLASFEO_DIR "" CACHE PATH "BLASFEO install prefix (optional benchmark)")
+if(FORMATION_HPIPM_DIR)
+  find_library(FORMATION_HPIPM_LIB NAMES hpipm PATHS ${FORMATION_HPIPM_DIR}/lib NO_DEFAULT_PATH)
+  find_library(FORMATION_BLASFEO_LIB NAMES blasfeo PATHS ${FORMATION_BLASFEO_DIR}/lib
+               NO_DEFAULT_PATH)
+  if(NOT FORMATION_HPIPM_LIB OR NOT FORMATION_BLASFEO_LIB)
+    message(FATAL_ERROR "FORMATION_HPIPM_DIR / FORMATION_BLASFEO_DIR: no libhpipm / libblasfeo in"
+                        " ${FORMATION_HPIPM_DIR}/lib, ${FORMATION_BLASFEO_DIR}/lib")
+  endif()
+  add_executable(formation-hpipm-bench hpipm_side_by_side.cpp)
+  target_include_directories(formation-hpipm-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${FORMATION_HPIPM_DIR}/include ${FORMATION_BLASFEO_DIR}/include)
+  target_link_libraries(formation-hpipm-bench PRIVATE formation::sim formation::scenario_io
+                        formation::mpc ${FORMATION_HPIPM_LIB} ${FORMATION_BLASFEO_LIB} m
+                        formation_warnings)
+  target_compile_definitions(formation-hpipm-bench PRIVATE
+                             FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_features(formation-hpipm-bench PRIVATE cxx_std_17)
+endif()
