@@ -7,7 +7,8 @@
 //   formation-hpipm-bench [ROUNDS] [N...]        (default 5 rounds, N = 20 40 100 200)
 //
 // The instances: MMPC's stage problems along the paper turn flown on the structured path (seed 1,
-// noise 0.5 m), as formation-structured-warm records them. HPIPM gets the same problem in its
+// noise 0.5 m), as formation-structured-warm records them (bench::record_stage_instances: the real
+// closed loop). HPIPM gets the same problem in its
 // stage form: the state z = (x, y, psi, v_{m-1}) (the speed-step row of (40) becomes the stage
 // constraint v_m - z(3) in [-dv, dv]), z_0 fixed by bounds, the cost (39) as 0.5 z'Qz + q'z +
 // 0.5 u'Ru + r'u (HPIPM's scaling is J's times one: Q = 2 I on (x, y)). Per round every solver

@@ -24,7 +24,7 @@
 #include "formation/mpc/structured_qp.hpp"
 #include "formation/mpc/structured_step.hpp"
 #include "formation/sim/metrics.hpp"
-#include "qp_instances.hpp"
+#include "stage_instances.hpp"
 
 namespace {
 
@@ -36,39 +36,6 @@ double thread_cpu_us() {
   return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
 }
 
-/// A recording controller: MMPC on the structured path, its stage problem copied every step.
-struct Instances {
-  std::vector<StageProblem> problems;
-  ControllerConfig config;
-};
-
-Instances record(int horizon) {
-  const Scenario base =
-      load_scenario(std::string(FORMATION_SOURCE_DIR) + "/scenarios/paper_turn.yaml").scenario;
-  const Scenario s = bench::with(base, horizon, 0.5, 1);
-  Instances out;
-  Scenario structured = s;
-  structured.mpc.qp_formulation = QpFormulation::kStructured;
-  const ControllerKind mmpc = bench::controller_named("mmpc");
-  out.config = controller_config(structured, mmpc);
-  // The real closed loop, one stage problem kept per step.
-  RunControl control;
-  control.after_step = [&out](const StepObservation& step) {
-    const auto* msc = dynamic_cast<const ModelSetController*>(&step.controller);
-    if (msc == nullptr) {
-      std::fprintf(stderr, "formation-structured-warm: MMPC is not a ModelSetController\n");
-      std::exit(3);
-    }
-    out.problems.push_back(msc->stage_problem());
-  };
-  const ClosedLoopRun run = run_closed_loop(structured, mmpc, control);
-  if (!run.completed) {
-    std::fprintf(stderr, "formation-structured-warm: the run stopped: %s\n", run.status_text.c_str());
-    std::exit(3);
-  }
-  return out;
-}
-
 struct Pass {
   std::vector<double> iterations;              // per instance
   std::vector<std::vector<double>> times_us;   // per instance, one per round
@@ -76,7 +43,7 @@ struct Pass {
   int failures = 0;
 };
 
-void run_pass(const Instances& in, bool warm, StructuredQp& qp, qp::QpActiveSet& active,
+void run_pass(const bench::StageInstances& in, bool warm, StructuredQp& qp, qp::QpActiveSet& active,
               qp::QpActiveSet& guess, Pass& pass, bool first_round) {
   const int n = in.config.mpc.horizon;
   qp.clear_warm_start();
@@ -106,7 +73,7 @@ double median(std::vector<double> v) {
 }
 
 void report(int horizon, int rounds) {
-  const Instances in = record(horizon);
+  const bench::StageInstances in = bench::record_stage_instances(horizon);
   const std::size_t count = in.problems.size();
   StructuredQp qp;
   qp.setup(horizon);
