@@ -12,9 +12,11 @@ formation_add_test(test_mpc
 if(NOT FORMATION_SANITIZE)
   formation_library_sources(controller_sources model reference qp mpc)
   formation_add_test(test_no_allocation
-    SOURCES no_allocation_test.cpp ${controller_sources}
+    SOURCES no_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp
+            ${controller_sources}
     LIBS Eigen3::Eigen NLopt::nlopt)
-  target_include_directories(test_no_allocation PRIVATE ${FORMATION_INCLUDE_ROOT})
+  target_include_directories(test_no_allocation PRIVATE ${FORMATION_INCLUDE_ROOT}
+                             ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(test_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
   target_compile_options(test_no_allocation PRIVATE -UNDEBUG)
   target_compile_features(test_no_allocation PRIVATE cxx_std_17)

@@ -1,7 +1,7 @@
 // "The step never allocates", checked two ways around the QP controllers' step() (SMPC, MMPC,
-// AMPC as make_controller builds them), after start():
-// every malloc in the process is counted (this executable interposes glibc's malloc family, so
-// Eigen's aligned_malloc and operator new are counted too), and Eigen's own guard is armed
+// AMPC as make_controller builds them), after start(): every malloc in the process is counted
+// (tests/support/counting_malloc.hpp: glibc's malloc family interposed, so Eigen's aligned_malloc
+// and operator new are counted too), and Eigen's own guard is armed
 // (Eigen::internal::set_is_malloc_allowed(false)): this binary compiles the controller's sources
 // itself with EIGEN_RUNTIME_NO_MALLOC and assertions on (tests/mpc/CMakeLists.txt).
 
@@ -15,51 +15,7 @@
 #include "formation/model/relative_step.hpp"
 #include "formation/mpc/controller_factory.hpp"
 #include "formation/qp/active_set_solver.hpp"
-
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void* __libc_memalign(size_t, size_t);
-void __libc_free(void*);
-}
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(size_t n) {
-  count();
-  return __libc_malloc(n);
-}
-void* calloc(size_t n, size_t m) {
-  count();
-  return __libc_calloc(n, m);
-}
-void* realloc(void* p, size_t n) {
-  count();
-  return __libc_realloc(p, n);
-}
-void* memalign(size_t a, size_t n) {
-  count();
-  return __libc_memalign(a, n);
-}
-int posix_memalign(void** out, size_t a, size_t n) {
-  count();
-  *out = __libc_memalign(a, n);
-  return *out ? 0 : 12;
-}
-void* aligned_alloc(size_t a, size_t n) {
-  count();
-  return __libc_memalign(a, n);
-}
-void free(void* p) { __libc_free(p); }
-}
+#include "counting_malloc.hpp"
 
 namespace formation {
 namespace {
@@ -107,7 +63,7 @@ TEST_P(NoAllocation, ControlStepAfterStart) {
   RelativeState s(-100.0, -100.0, 0.0);
   // The counter works: a deliberate allocation is seen.
   g_counting = true;
-  void* probe = std::malloc(64);
+  void* volatile probe = std::malloc(64);  // volatile: the malloc/free pair is not elided
   g_counting = false;
   std::free(probe);
   ASSERT_EQ(g_allocations.load(), 1);

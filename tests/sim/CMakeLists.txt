@@ -14,11 +14,13 @@ formation_add_test(test_leader_link
 if(NOT FORMATION_SANITIZE)
   set(src ${PROJECT_SOURCE_DIR}/src)
   formation_add_test(test_link_no_allocation
-    SOURCES link_no_allocation_test.cpp ${src}/model/unicycle.cpp ${src}/scenario/link_settings.cpp
+    SOURCES link_no_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp
+            ${src}/model/unicycle.cpp ${src}/scenario/link_settings.cpp
             ${src}/sim/leader_estimator.cpp
             ${src}/sim/datalink.cpp ${src}/sim/linked_estimator.cpp ${src}/sim/leader_link.cpp
     LIBS Eigen3::Eigen)
-  target_include_directories(test_link_no_allocation PRIVATE ${FORMATION_INCLUDE_ROOT})
+  target_include_directories(test_link_no_allocation PRIVATE ${FORMATION_INCLUDE_ROOT}
+                             ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(test_link_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
   target_compile_options(test_link_no_allocation PRIVATE -UNDEBUG)
   target_compile_features(test_link_no_allocation PRIVATE cxx_std_17)

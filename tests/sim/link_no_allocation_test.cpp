@@ -1,7 +1,7 @@
 // "A step never allocates" for the leader estimator's predict/update, the datalink's step and
 // follower_view, and the linked estimator, checked two ways (as tests/mpc/no_allocation_test.cpp
-// does): every malloc in the process is counted inside the measured window (this executable
-// interposes glibc's malloc family), and Eigen's own guard is armed (this binary compiles the
+// does): every malloc in the process is counted inside the measured window
+// (tests/support/counting_malloc.hpp), and Eigen's own guard is armed (this binary compiles the
 // pieces' sources itself with EIGEN_RUNTIME_NO_MALLOC and assertions on,
 // tests/sim/CMakeLists.txt).
 
@@ -17,51 +17,7 @@
 #include "formation/sim/leader_estimator.hpp"
 #include "formation/sim/leader_link.hpp"
 #include "formation/sim/linked_estimator.hpp"
-
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void* __libc_memalign(size_t, size_t);
-void __libc_free(void*);
-}
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(size_t n) {
-  count();
-  return __libc_malloc(n);
-}
-void* calloc(size_t n, size_t m) {
-  count();
-  return __libc_calloc(n, m);
-}
-void* realloc(void* p, size_t n) {
-  count();
-  return __libc_realloc(p, n);
-}
-void* memalign(size_t a, size_t n) {
-  count();
-  return __libc_memalign(a, n);
-}
-int posix_memalign(void** out, size_t a, size_t n) {
-  count();
-  *out = __libc_memalign(a, n);
-  return *out ? 0 : 12;
-}
-void* aligned_alloc(size_t a, size_t n) {
-  count();
-  return __libc_memalign(a, n);
-}
-void free(void* p) { __libc_free(p); }
-}
+#include "counting_malloc.hpp"
 
 namespace formation {
 namespace {
@@ -81,7 +37,7 @@ TEST(DatalinkNoAllocation, EigenGuardFiresOnAHeapAllocation) {
 TEST(DatalinkNoAllocation, StepsOfLinkAndFiltersAfterConstruction) {
   // The counter works: a deliberate allocation is seen.
   g_counting = true;
-  void* probe = std::malloc(64);
+  void* volatile probe = std::malloc(64);  // volatile: the malloc/free pair is not elided
   g_counting = false;
   std::free(probe);
   ASSERT_EQ(g_allocations.load(), 1);
