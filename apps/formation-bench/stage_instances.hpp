@@ -46,4 +46,29 @@ inline StageInstances record_stage_instances(int horizon) {
   return out;
 }
 
+/// The command line `PROGRAM [ROUNDS] [N...]` of the structured-QP benchmarks: ROUNDS >= 1
+/// (default `default_rounds`), each N >= 2 (default 20 40 100 200); report(N, ROUNDS) for each N.
+/// Returns the exit status (2 on a bad argument).
+template <class Report>
+int for_each_horizon(int argc, char** argv, const char* program, int default_rounds,
+                     Report report) {
+  int rounds = default_rounds;
+  std::vector<int> horizons;
+  if (argc > 1) rounds = std::atoi(argv[1]);
+  for (int a = 2; a < argc; ++a) horizons.push_back(std::atoi(argv[a]));
+  if (horizons.empty()) horizons = {20, 40, 100, 200};
+  if (rounds < 1) {
+    std::fprintf(stderr, "usage: %s [ROUNDS >= 1] [N...]\n", program);
+    return 2;
+  }
+  for (const int n : horizons) {
+    if (n < 2) {
+      std::fprintf(stderr, "%s: N must be >= 2, got %d\n", program, n);
+      return 2;
+    }
+    report(n, rounds);
+  }
+  return 0;
+}
+
 }  // namespace formation::bench

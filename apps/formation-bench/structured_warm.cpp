@@ -126,21 +126,5 @@ void report(int horizon, int rounds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int rounds = 7;
-  std::vector<int> horizons;
-  if (argc > 1) rounds = std::atoi(argv[1]);
-  for (int a = 2; a < argc; ++a) horizons.push_back(std::atoi(argv[a]));
-  if (horizons.empty()) horizons = {20, 40, 100, 200};
-  if (rounds < 1) {
-    std::fprintf(stderr, "usage: formation-structured-warm [ROUNDS >= 1] [N...]\n");
-    return 2;
-  }
-  for (const int n : horizons) {
-    if (n < 2) {
-      std::fprintf(stderr, "formation-structured-warm: N must be >= 2, got %d\n", n);
-      return 2;
-    }
-    report(n, rounds);
-  }
-  return 0;
+  return formation::bench::for_each_horizon(argc, argv, "formation-structured-warm", 7, report);
 }
