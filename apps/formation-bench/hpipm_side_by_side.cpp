@@ -220,25 +220,14 @@ void init(Pass& pass, const std::string& name, std::size_t count) {
 
 void run_ours(const bench::StageInstances& in, bool warm, Pass& pass, bool first_round) {
   const int n = in.config.mpc.horizon;
-  StructuredQp qp;
-  qp.setup(n);
-  qp::QpActiveSet active, guess;
-  active.resize(2 * n, n - 1);
-  guess.resize(2 * n, n - 1);
+  bench::StructuredReplay replay(n);
   for (std::size_t i = 0; i < in.problems.size(); ++i) {
     const double t0 = thread_cpu_us();
-    const qp::QpStatus status =
-        qp.solve(in.problems[i], in.config.mpc, in.config.limits, in.config.mpc.qp_max_iterations);
-    const bool ok = qp::is_optimal(status);
-    if (warm && ok) {
-      qp.active_set(active);
-      structured_warm_guess(active, guess);  // the controller's warm start
-      qp.set_warm_start(guess);
-    }
+    const bool ok = replay.solve(in, i, warm);
     pass.times_us[i].push_back(thread_cpu_us() - t0);
     if (first_round) {
-      pass.iterations[i] = qp.solution().iterations;
-      pass.u[i] = ok ? qp.solution().x : Eigen::VectorXd::Constant(2 * n, NAN);
+      pass.iterations[i] = replay.solution().iterations;
+      pass.u[i] = ok ? replay.solution().x : Eigen::VectorXd::Constant(2 * n, NAN);
       if (!ok) ++pass.failures;
     }
   }

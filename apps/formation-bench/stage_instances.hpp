@@ -11,6 +11,7 @@
 #include "formation/io/scenario_loader.hpp"
 #include "formation/mpc/model_set_controller.hpp"
 #include "formation/mpc/structured_qp.hpp"
+#include "formation/mpc/structured_step.hpp"
 #include "qp_instances.hpp"
 
 namespace formation::bench {
@@ -45,6 +46,36 @@ inline StageInstances record_stage_instances(int horizon) {
   }
   return out;
 }
+
+/// The stage-structured QP as the controller runs it on the instances in trajectory order: solve
+/// instance i, then (warm) set the next instance's guess from this optimum, structured_warm_guess.
+class StructuredReplay {
+ public:
+  explicit StructuredReplay(int horizon) {
+    qp_.setup(horizon);
+    active_.resize(2 * horizon, horizon - 1);
+    guess_.resize(2 * horizon, horizon - 1);
+  }
+  /// A pass starts cold.
+  void restart() { qp_.clear_warm_start(); }
+  /// True when instance i solved to optimality (solution() then holds it).
+  bool solve(const StageInstances& in, std::size_t i, bool warm) {
+    const qp::QpStatus status =
+        qp_.solve(in.problems[i], in.config.mpc, in.config.limits, in.config.mpc.qp_max_iterations);
+    const bool ok = qp::is_optimal(status);
+    if (warm && ok) {
+      qp_.active_set(active_);
+      structured_warm_guess(active_, guess_);  // the controller's warm start
+      qp_.set_warm_start(guess_);
+    }
+    return ok;
+  }
+  const qp::QpSolution& solution() const { return qp_.solution(); }
+
+ private:
+  StructuredQp qp_;
+  qp::QpActiveSet active_, guess_;
+};
 
 /// The command line `PROGRAM [ROUNDS] [N...]` of the structured-QP benchmarks: ROUNDS >= 1
 /// (default `default_rounds`), each N >= 2 (default 20 40 100 200); report(N, ROUNDS) for each N.

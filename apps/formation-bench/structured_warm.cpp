@@ -43,25 +43,18 @@ struct Pass {
   int failures = 0;
 };
 
-void run_pass(const bench::StageInstances& in, bool warm, StructuredQp& qp, qp::QpActiveSet& active,
-              qp::QpActiveSet& guess, Pass& pass, bool first_round) {
+void run_pass(const bench::StageInstances& in, bool warm, bench::StructuredReplay& replay,
+              Pass& pass, bool first_round) {
   const int n = in.config.mpc.horizon;
-  qp.clear_warm_start();
+  replay.restart();
   for (std::size_t i = 0; i < in.problems.size(); ++i) {
     const double t0 = thread_cpu_us();
-    const qp::QpStatus status =
-        qp.solve(in.problems[i], in.config.mpc, in.config.limits, in.config.mpc.qp_max_iterations);
-    const bool ok = qp::is_optimal(status);
-    if (warm && ok) {
-      qp.active_set(active);
-      structured_warm_guess(active, guess);  // the controller's warm start
-      qp.set_warm_start(guess);
-    }
+    const bool ok = replay.solve(in, i, warm);
     const double t1 = thread_cpu_us();
     pass.times_us[i].push_back(t1 - t0);
     if (first_round) {
-      pass.iterations[i] = qp.solution().iterations;
-      pass.u[i] = ok ? qp.solution().x : Eigen::VectorXd::Constant(2 * n, NAN);
+      pass.iterations[i] = replay.solution().iterations;
+      pass.u[i] = ok ? replay.solution().x : Eigen::VectorXd::Constant(2 * n, NAN);
       if (!ok) ++pass.failures;
     }
   }
@@ -75,11 +68,7 @@ double median(std::vector<double> v) {
 void report(int horizon, int rounds) {
   const bench::StageInstances in = bench::record_stage_instances(horizon);
   const std::size_t count = in.problems.size();
-  StructuredQp qp;
-  qp.setup(horizon);
-  qp::QpActiveSet active, guess;
-  active.resize(2 * horizon, horizon - 1);
-  guess.resize(2 * horizon, horizon - 1);
+  bench::StructuredReplay replay(horizon);
   Pass cold, warm;
   for (Pass* p : {&cold, &warm}) {
     p->iterations.assign(count, 0.0);
@@ -88,8 +77,8 @@ void report(int horizon, int rounds) {
   }
   for (int r = 0; r < rounds; ++r) {
     const bool cold_first = r % 2 == 0;
-    run_pass(in, !cold_first, qp, active, guess, cold_first ? cold : warm, r == 0);
-    run_pass(in, cold_first, qp, active, guess, cold_first ? warm : cold, r == 0);
+    run_pass(in, !cold_first, replay, cold_first ? cold : warm, r == 0);
+    run_pass(in, cold_first, replay, cold_first ? warm : cold, r == 0);
   }
   std::vector<double> cold_med(count), warm_med(count), ratio(count);
   double cold_sum = 0.0, warm_sum = 0.0, max_diff = 0.0;
