@@ -46,17 +46,8 @@ extern "C" {
 namespace {
 
 using namespace formation;
-
-double thread_cpu_us() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return nearest_rank(v, 50);
-}
+using bench::median;
+using bench::thread_cpu_us;
 
 constexpr int kNx = 4;  // z = (x, y, psi, v_{m-1})
 constexpr int kNu = 2;  // u = (v, omega)

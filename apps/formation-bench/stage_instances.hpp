@@ -3,6 +3,9 @@
 // (seed 1, noise 0.5 m), one per control step in trajectory order: the instances of the
 // structured-QP benchmarks (formation-structured-warm, formation-hpipm-bench).
 
+#include <time.h>  // clock_gettime(CLOCK_THREAD_CPUTIME_ID): POSIX
+
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -12,9 +15,23 @@
 #include "formation/mpc/model_set_controller.hpp"
 #include "formation/mpc/structured_qp.hpp"
 #include "formation/mpc/structured_step.hpp"
+#include "formation/sim/metrics.hpp"
 #include "qp_instances.hpp"
 
 namespace formation::bench {
+
+/// The thread's CPU time in microseconds (each instance is timed alone on it).
+inline double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
+}
+
+/// The nearest-rank median (sim/metrics.hpp) of v.
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return nearest_rank(v, 50);
+}
 
 struct StageInstances {
   std::vector<StageProblem> problems;

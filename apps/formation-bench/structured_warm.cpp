@@ -29,12 +29,8 @@
 namespace {
 
 using namespace formation;
-
-double thread_cpu_us() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
-}
+using bench::median;
+using bench::thread_cpu_us;
 
 struct Pass {
   std::vector<double> iterations;              // per instance
@@ -58,11 +54,6 @@ void run_pass(const bench::StageInstances& in, bool warm, bench::StructuredRepla
       if (!ok) ++pass.failures;
     }
   }
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return nearest_rank(v, 50);
 }
 
 void report(int horizon, int rounds) {
