@@ -24,14 +24,7 @@ namespace {
 
 // The guard is live in this binary: a dynamic Eigen allocation under it aborts.
 TEST(DatalinkNoAllocation, EigenGuardFiresOnAHeapAllocation) {
-  EXPECT_DEATH(
-      {
-        Eigen::internal::set_is_malloc_allowed(false);
-        Eigen::VectorXd v(64);
-        v.setOnes();
-        std::printf("%g\n", v.sum());
-      },
-      "");
+  EXPECT_DEATH(allocate_under_eigen_guard(), "");
 }
 
 TEST(DatalinkNoAllocation, StepsOfLinkAndFiltersAfterConstruction) {

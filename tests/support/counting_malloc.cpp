@@ -1,9 +1,11 @@
-// The interposed malloc family of counting_malloc.hpp: each call counts (when counting is on)
-// and forwards to glibc's own implementation.
+// The interposed malloc family of counting_malloc.hpp (each call counts when counting is on and
+// forwards to glibc's own implementation), and the Eigen guard's probe.
 
 #include "counting_malloc.hpp"
 
+#include <Eigen/Core>
 #include <cstddef>
+#include <cstdio>
 
 extern "C" {
 void* __libc_malloc(size_t);
@@ -49,4 +51,12 @@ void* aligned_alloc(size_t a, size_t n) {
   return __libc_memalign(a, n);
 }
 void free(void* p) { __libc_free(p); }
+}
+
+// In the test binary's own compilation, with its EIGEN_RUNTIME_NO_MALLOC.
+void allocate_under_eigen_guard() {
+  Eigen::internal::set_is_malloc_allowed(false);
+  Eigen::VectorXd v(64);
+  v.setOnes();
+  std::printf("%g\n", v.sum());
 }

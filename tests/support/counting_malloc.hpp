@@ -9,3 +9,7 @@
 
 extern std::atomic<bool> g_counting;
 extern std::atomic<long> g_allocations;
+
+/// A dynamic Eigen allocation under Eigen's guard: aborts in a binary compiled with
+/// EIGEN_RUNTIME_NO_MALLOC and assertions on (the check that the guard is live there).
+void allocate_under_eigen_guard();
