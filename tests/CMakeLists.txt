@@ -17,6 +17,25 @@ function(formation_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# A "never allocates" test: SOURCES (the code under test compiled again, in this binary) with
+# tests/support/counting_malloc.cpp, which interposes glibc's malloc family to count allocations,
+# and Eigen's guard armed (EIGEN_RUNTIME_NO_MALLOC, assertions on: -UNDEBUG, as the guard is an
+# eigen_assert). Not in the sanitizer build, whose allocator owns malloc (docs/testing.md).
+function(formation_add_no_allocation_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  if(FORMATION_SANITIZE)
+    return()
+  endif()
+  formation_add_test(${name}
+    SOURCES ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp
+    LIBS ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${FORMATION_INCLUDE_ROOT}
+                             ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${name} PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+  target_compile_options(${name} PRIVATE -UNDEBUG)
+  target_compile_features(${name} PRIVATE cxx_std_17)
+endfunction()
+
 # One folder per layer of src/, in layer order, then the end-to-end suites.
 add_subdirectory(model)
 add_subdirectory(reference)

@@ -8,20 +8,10 @@ formation_add_test(test_sim
 formation_add_test(test_leader_link
   SOURCES leader_estimator_test.cpp datalink_test.cpp leader_link_test.cpp
   LIBS formation::sim)
-# The steps of those pieces never allocate: glibc's malloc family interposed (not in the sanitizer
-# build, whose allocator owns it) and Eigen's guard armed on their own sources (as
-# tests/mpc/CMakeLists.txt builds test_no_allocation).
-if(NOT FORMATION_SANITIZE)
-  set(src ${PROJECT_SOURCE_DIR}/src)
-  formation_add_test(test_link_no_allocation
-    SOURCES link_no_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp
-            ${src}/model/unicycle.cpp ${src}/scenario/link_settings.cpp
-            ${src}/sim/leader_estimator.cpp
-            ${src}/sim/datalink.cpp ${src}/sim/linked_estimator.cpp ${src}/sim/leader_link.cpp
-    LIBS Eigen3::Eigen)
-  target_include_directories(test_link_no_allocation PRIVATE ${FORMATION_INCLUDE_ROOT}
-                             ${PROJECT_SOURCE_DIR}/tests/support)
-  target_compile_definitions(test_link_no_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
-  target_compile_options(test_link_no_allocation PRIVATE -UNDEBUG)
-  target_compile_features(test_link_no_allocation PRIVATE cxx_std_17)
-endif()
+# The steps of those pieces never allocate (formation_add_no_allocation_test, tests/CMakeLists.txt).
+set(src ${PROJECT_SOURCE_DIR}/src)
+formation_add_no_allocation_test(test_link_no_allocation
+  SOURCES link_no_allocation_test.cpp ${src}/model/unicycle.cpp ${src}/scenario/link_settings.cpp
+          ${src}/sim/leader_estimator.cpp ${src}/sim/datalink.cpp ${src}/sim/linked_estimator.cpp
+          ${src}/sim/leader_link.cpp
+  LIBS Eigen3::Eigen)
