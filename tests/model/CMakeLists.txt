@@ -10,3 +10,4 @@ add_test(NAME model_equation_table
                  ${PROJECT_SOURCE_DIR})
 add_test(NAME model_equation_table_self_test
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_model_table.py --self-test)
+set_tests_properties(model_equation_table model_equation_table_self_test PROPERTIES LABELS unit)
