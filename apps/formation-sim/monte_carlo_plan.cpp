@@ -55,9 +55,6 @@ MonteCarloPlan plan_monte_carlo(const LoadedScenario& loaded, std::optional<int>
   if (plan.runs < 1 || plan.runs > MonteCarloSettings::kRunsRange.max) {
     throw InputError("--runs: expected an integer in [1, 1e7], found " + std::to_string(plan.runs));
   }
-  if (base.has_follower_list) {
-    throw InputError(base.name + ": Monte Carlo runs take the single follower: form, found followers:");
-  }
   // Run i flies seed first_seed + i: refused where that would wrap past 2^64 - 1.
   const auto last_offset = static_cast<std::uint64_t>(plan.runs - 1);
   if (plan.first_seed > kMaxSeed - last_offset) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "formation/scenario/formation_totals.hpp"
+
 namespace formation {
 namespace {
 
@@ -149,28 +151,32 @@ FormationEntries formation_entries(const std::vector<ControllerResult>& cs,
   return e;
 }
 
-/// Formation totals of one controller column: the sum of its followers' IAEs and the latest
-/// settle time (NaN when one never settles); nullopt when a follower lacks the entry or metric.
+/// Formation totals of one controller column (formation_totals.hpp, the rules the Monte Carlo
+/// runs of a formation use too): the sum of its followers' IAEs and the latest settle time (NaN
+/// when one never settles); nullopt when a follower lacks the entry or metric.
 void add_totals(const FormationEntries& e, std::size_t columns, int smpc, int mmpc,
                 std::vector<ComparisonRow>& out) {
   ComparisonRow iae{kTotalIaeRow, {}, std::nullopt};
   ComparisonRow settle{kLatestSettleRow, {}, std::nullopt};
   for (std::size_t col = 0; col < columns; ++col) {
-    std::optional<double> sum = e.followers.empty() ? std::nullopt : std::optional<double>(0.0);
-    std::optional<double> latest = sum;
+    std::vector<double> iaes, settles;  // nullopt row value when a follower lacks either
+    bool iae_complete = !e.followers.empty(), settle_complete = iae_complete;
     for (const auto& entries : e.by_follower) {
       const ControllerResult* c = entries[col];
       const auto i = c != nullptr ? find_metric(*c, "iae_m_s") : std::nullopt;
       const auto s = c != nullptr ? find_metric(*c, "settle_time_s") : std::nullopt;
-      sum = sum && i ? std::optional<double>(*sum + *i) : std::nullopt;
-      if (latest && s) {
-        latest = std::isnan(*latest) || std::isnan(*s) ? NAN : std::max(*latest, *s);
-      } else {
-        latest = std::nullopt;
-      }
+      if (i) iaes.push_back(*i);
+      if (s) settles.push_back(*s);
+      iae_complete = iae_complete && i;
+      settle_complete = settle_complete && s;
     }
-    iae.values.push_back(sum);
-    settle.values.push_back(latest);
+    iae.values.push_back(iae_complete ? std::optional<double>(
+                                            formation_total(FormationTotal::kSum, iaes))
+                                      : std::nullopt);
+    settle.values.push_back(settle_complete
+                                ? std::optional<double>(
+                                      formation_total(FormationTotal::kLatestSettle, settles))
+                                : std::nullopt);
   }
   for (ComparisonRow* row : {&iae, &settle}) {
     if (smpc >= 0 && mmpc >= 0) {
@@ -207,8 +213,7 @@ VerdictResult formation_verdict(const FormationEntries& e, int smpc, int mmpc, d
                             ")";
       return r;
     }
-    double iae_sum = 0.0;
-    double latest = 0.0;
+    std::vector<double> iaes, settles;
     for (std::size_t f = 0; f < e.followers.size(); ++f) {
       const std::string label = std::string(names[i]) + "/" + e.followers[f];
       const ControllerResult* c = e.by_follower[f][col];
@@ -222,11 +227,11 @@ VerdictResult formation_verdict(const FormationEntries& e, int smpc, int mmpc, d
         r.no_verdict_reason = *problem;
         return r;
       }
-      iae_sum += in.iae_m_s;
-      latest = std::isnan(latest) || std::isnan(in.settle_time_s)
-                   ? NAN
-                   : std::max(latest, in.settle_time_s);
+      iaes.push_back(in.iae_m_s);
+      settles.push_back(in.settle_time_s);
     }
+    const double iae_sum = formation_total(FormationTotal::kSum, iaes);
+    const double latest = formation_total(FormationTotal::kLatestSettle, settles);
     if (!std::isfinite(iae_sum)) {
       r.no_verdict_reason = std::string(names[i]) + "'s total iae_m_s is not finite";
       return r;

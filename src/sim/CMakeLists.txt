@@ -5,7 +5,7 @@
 # closed_loop.cpp and result_export.cpp.
 formation_add_library(sim
   SOURCES leader_program.cpp closed_loop.cpp fault_injection.cpp convexity_check.cpp metrics.cpp
-          metric_table.cpp
+          metric_table.cpp formation_separation.cpp
           result_export.cpp result_datasets.cpp run_budget.cpp
           monte_carlo.cpp rank_select.cpp
   PUBLIC formation::scenario formation::mpc formation::reference formation::model Eigen3::Eigen

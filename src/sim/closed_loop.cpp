@@ -348,11 +348,19 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
 
 FormationRun run_formation(const Scenario& scenario, ControllerKind kind,
                            const RunControl& control) {
+  return run_formation(scenario, kind, control, {});
+}
+
+FormationRun run_formation(const Scenario& scenario, ControllerKind kind,
+                           const RunControl& control, std::vector<ClosedLoopRecord>&& storage) {
   FormationRun formation;
   formation.kind = kind;
+  const auto buffers = [&storage](std::size_t i) {
+    return i < storage.size() ? std::move(storage[i]) : ClosedLoopRecord{};
+  };
   if (!scenario.has_follower_list || scenario.followers.empty()) {
     formation.follower_names = {"follower"};
-    formation.followers.push_back(run_closed_loop(scenario, kind, control));
+    formation.followers.push_back(run_closed_loop(scenario, kind, control, buffers(0)));
     return formation;
   }
   const int count = static_cast<int>(scenario.followers.size());
@@ -365,7 +373,8 @@ FormationRun run_formation(const Scenario& scenario, ControllerKind kind,
       };
     }
     formation.follower_names.push_back(scenario.followers[i].name);
-    formation.followers.push_back(run_closed_loop(follower_scenario(scenario, i), kind, each));
+    formation.followers.push_back(run_closed_loop(follower_scenario(scenario, i), kind, each,
+                                                  buffers(static_cast<std::size_t>(i))));
   }
   return formation;
 }

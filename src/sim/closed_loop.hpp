@@ -125,4 +125,10 @@ ClosedLoopRun run_closed_loop(const Scenario& scenario, ControllerKind kind,
 FormationRun run_formation(const Scenario& scenario, ControllerKind kind,
                            const RunControl& control = {});
 
+/// The same run, follower i recorded into storage[i]'s buffers (run_closed_loop with storage;
+/// a missing entry: fresh buffers), for callers that fly many runs (docs/monte-carlo.md); the
+/// values bit for bit those above.
+FormationRun run_formation(const Scenario& scenario, ControllerKind kind,
+                           const RunControl& control, std::vector<ClosedLoopRecord>&& storage);
+
 }  // namespace formation

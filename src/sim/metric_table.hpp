@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "formation/scenario/formation_totals.hpp"
 #include "formation/scenario/run_result.hpp"
 #include "formation/sim/metrics.hpp"
 
@@ -45,6 +46,8 @@ struct MetricSpec {
   int monte_carlo;
   bool compared;            // Monte Carlo: a performance metric `compare` tests (else a check)
   RunTableColumn run_table;
+  /// Monte Carlo of a `followers:` scenario: how the followers' values make the run's value.
+  FormationTotal formation = FormationTotal::kNone;
 };
 
 /// Every metric, in the order of a controller group's attributes (and the run table's columns).

@@ -8,7 +8,9 @@
 #include <thread>
 #include <utility>
 
+#include "formation/scenario/formation_totals.hpp"
 #include "formation/sim/closed_loop.hpp"
+#include "formation/sim/formation_separation.hpp"
 #include "formation/sim/metric_table.hpp"
 #include "formation/sim/metrics.hpp"
 #include "formation/sim/result_export.hpp"
@@ -28,12 +30,33 @@ const std::vector<SummaryMetric>& monte_carlo_metrics() {
 
 namespace {
 
-/// The summary of one run: the Monte Carlo rows of the metric table, in their order.
-std::vector<double> summary_of(const Scenario& scenario, const ClosedLoopRun& run) {
+/// The summary of one follower's run: the Monte Carlo rows of the metric table, in their order.
+std::vector<double> follower_summary(const Scenario& scenario, const ClosedLoopRun& run) {
   const Metrics m = compute_metrics(scenario, run);
   const MetricInputs in{m, &run};
   std::vector<double> out;
   for (const MetricSpec* spec : monte_carlo_metric_specs()) out.push_back(spec->value(in));
+  return out;
+}
+
+/// The summary of one run: the single follower's, or a formation's totals (each row's
+/// FormationTotal over its followers' values, each follower summarised as its own entry of the
+/// result file is; min separation over every pair of aircraft, docs/monte-carlo.md).
+std::vector<double> summary_of(const Scenario& scenario, const FormationRun& run) {
+  if (!scenario.has_follower_list) return follower_summary(scenario, run.followers.front());
+  const auto& specs = monte_carlo_metric_specs();
+  std::vector<std::vector<double>> per_metric(specs.size());
+  for (std::size_t f = 0; f < run.followers.size(); ++f) {
+    const std::vector<double> one =
+        follower_summary(follower_scenario(scenario, static_cast<int>(f)), run.followers[f]);
+    for (std::size_t m = 0; m < specs.size(); ++m) per_metric[m].push_back(one[m]);
+  }
+  std::vector<double> out;
+  for (std::size_t m = 0; m < specs.size(); ++m) {
+    out.push_back(specs[m]->formation == FormationTotal::kAircraftPairs
+                      ? formation_min_separation_m(run)
+                      : formation_total(specs[m]->formation, per_metric[m]));
+  }
   return out;
 }
 
@@ -60,29 +83,28 @@ struct SharedRuns {
   bool stopped() const { return failed.load() || (stop != nullptr && stop->load()); }
 };
 
-/// Run i by every controller, its summaries stored at index i. Run 0 is written in full (the
-/// single run's own path); later runs record into `storage`'s buffers (one set per thread).
-/// Returns false when a controller was interrupted.
-bool fly_one_run(SharedRuns& sh, int i, std::vector<ClosedLoopRecord>& storage,
+/// Run i by every controller, its summaries stored at index i. Run 0 is also written in full
+/// (the single run's own path); every run records into `storage`'s buffers (one set per thread:
+/// [controller][follower]). Returns false when a controller was interrupted.
+bool fly_one_run(SharedRuns& sh, int i, std::vector<std::vector<ClosedLoopRecord>>& storage,
                  std::vector<ControllerResult>& groups, double& cpu_s) {
   const auto at = static_cast<std::size_t>(i);
   const Scenario s = (*sh.scenario_of)(i);
   bool interrupted = false;
   for (std::size_t c = 0; c < sh.kinds.size(); ++c) {
-    const auto summarise = [&](const ClosedLoopRun& f) {
+    FormationRun run = run_formation(s, sh.kinds[c], sh.control, std::move(storage[c]));
+    if (i == 0) {
+      for (ControllerResult& g : to_controller_results(s, run)) groups.push_back(std::move(g));
+    }
+    for (const ClosedLoopRun& f : run.followers) {
       if (!f.completed && f.status_text == "interrupted") interrupted = true;
       add_solve_times_s(f.record, cpu_s);
-      const std::vector<double> summary = summary_of(s, f);
-      for (std::size_t m = 0; m < summary.size(); ++m) sh.out->values[c][m][at] = summary[m];
-    };
-    if (i == 0) {
-      FormationRun run = run_formation(s, sh.kinds[c], sh.control);
-      for (ControllerResult& g : to_controller_results(s, run)) groups.push_back(std::move(g));
-      summarise(run.followers.front());
-    } else {
-      ClosedLoopRun f = run_closed_loop(s, sh.kinds[c], sh.control, std::move(storage[c]));
-      summarise(f);
-      storage[c] = std::move(f.record);
+    }
+    const std::vector<double> summary = summary_of(s, run);
+    for (std::size_t m = 0; m < summary.size(); ++m) sh.out->values[c][m][at] = summary[m];
+    storage[c].resize(run.followers.size());
+    for (std::size_t f = 0; f < run.followers.size(); ++f) {
+      storage[c][f] = std::move(run.followers[f].record);
     }
   }
   return !interrupted;
@@ -91,8 +113,9 @@ bool fly_one_run(SharedRuns& sh, int i, std::vector<ClosedLoopRecord>& storage,
 /// One worker: takes the next run index until none is left or the run stops.
 void work(SharedRuns& sh) {
   try {
-    // Runs after 0 keep only their summaries: each thread records them into the same buffers.
-    std::vector<ClosedLoopRecord> storage(sh.kinds.size());
+    // Runs keep only their summaries (run 0 its groups too): each thread records them into the
+    // same buffers, one set per controller and follower.
+    std::vector<std::vector<ClosedLoopRecord>> storage(sh.kinds.size());
     for (;;) {
       if (sh.stopped()) return;
       const int i = sh.next.fetch_add(1);

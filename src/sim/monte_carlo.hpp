@@ -48,8 +48,9 @@ struct MonteCarloOutcome {
 /// Run i's scenario; called once per run from the worker threads, concurrently.
 using RunScenario = std::function<Scenario(int run)>;
 
-/// Flies scenario_of(i), i in [0, runs), for each of `controllers` (single `follower:` form),
-/// on up to `jobs` >= 1 threads (at most `runs`); a thread the system cannot start leaves the
+/// Flies scenario_of(i), i in [0, runs), for each of `controllers` (of a `followers:` scenario
+/// each run's value is the formation total, the metric table's FormationTotal of each row), on
+/// up to `jobs` >= 1 threads (at most `runs`); a thread the system cannot start leaves the
 /// runs to the others (said in thread_problem). `stop` (may be null) ends it early: runs not
 /// finished are dropped, the prefix kept. `progress` (may be empty) is called with (runs
 /// finished, total) from the workers, serialised. An exception of a worker (scenario_of's too)

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "formation/qp/qp_problem.hpp"
+#include "formation/sim/formation_separation.hpp"
 #include "formation/sim/result_datasets.hpp"
 
 namespace formation {
@@ -84,17 +85,6 @@ ControllerResult to_controller_result(const Scenario& scenario, const ClosedLoop
   return out;
 }
 
-namespace {
-
-/// The world position of one aircraft at sample k.
-struct Track {
-  std::string name;
-  const std::vector<double>* x;
-  const std::vector<double>* y;
-};
-
-}  // namespace
-
 std::vector<ControllerResult> to_controller_results(const Scenario& scenario,
                                                     const FormationRun& run) {
   std::vector<ControllerResult> out;
@@ -115,32 +105,23 @@ std::vector<ControllerResult> to_controller_results(const Scenario& scenario,
       break;
     }
   }
-  // Every follower's record holds the same leader; the samples all of them reached count.
-  std::size_t samples = run.followers.front().record.time_s.size();
-  for (const ClosedLoopRun& f : run.followers) samples = std::min(samples, f.record.time_s.size());
+  const std::size_t samples = common_samples(run);
+  const std::vector<AircraftTrack> tracks = aircraft_tracks(run);
   const ClosedLoopRecord& first = run.followers.front().record;
-  std::vector<Track> tracks = {{"leader", &first.leader_x_m, &first.leader_y_m}};
-  for (std::size_t i = 0; i < run.followers.size(); ++i) {
-    tracks.push_back({run.follower_names[i], &run.followers[i].record.follower_x_m,
-                      &run.followers[i].record.follower_y_m});
-  }
   std::vector<double> time(first.time_s.begin(), first.time_s.begin() + samples);
   formation.datasets.push_back(make_dataset(ResultGroup::kFormation, "time", time));
-  double min_separation = std::numeric_limits<double>::infinity();
   for (std::size_t a = 0; a < tracks.size(); ++a) {
     for (std::size_t b = a + 1; b < tracks.size(); ++b) {
       Dataset d = make_dataset(ResultGroup::kFormation,
                                "separation/" + tracks[a].name + "-" + tracks[b].name, {});
       d.values.resize(samples);
       for (std::size_t k = 0; k < samples; ++k) {
-        d.values[k] = std::hypot((*tracks[a].x)[k] - (*tracks[b].x)[k],
-                                 (*tracks[a].y)[k] - (*tracks[b].y)[k]);
-        min_separation = std::min(min_separation, d.values[k]);
+        d.values[k] = aircraft_distance_m(tracks[a], tracks[b], k);
       }
       formation.datasets.push_back(std::move(d));
     }
   }
-  if (samples == 0) min_separation = std::numeric_limits<double>::quiet_NaN();
+  const double min_separation = formation_min_separation_m(run);
   formation.metrics = {{"min_separation_m", min_separation},
                        {"num_followers", static_cast<double>(run.followers.size())}};
   formation.metric_types = metric_types(ResultGroup::kFormation);

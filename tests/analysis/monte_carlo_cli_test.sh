@@ -249,5 +249,81 @@ if [ ! -e int.h5 ]; then ok "interrupted: nothing at -o"; else bad "interrupted:
 expect_exit 0 "compare reads the interrupted file" -- "$exe" compare int.partial.h5
 expect_grep out.txt "interrupted" "compare says it was interrupted"
 
+# Formations: a followers: scenario's runs keep the formation totals (docs/monte-carlo.md,
+# "Formations"). Each run's values equal the totals computed here from the single run of that
+# seed (its follower entries and separation datasets), bit for bit; run 0 is that single run;
+# compare gives the paired verdict on the totals. Ideal link: every follower settles (the latest
+# settle time finite); a lossy one: packets_lost counts and some follower never settles (NaN).
+for link in ideal lossy; do
+fset=(--set duration=60)
+[[ $link == lossy ]] && fset+=(--set datalink.loss_probability=0.1 --set datalink.mean_burst_length=2)
+expect_exit 0 "formation $link: 3 runs from seed 5" -- "$exe" run "$sc/crossing_swap.yaml" \
+  "${fset[@]}" --runs 3 --first-seed 5 --jobs 2 -o fmc.h5 --quiet
+for i in 0 1 2; do
+  expect_exit 0 "formation $link: single run of seed $((5 + i))" -- "$exe" run \
+    "$sc/crossing_swap.yaml" "${fset[@]}" --set seed=$((5 + i)) -o "fsingle$i.h5" --quiet
+done
+expect_exit 0 "formation $link: run 0 equals the single run" -- "$exe" diff --rtol 0 --atol 0 \
+  fsingle0.h5 fmc.h5
+expect_exit 0 "formation $link: every run's totals equal the single run's, bit for bit" -- \
+  $py - "$link" <<'PY'
+import math, sys, h5py
+link = sys.argv[1]
+followers = ['f1', 'f2', 'f3', 'f4']  # crossing_swap.yaml's order
+def total(rule, xs):
+    if rule == 'sum':
+        s = 0.0
+        for x in xs: s += x
+        return s
+    if rule == 'max': return math.nan if any(math.isnan(x) for x in xs) else max(xs)
+    if rule == 'latest': return math.nan if any(math.isnan(x) for x in xs) else max([0.0] + xs)
+    if rule == 'all': return 1.0 if all(x == 1 for x in xs) else 0.0
+    raise ValueError(rule)
+rules = {'settle_time_s': 'latest', 'iae_m_s': 'sum', 'final_error_m': 'max',
+         'overshoot_x_m': 'max', 'overshoot_y_m': 'max', 'qp_failures': 'sum',
+         'speed_command_rms_rate_mps2': 'max', 'turn_rate_command_rms_rate_rps2': 'max',
+         'packets_lost': 'sum', 'completed': 'all'}
+mc = h5py.File('fmc.h5', 'r')['monte_carlo']
+controllers = sorted({k for k in mc if k not in ('seed', 'varied')})
+assert controllers == ['ampc', 'mmpc', 'nmpc', 'smpc'], controllers
+checked = 0
+settles = []  # every follower's settle time, for the NaN rule below
+for i in range(3):
+    assert int(mc['seed'][i]) == 5 + i
+    single = h5py.File('fsingle%d.h5' % i, 'r')
+    for c in controllers:
+        got = lambda m: float(mc[c][m][i])
+        for m, rule in rules.items():
+            xs = [float(single[c][f].attrs[m]) for f in followers]
+            want = total(rule, xs)
+            assert got(m) == want or (math.isnan(got(m)) and math.isnan(want)), (i, c, m, got(m), want)
+            checked += 1
+        # min separation: over every pair of aircraft (the formation group's datasets and attribute)
+        pairs = [float(d[()].min()) for d in single[c]['separation'].values()]
+        assert len(pairs) == 10, len(pairs)  # leader and 4 followers
+        assert got('min_separation_m') == min(pairs) == single[c].attrs['min_separation_m']
+        assert got('min_separation_m') < min(single[c][f].attrs['min_separation_m'] for f in followers)
+        f1 = single[c]['f1']  # the pairing checks: the first follower's
+        assert got('initial_relative_x_m') == f1['relative/x'][0]
+        assert got('initial_relative_y_m') == f1['relative/y'][0]
+        assert got('first_noise_x_m') == f1['relative_measured/x'][0] - f1['leader/x'][0]
+        assert got('first_noise_y_m') == f1['relative_measured/y'][0] - f1['leader/y'][0]
+        checked += 7
+    # the totals are not degenerate: settled (ideal) or counted losses and a NaN (lossy)
+    settles += [float(single[c][f].attrs['settle_time_s']) for c in controllers for f in followers]
+    if link == 'ideal':
+        assert all(math.isfinite(float(mc[c]['settle_time_s'][i])) for c in controllers)
+    else:
+        assert all(float(mc[c]['packets_lost'][i]) > 0 for c in controllers)
+assert len(set(float(x) for x in mc['smpc']['iae_m_s'][()])) == 3
+if link == 'lossy':  # followers that settle and ones that never do: the NaN rule is exercised
+    assert any(math.isnan(x) for x in settles) and any(math.isfinite(x) for x in settles)
+print('checked', checked)
+PY
+expect_exit 0 "formation $link: compare on the Monte Carlo file" -- "$exe" compare fmc.h5
+expect_grep out.txt "verdict (mmpc vs smpc): " "formation $link: compare gives the paired verdict"
+expect_grep out.txt "; 3 runs" "formation $link: the verdict over the 3 runs"
+done
+
 echo "monte carlo cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -66,6 +66,18 @@ TEST(MetricTable, MonteCarloPositionsAreOneToN) {
   }
 }
 
+// A formation's Monte Carlo runs total every kept metric over its followers (docs/monte-carlo.md,
+// "Formations"): each Monte Carlo row has a rule, the others none.
+TEST(MetricTable, EveryMonteCarloRowHasAFormationTotal) {
+  for (const MetricSpec& m : metric_table()) {
+    SCOPED_TRACE(m.name);
+    EXPECT_EQ(m.monte_carlo > 0, m.formation != FormationTotal::kNone);
+  }
+  EXPECT_EQ(find_metric_spec("iae_m_s")->formation, FormationTotal::kSum);  // as compare's total
+  EXPECT_EQ(find_metric_spec("settle_time_s")->formation, FormationTotal::kLatestSettle);
+  EXPECT_EQ(find_metric_spec("min_separation_m")->formation, FormationTotal::kAircraftPairs);
+}
+
 TEST(MetricTable, DirectionsAsThePaperReadsThem) {
   // Hand-checked: a larger distance to the leader and a completed run are better; errors,
   // times and failures are better lower; the pairing checks have no direction.
