@@ -325,5 +325,28 @@ expect_grep out.txt "verdict (mmpc vs smpc): " "formation $link: compare gives t
 expect_grep out.txt "; 3 runs" "formation $link: the verdict over the 3 runs"
 done
 
+# A follower of the list varied by its index: the first follower's start, read back as the
+# pairing check initial_relative_x_m of every controller; the single follower: key is refused.
+cat >fvary.yaml <<YAML
+include: [$sc/crossing_swap.yaml]
+duration: 20
+monte_carlo:
+  runs: 3
+  vary: {"followers[0].relative": {uniform: [[-60, 30], [-40, 50]]}}
+YAML
+expect_exit 0 "formation: vary followers[0].relative" -- "$exe" run fvary.yaml -o fvary.h5 --quiet
+expect_exit 0 "formation: the drawn start is the first follower's" -- $py - <<'PY'
+import h5py
+mc = h5py.File('fvary.h5', 'r')['monte_carlo']
+drawn = mc['varied/followers[0].relative'][()]
+assert drawn.shape == (3, 2) and len(set(drawn[:, 0])) == 3, drawn
+for c in ('smpc', 'mmpc', 'ampc', 'nmpc'):
+    assert list(mc[c]['initial_relative_x_m'][()]) == list(drawn[:, 0]), c
+    assert list(mc[c]['initial_relative_y_m'][()]) == list(drawn[:, 1]), c
+PY
+sed 's/"followers\[0\].relative"/follower.relative/' fvary.yaml >fvary_bad.yaml
+expect_exit 2 "formation: vary follower.relative refused" -- "$exe" run fvary_bad.yaml -o no.h5 --quiet
+expect_grep err.txt "monte_carlo run 0: vary follower.relative drew" "formation: the refused key named"
+
 echo "monte carlo cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
