@@ -74,6 +74,21 @@ void widen_weights(ClosedLoopRecord& r, int num_steps, int old_cols, int new_col
 
 bool finite_pose(const Pose& p) { return p.position_m.allFinite() && std::isfinite(p.heading_rad); }
 
+/// The leader's broadcast: its pose and the inputs of (4) it flies; with wind, its GPS ground
+/// speed and course (the turn rate stays the program's).
+LeaderBroadcast leader_broadcast(const Pose& leader, double airspeed_mps, double turn_rate_rps,
+                                 const Eigen::Vector2d& wind_mps) {
+  LeaderBroadcast b;
+  b.pose = leader;
+  b.speed_mps = airspeed_mps;
+  b.turn_rate_rps = turn_rate_rps;
+  if (!wind_mps.isZero(0.0)) {
+    b.speed_mps = ground_speed(leader, airspeed_mps, wind_mps);
+    b.pose.heading_rad = course(leader, airspeed_mps, wind_mps);
+  }
+  return b;
+}
+
 LeaderLinkSettings leader_link_settings(const Scenario& s, int follower_index) {
   LeaderLinkSettings out;
   out.dt_s = s.dt_s;
@@ -86,6 +101,15 @@ LeaderLinkSettings leader_link_settings(const Scenario& s, int follower_index) {
 }
 
 }  // namespace
+
+Eigen::Vector2d first_measured_position(const Scenario& scenario, int follower_index) {
+  const InitialConditions ic = initial_conditions(scenario);
+  LeaderLink link(leader_link_settings(scenario, follower_index));
+  const LeaderProgram program(scenario.leader);
+  const LeaderBroadcast& view = link.step(leader_broadcast(
+      ic.leader, program.speed_at(0.0), program.turn_rate_at(0.0), scenario.plant.wind_mps));
+  return relative_position(view.pose.position_m, ic.follower);
+}
 
 bool FormationRun::completed() const {
   for (const ClosedLoopRun& run : followers) {
@@ -206,18 +230,8 @@ class ClosedLoop {
     Observation seen;
     seen.truth = relative_state(leader_, follower_.pose);
     seen.leader_airspeed_mps = program_.speed_at(t);
-    // The leader's broadcast: its pose and the inputs of (4) it flies; with wind, its GPS
-    // ground speed and course (the turn rate stays the program's).
-    LeaderBroadcast truth;
-    truth.pose = leader_;
-    truth.speed_mps = seen.leader_airspeed_mps;
-    truth.turn_rate_rps = program_.turn_rate_at(t);
-    if (windy_) {
-      const Eigen::Vector2d& wind = scenario_.plant.wind_mps;
-      truth.speed_mps = ground_speed(leader_, seen.leader_airspeed_mps, wind);
-      truth.pose.heading_rad = course(leader_, seen.leader_airspeed_mps, wind);
-    }
-    const LeaderBroadcast& view = link_.step(truth);
+    const LeaderBroadcast& view = link_.step(leader_broadcast(
+        leader_, seen.leader_airspeed_mps, program_.turn_rate_at(t), scenario_.plant.wind_mps));
     seen.measured_xy = relative_position(view.pose.position_m, follower_.pose);
     seen.leader_speed_mps = view.speed_mps;
     seen.leader_heading_rad = view.pose.heading_rad;

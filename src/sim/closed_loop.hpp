@@ -73,6 +73,11 @@ struct InitialConditions {
 };
 InitialConditions initial_conditions(const Scenario& scenario);
 
+/// The relative position the controller is given at step 0 (the loop's first observation:
+/// sensor, datalink, estimator), for the checks made before a run. Follower `follower_index`
+/// of a formation has a datalink stream of its own.
+Eigen::Vector2d first_measured_position(const Scenario& scenario, int follower_index = 0);
+
 /// One control step as the loop flew it: what the controller was given and what it gave.
 struct StepObservation {
   int k;                           // the step, at t_k = k dt

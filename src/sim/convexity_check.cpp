@@ -9,17 +9,15 @@
 #include "formation/qp/qp_problem.hpp"
 #include "formation/reference/model_set.hpp"
 #include "formation/reference/reference.hpp"
-#include "formation/sim/closed_loop.hpp"  // initial_conditions, follower_scenario
-#include "formation/sim/sensors.hpp"
+#include "formation/sim/closed_loop.hpp"  // first_measured_position, follower_scenario
 
 namespace formation {
 
 namespace {
 
-std::optional<ConvexityProblem> follower_convexity_problem(const Scenario& scenario) {
-  const InitialConditions ic = initial_conditions(scenario);
-  LeaderPositionSensor sensor(scenario.seed, scenario.sensors.leader_position_noise_m);
-  const Eigen::Vector2d q0 = relative_position(sensor.measure(ic.leader.position_m), ic.follower);
+std::optional<ConvexityProblem> follower_convexity_problem(const Scenario& scenario,
+                                                          int follower_index) {
+  const Eigen::Vector2d q0 = first_measured_position(scenario, follower_index);
 
   std::vector<Eigen::Vector2d> points = {scenario.target_m, q0};
   const ExponentialReference reference(q0, scenario.target_m, scenario.reference.xi);
@@ -72,9 +70,11 @@ std::optional<ConvexityProblem> follower_convexity_problem(const Scenario& scena
 
 std::optional<ConvexityProblem> strict_convexity_problem(const Scenario& scenario) {
   if (scenario.mpc.lambda_speed > 0.0 && scenario.mpc.lambda_turn > 0.0) return std::nullopt;
-  if (!scenario.has_follower_list) return follower_convexity_problem(scenario);
+  if (!scenario.has_follower_list) return follower_convexity_problem(scenario, 0);
   for (int i = 0; i < static_cast<int>(scenario.followers.size()); ++i) {
-    if (auto problem = follower_convexity_problem(follower_scenario(scenario, i))) return problem;
+    if (auto problem = follower_convexity_problem(follower_scenario(scenario, i), i)) {
+      return problem;
+    }
   }
   return std::nullopt;
 }
